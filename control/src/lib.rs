@@ -1,0 +1,2 @@
+//! Path-following controller maths for pathfmu (pure Rust, no C symbols).
+#![deny(unsafe_code)]

@@ -1,0 +1,1 @@
+//! PathController FMU: the paper's integrated path-following controller (not yet implemented).
