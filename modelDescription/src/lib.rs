@@ -1,0 +1,1 @@
+//! FMU variable declarations and modelDescription.xml generation.
