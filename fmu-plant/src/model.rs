@@ -1,0 +1,163 @@
+//! The FMI model over `vehicle::Plant`: parameters and inputs from the values, outputs back.
+
+use crate::declaration::{PlantVar, model_info};
+use fmi2::fmu_state::f64s;
+use fmi2::{CoSimModel, Context, Interface, ModelError, Values};
+use std::sync::OnceLock;
+use vehicle::{ModelKind, Plant, PlantInputs, PlantOutputs, PlantParams};
+
+/// VehiclePlant's model state: the plant once initialised.
+pub struct PlantModel {
+    plant: Option<Plant>,
+}
+
+/// The plant parameters from the FMU's parameter values.
+pub fn params_from(v: &Values) -> Result<PlantParams, String> {
+    use PlantVar::*;
+    let mut p = PlantParams::default();
+    p.model = ModelKind::try_from(v.integer(Model)).map_err(|e| e.to_string())?;
+    p.m = v.real(M);
+    p.iz = v.real(Iz);
+    p.lf = v.real(Lf);
+    p.lr = v.real(Lr);
+    p.cf = v.real(Cf);
+    p.cr = v.real(Cr);
+    p.x0 = v.real(X0);
+    p.y0 = v.real(Y0);
+    p.psi0 = v.real(Psi0);
+    p.vx0 = v.real(Vx0);
+    p.dt_max = v.real(DtMax);
+    p.track_f = v.real(TrackF);
+    p.track_r = v.real(TrackR);
+    p.h_cg = v.real(HCg);
+    p.r_wheel = v.real(RWheel);
+    p.iw = v.real(Iw);
+    p.rho_air = v.real(RhoAir);
+    p.cd_a = v.real(CdA);
+    p.f_roll = v.real(FRoll);
+    p.v_roll = v.real(VRoll);
+    p.tau_load = v.real(TauLoad);
+    p.roll_share_f = v.real(RollShareF);
+    p.drive_share_f = v.real(DriveShareF);
+    p.steer_delay = v.real(SteerDelay);
+    p.steer_tau = v.real(SteerTau);
+    p.steer_rate_max = v.real(SteerRateMax);
+    p.steer_max = v.real(SteerMax);
+    p.fx_delay = v.real(FxDelay);
+    p.fx_tau = v.real(FxTau);
+    p.brake_omega_eps = v.real(BrakeOmegaEps);
+    p.v_low = v.real(VLow);
+    p.c_low = v.real(CLow);
+    p.tyre.lmux = v.real(TyreLmux);
+    p.tyre.lmuy = v.real(TyreLmuy);
+    p.tyre.lkx = v.real(TyreLkx);
+    p.tyre.lky = v.real(TyreLky);
+    p.validate().map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+fn inputs_from(v: &Values) -> PlantInputs {
+    use PlantVar::*;
+    PlantInputs { delta_cmd: v.real(DeltaCmd), fx_cmd: v.real(FxCmd), mu: v.real(Mu), grade: v.real(Grade) }
+}
+
+/// Writes the plant outputs into the values.
+pub fn write_outputs(v: &mut Values, o: &PlantOutputs) {
+    use PlantVar::*;
+    for (h, x) in [
+        (X, o.x),
+        (Y, o.y),
+        (Psi, o.psi),
+        (Vx, o.vx),
+        (Vy, o.vy),
+        (R, o.r),
+        (Ax, o.ax),
+        (Ay, o.ay),
+        (Delta, o.delta),
+        (Beta, o.beta),
+        (Fx, o.fx_actual),
+        (UtilMax, o.util_max),
+    ] {
+        v.set_real(h, x);
+    }
+    for i in 0..4 {
+        let at = |first: PlantVar| first.vr() + i as u32;
+        v.set_real(at(FzFl), o.fz[i]);
+        v.set_real(at(KappaFl), o.kappa[i]);
+        v.set_real(at(AlphaFl), o.alpha[i]);
+        v.set_real(at(UtilFl), o.util[i]);
+        v.set_real(at(OmegaFl), o.omega[i]);
+    }
+}
+
+impl CoSimModel for PlantModel {
+    fn interface() -> &'static Interface {
+        static I: OnceLock<Interface> = OnceLock::new();
+        I.get_or_init(|| Interface::new(model_info()))
+    }
+
+    fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
+        Ok(PlantModel { plant: None })
+    }
+
+    fn initialization_outputs(&mut self, values: &mut Values, _ctx: &Context<'_>) {
+        // Outputs in initialization mode: the initial state of a plant built from the current
+        // parameters (left at their previous values while the parameters are invalid).
+        if let Ok(p) = params_from(values) {
+            if let Ok(plant) = Plant::new(&p) {
+                write_outputs(values, &plant.outputs());
+            }
+        }
+    }
+
+    fn exit_initialization(&mut self, values: &mut Values, ctx: &Context<'_>) -> Result<(), ModelError> {
+        let p = params_from(values).map_err(ModelError::error)?;
+        let plant = Plant::new(&p).map_err(|e| ModelError::error(e.to_string()))?;
+        write_outputs(values, &plant.outputs());
+        ctx.logger.log(
+            fmi2::Status::Ok,
+            "logPlant",
+            &format!(
+                "VehiclePlant initialised: model {:?}, m {} kg, Iz {} kg.m2, lf {} m, lr {} m, vx0 {} m/s, dt_max {} s",
+                p.model, p.m, p.iz, p.lf, p.lr, p.vx0, p.dt_max
+            ),
+        );
+        self.plant = Some(plant);
+        Ok(())
+    }
+
+    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _ctx: &Context<'_>) -> Result<(), ModelError> {
+        let plant = self.plant.as_mut().ok_or_else(|| ModelError::error("plant not initialised"))?;
+        plant.step(&inputs_from(values), h).map_err(|e| ModelError::discard(e.to_string()))?;
+        write_outputs(values, &plant.outputs());
+        Ok(())
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) {
+        let mut xs = Vec::new();
+        if let Some(p) = &self.plant {
+            p.save(&mut xs);
+        }
+        f64s::write(out, &xs);
+    }
+
+    fn restore_state(&mut self, values: &Values, initialized: bool, data: &[u8], _ctx: &Context<'_>) -> Result<(), String> {
+        let mut at = 0;
+        let xs = f64s::read(data, &mut at)?;
+        if at != data.len() {
+            return Err("VehiclePlant state has trailing bytes".into());
+        }
+        if !initialized {
+            if !xs.is_empty() {
+                return Err("VehiclePlant state before initialization must be empty".into());
+            }
+            self.plant = None;
+            return Ok(());
+        }
+        let p = params_from(values)?;
+        let mut plant = Plant::new(&p).map_err(|e| e.to_string())?;
+        plant.restore(&xs).map_err(|e| e.to_string())?;
+        self.plant = Some(plant);
+        Ok(())
+    }
+}
