@@ -1,0 +1,102 @@
+//! Runs the LMI synthesis for design parameters given as a flat JSON object and prints γ*, γ
+//! and the gains as JSON (used by tests/python/test_lmi_crosscheck.py).
+//!
+//! Usage: `cargo run -p control --example lmi_json -- '{"m_min": 1200, ...}' [--step1-only]`
+//! Keys (all optional, defaults of `DesignModel::default()` and `SynthesisOptions::default()`):
+//! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
+//! w_weights (5 numbers), z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1).
+
+use control::lmi::{synthesize, DesignModel, Formulation, SynthesisOptions};
+
+/// Minimal parser for a flat JSON object of numbers and arrays of numbers.
+fn parse(s: &str) -> Result<Vec<(String, Vec<f64>)>, String> {
+    let body = s.trim().strip_prefix('{').and_then(|b| b.strip_suffix('}')).ok_or("not a JSON object")?;
+    let mut out = Vec::new();
+    let mut rest = body.trim();
+    while !rest.is_empty() {
+        let r = rest.strip_prefix('"').ok_or_else(|| format!("expected key at `{rest}`"))?;
+        let end = r.find('"').ok_or("unterminated key")?;
+        let key = r[..end].to_string();
+        let r = r[end + 1..].trim_start().strip_prefix(':').ok_or("expected ':'")?.trim_start();
+        let (vals, r) = if let Some(a) = r.strip_prefix('[') {
+            let e = a.find(']').ok_or("unterminated array")?;
+            let v: Result<Vec<f64>, _> = a[..e].split(',').map(|x| x.trim().parse::<f64>()).collect();
+            (v.map_err(|e| format!("{key}: {e}"))?, &a[e + 1..])
+        } else {
+            let e = r.find(',').unwrap_or(r.len());
+            let t = r[..e].trim();
+            let v = match t {
+                "true" => 1.0,
+                "false" => 0.0,
+                _ => t.parse::<f64>().map_err(|e| format!("{key}: {e}"))?,
+            };
+            (vec![v], &r[e..])
+        };
+        out.push((key, vals));
+        rest = r.trim_start().strip_prefix(',').unwrap_or(r).trim();
+    }
+    Ok(out)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let json = args.first().map(String::as_str).unwrap_or("{}");
+    let kv = parse(json).unwrap_or_else(|e| {
+        eprintln!("lmi_json: bad JSON: {e}");
+        std::process::exit(2)
+    });
+    let mut m = DesignModel::default();
+    let mut o = SynthesisOptions::default();
+    for (k, v) in &kv {
+        let x = v[0];
+        match k.as_str() {
+            "m_min" => m.m_min = x,
+            "m_max" => m.m_max = x,
+            "iz_min" => m.iz_min = x,
+            "iz_max" => m.iz_max = x,
+            "lf" => m.lf = x,
+            "lr" => m.lr = x,
+            "cf0" => m.cf0 = x,
+            "cr0" => m.cr0 = x,
+            "c_unc" => m.c_unc = x,
+            "vx_min" => m.vx_min = x,
+            "vx_max" => m.vx_max = x,
+            "gamma_factor" => o.gamma_factor = x,
+            "u_weight" => o.u_weight = x,
+            "tie_stiffness" => o.tie_stiffness = x != 0.0,
+            "theorem1" if x != 0.0 => o.formulation = Formulation::PaperTheorem1,
+            "theorem1" => {}
+            "w_weights" if v.len() == 5 => o.w_weights.copy_from_slice(v),
+            "z_weights" if v.len() == 3 => o.z_weights.copy_from_slice(v),
+            _ => {
+                eprintln!("lmi_json: unknown or malformed key {k}");
+                std::process::exit(2)
+            }
+        }
+    }
+    match synthesize(&m, &o) {
+        Ok(r) => {
+            let k: Vec<String> = r
+                .gains
+                .k
+                .iter()
+                .map(|row| format!("[{}]", row.map(|v| format!("{v:.10e}")).join(", ")))
+                .collect();
+            println!(
+                "{{\"ok\": true, \"gamma_star\": {:.10e}, \"gamma\": {:.10e}, \"status\": \"{}\", \"iterations\": {}, \"solve_time_s\": {:.6}, \"lmi_max_eig\": {:.6e}, \"closed_loop_max_re\": {:.6e}, \"actuator_max_re\": {:.6e}, \"K\": [{}]}}",
+                r.gamma_star,
+                r.gamma,
+                r.status,
+                r.iterations,
+                r.solve_time_s,
+                r.verification.lmi_max_eig,
+                r.verification.closed_loop_max_re,
+                r.verification.actuator_max_re.unwrap_or(f64::NAN),
+                k.join(", ")
+            );
+        }
+        Err(e) => {
+            println!("{{\"ok\": false, \"error\": \"{}\"}}", e.to_string().replace('"', "'"));
+        }
+    }
+}

@@ -1,0 +1,367 @@
+//! Robust LMI synthesis of the speed-scheduled feedback gains K_1..K_4 (paper Sect. 3.2,
+//! eq. 10–36), in the corrected and feasible form of errata items 4–14, solved with clarabel.
+//!
+//! * [`DesignModel`]: the error model x = [e_y, Δψ, v_y, r], u = δ_fb, w = [w1, ρ, w2, w3, δ_ffw]
+//!   (eq. 13, errata 4–7) with uncertainty in Cf, Cr, 1/m and 1/Iz separately (errata 5–6) and the
+//!   (vx, 1/vx) polytope (eq. 18–19, errata 8).
+//! * [`Formulation::VertexExact`] (default, errata 11): bounded-real-lemma LMIs at all corners.
+//!   Step 1 minimises γ² → γ*; step 2 fixes γ = f·γ* and minimises the gain energy (errata 12).
+//! * [`Formulation::PaperTheorem1`]: eq. (28) as printed (vertex indices on H, errata 9), which
+//!   is infeasible for the paper's uncertainty set (errata 10): returns
+//!   [`SynthesisError::Infeasible`].
+//! * Every result is verified a posteriori ([`Verification`]).
+//!
+//! ## Weighting choice (errata 12), defaults of [`SynthesisOptions`]
+//! With the paper's w and z = [e_y, Δψ, v_y], min γ is degenerate (γ bounded below by the
+//! kinematic side slip, approached only as K → ∞) and γ* is O(10²), which makes the SDP badly
+//! conditioned. The defaults therefore
+//! * keep all five disturbance columns in the model but weight ρ and δ_ffw by 0
+//!   (`w_weights = [1, 0, 1, 1, 0]`): ρ is measured and δ_ffw is computed from it by the
+//!   feedforward (Sect. 3.1), and together they largely cancel; treating them as independent
+//!   unknown disturbances only makes γ* large and the gains large;
+//! * weight v_y lightly (`z_weights = [1, 1, 0.1]`) and add a control-effort output
+//!   1·δ_fb (`u_weight = 1`), which makes the H∞ problem non-degenerate (finite γ*);
+//! * use `gamma_factor = 2.5` for step 2: with 1.3 the minimum-energy gains have |K_Δψ| ≈ 3 and
+//!   the loop with the plant's 0.1 s steering lag + 0.05 s dead time is unstable (errata 14);
+//!   with 2.5 it is stable over the whole frozen grid (checked by the verification when
+//!   `actuator` is set, which it is by default).
+
+mod design_model;
+mod solve;
+mod svec;
+mod theorem1;
+mod verify;
+mod vertex;
+
+use std::fmt;
+use std::time::Instant;
+
+use clarabel::solver::SolverStatus;
+
+pub use design_model::{DesignModel, NW, NX, Params, Plant};
+pub use svec::{smat, svec, svec_index, svec_len};
+pub use verify::{Verification, actuator_margin};
+
+use crate::gains::ScheduledGains;
+use solve::{Sdp, SolveSettings};
+use vertex::{Performance, Scaling, Stage, S0};
+
+/// Which LMI formulation to solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// Exact vertex LMIs of errata 11 (4 speed vertices × up to 2⁴ parameter corners).
+    #[default]
+    VertexExact,
+    /// The paper's Theorem 1, eq. (28) as printed with the minimal fixes of errata 9 (vertex
+    /// index on H). Expected infeasible (errata 10).
+    PaperTheorem1,
+}
+
+/// Actuator model used by the verification (errata 14): first-order steering lag and dead time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorModel {
+    /// Time constant of the first-order steering lag [s].
+    pub lag_s: f64,
+    /// Steering dead time [s] (first-order Padé in the check).
+    pub delay_s: f64,
+}
+
+impl Default for ActuatorModel {
+    /// The plant's steering actuator: 0.1 s lag, 0.05 s dead time.
+    fn default() -> Self {
+        Self { lag_s: 0.1, delay_s: 0.05 }
+    }
+}
+
+/// Options of [`synthesize`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SynthesisOptions {
+    /// LMI formulation.
+    pub formulation: Formulation,
+    /// f in γ = f·γ* for the gain-energy step (errata 12) [-], > 1.
+    pub gamma_factor: f64,
+    /// Maximum interior-point iterations per solve.
+    pub max_iter: u32,
+    /// Clarabel feasibility and gap tolerance.
+    pub tol: f64,
+    /// Strictness margin ε: the LMIs are solved as M ≼ −εI and Q ⪰ εI (scaled units).
+    pub lmi_margin: f64,
+    /// Verification tolerance: rebuilt LMIs must have max eigenvalue < −verify_tol.
+    pub verify_tol: f64,
+    /// Weights of e_y, Δψ, v_y in the performance output z (eq. 20, errata 12).
+    pub z_weights: [f64; 3],
+    /// Weight of δ_fb in z (control-effort output, errata 12); 0 drops it.
+    pub u_weight: f64,
+    /// Weights of the disturbance columns [w1, ρ, w2, w3, δ_ffw] (errata 12).
+    pub w_weights: [f64; NW],
+    /// Decay rate α ≥ 0: adds 2αQ to the Lyapunov block (all closed-loop poles Re λ < −α) [1/s].
+    pub decay_rate: f64,
+    /// The paper's assumption Nf = Nr (eq. 14): only corners with equal relative stiffness
+    /// deviation (halves the LMIs). Off by default: front and rear vary independently.
+    pub tie_stiffness: bool,
+    /// Actuator model the verified closed loop must be stable with (errata 14); `None` skips it.
+    pub actuator: Option<ActuatorModel>,
+    /// Print clarabel's iteration log (keep off inside an FMU).
+    pub verbose: bool,
+}
+
+impl Default for SynthesisOptions {
+    fn default() -> Self {
+        Self {
+            formulation: Formulation::VertexExact,
+            gamma_factor: 2.5,
+            max_iter: 200,
+            tol: 1e-8,
+            lmi_margin: 1e-7,
+            verify_tol: 1e-10,
+            z_weights: [1.0, 1.0, 0.1],
+            u_weight: 1.0,
+            w_weights: [1.0, 0.0, 1.0, 1.0, 0.0],
+            decay_rate: 0.0,
+            tie_stiffness: false,
+            actuator: Some(ActuatorModel::default()),
+            verbose: false,
+        }
+    }
+}
+
+/// A verified synthesis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SynthesisResult {
+    /// The vertex gains K_1..K_4 (eq. 36) in the order of [`crate::gains`].
+    pub gains: ScheduledGains,
+    /// Step-1 optimum γ* (min γ over the vertex LMIs).
+    pub gamma_star: f64,
+    /// The γ = f·γ* certified by the returned gains.
+    pub gamma: f64,
+    /// Clarabel status of the final solve ("Solved", "AlmostSolved").
+    pub status: String,
+    /// Interior-point iterations, summed over both steps.
+    pub iterations: u32,
+    /// Wall-clock time of the whole synthesis including verification [s].
+    pub solve_time_s: f64,
+    /// Lyapunov matrix Q = P⁻¹ (physical units).
+    pub q: [[f64; NX]; NX],
+    /// A-posteriori margins.
+    pub verification: Verification,
+}
+
+/// Why a synthesis produced no gains.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SynthesisError {
+    /// A design parameter or option is out of range (message names it and its value).
+    InvalidParameters(String),
+    /// The LMI set has no solution (primal infeasibility certificate).
+    Infeasible {
+        /// Which formulation.
+        formulation: String,
+        /// Solver status and explanation.
+        detail: String,
+    },
+    /// Clarabel stopped without a usable solution.
+    SolverFailed {
+        /// Which step ("step 1: min γ²", "step 2: min gain energy").
+        stage: String,
+        /// Clarabel status or setup error.
+        status: String,
+    },
+    /// The returned point does not pass the a-posteriori check.
+    VerificationFailed {
+        /// Which LMI or closed-loop check failed.
+        which: String,
+        /// The offending value (max eigenvalue / max real part; should be < 0).
+        by: f64,
+    },
+}
+
+impl fmt::Display for SynthesisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidParameters(m) => write!(f, "invalid LMI design parameters: {m}"),
+            Self::Infeasible { formulation, detail } => {
+                write!(f, "LMI synthesis ({formulation}) is infeasible: {detail}")
+            }
+            Self::SolverFailed { stage, status } => {
+                write!(f, "LMI solver failed in {stage}: {status}")
+            }
+            Self::VerificationFailed { which, by } => {
+                write!(f, "LMI synthesis verification failed: {which}; value {by:.3e}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SynthesisError {}
+
+impl SynthesisOptions {
+    fn validate(&self) -> Result<(), SynthesisError> {
+        let bad = |m: String| Err(SynthesisError::InvalidParameters(m));
+        if !(self.gamma_factor.is_finite() && self.gamma_factor > 1.0) {
+            return bad(format!("gamma_factor = {} must be > 1", self.gamma_factor));
+        }
+        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1e-2) {
+            return bad(format!("tol = {} must be in (0, 1e-2)", self.tol));
+        }
+        if !(self.lmi_margin.is_finite() && self.lmi_margin > 0.0) {
+            return bad(format!("lmi_margin = {} must be > 0", self.lmi_margin));
+        }
+        if !(self.verify_tol.is_finite() && self.verify_tol >= 0.0) {
+            return bad(format!("verify_tol = {} must be ≥ 0", self.verify_tol));
+        }
+        if self.max_iter == 0 {
+            return bad("max_iter = 0".into());
+        }
+        let ws = self.z_weights.iter().chain(self.w_weights.iter()).chain([&self.u_weight]);
+        if ws.clone().any(|w| !w.is_finite() || *w < 0.0) {
+            return bad(format!(
+                "weights must be finite and ≥ 0: z {:?}, u {}, w {:?}",
+                self.z_weights, self.u_weight, self.w_weights
+            ));
+        }
+        if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
+            return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
+        }
+        if let Some(a) = &self.actuator {
+            if !(a.lag_s.is_finite() && a.lag_s >= 0.0 && a.delay_s.is_finite() && a.delay_s >= 0.0) {
+                return bad(format!("actuator lag {} s / dead time {} s must be ≥ 0", a.lag_s, a.delay_s));
+            }
+        }
+        Ok(())
+    }
+
+    fn settings(&self) -> SolveSettings {
+        SolveSettings { max_iter: self.max_iter, tol: self.tol, verbose: self.verbose }
+    }
+}
+
+fn status_name(s: SolverStatus) -> String {
+    format!("{s:?}")
+}
+
+fn usable(s: SolverStatus) -> bool {
+    matches!(s, SolverStatus::Solved | SolverStatus::AlmostSolved)
+}
+
+fn infeasible(s: SolverStatus) -> bool {
+    matches!(s, SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible)
+}
+
+/// Synthesises and verifies the scheduled gains for `model` (see the module docs).
+pub fn synthesize(
+    model: &DesignModel,
+    opts: &SynthesisOptions,
+) -> Result<SynthesisResult, SynthesisError> {
+    let t0 = Instant::now();
+    model.validate()?;
+    opts.validate()?;
+    match opts.formulation {
+        Formulation::VertexExact => synthesize_vertex(model, opts, t0),
+        Formulation::PaperTheorem1 => theorem1::solve_theorem1(model, opts),
+    }
+}
+
+fn synthesize_vertex(
+    model: &DesignModel,
+    opts: &SynthesisOptions,
+    t0: Instant,
+) -> Result<SynthesisResult, SynthesisError> {
+    let perf = Performance::new(opts.z_weights, opts.u_weight, opts.w_weights, opts.decay_rate);
+    let points = vertex::vertex_points(model, opts.tie_stiffness);
+    let sc = Scaling::for_model(model);
+    let settings = opts.settings();
+
+    // Step 1: min γ².
+    let (n_var, c, lmis) =
+        vertex::build_lmis(model, &points, &perf, &sc, Stage::MinGamma, opts.lmi_margin);
+    let s1 = Sdp { n_var, c, lmis }
+        .solve(&settings)
+        .map_err(|e| SynthesisError::SolverFailed { stage: "step 1: min γ²".into(), status: e })?;
+    if infeasible(s1.status) {
+        return Err(SynthesisError::Infeasible {
+            formulation: "VertexExact".into(),
+            detail: format!(
+                "clarabel reports {} for min γ² over {} vertex LMIs: no common Lyapunov matrix \
+                 stabilises all corners (reduce the uncertainty or the speed range)",
+                status_name(s1.status),
+                points.len()
+            ),
+        });
+    }
+    if !usable(s1.status) {
+        return Err(SynthesisError::SolverFailed {
+            stage: "step 1: min γ²".into(),
+            status: status_name(s1.status),
+        });
+    }
+    let g2_star = s1.x[S0];
+    if !(g2_star.is_finite() && g2_star > 0.0) {
+        return Err(SynthesisError::SolverFailed {
+            stage: "step 1: min γ²".into(),
+            status: format!("γ*² = {g2_star}"),
+        });
+    }
+    let gamma_star = g2_star.sqrt();
+    let gamma = opts.gamma_factor * gamma_star;
+
+    // Step 2: fixed γ, min gain energy.
+    let (n_var, c, lmis) = vertex::build_lmis(
+        model,
+        &points,
+        &perf,
+        &sc,
+        Stage::MinGain { g2: gamma * gamma },
+        opts.lmi_margin,
+    );
+    let s2 = Sdp { n_var, c, lmis }.solve(&settings).map_err(|e| {
+        SynthesisError::SolverFailed { stage: "step 2: min gain energy".into(), status: e }
+    })?;
+    if !usable(s2.status) {
+        return Err(SynthesisError::SolverFailed {
+            stage: "step 2: min gain energy".into(),
+            status: status_name(s2.status),
+        });
+    }
+
+    // Unscale and form K_i = H_i Q⁻¹.
+    let Q = sc.unscale_q(&vertex::q_of(&s2.x));
+    let H: [_; 4] = std::array::from_fn(|i| sc.unscale_h(&vertex::h_of(&s2.x, i)));
+    let Qinv = Q.try_inverse().ok_or_else(|| SynthesisError::VerificationFailed {
+        which: "Q ≻ 0 (Lyapunov matrix is singular)".into(),
+        by: 0.0,
+    })?;
+    let mut k = [[0.0; NX]; 4];
+    for (ki, hi) in k.iter_mut().zip(H.iter()) {
+        let kr = hi * Qinv;
+        for j in 0..NX {
+            ki[j] = kr[(0, j)];
+        }
+    }
+    if k.iter().flatten().any(|v| !v.is_finite()) {
+        return Err(SynthesisError::VerificationFailed {
+            which: "gains K_i = H_i Q⁻¹ are not finite".into(),
+            by: f64::NAN,
+        });
+    }
+    let gains = ScheduledGains { vx_min: model.vx_min, vx_max: model.vx_max, k };
+    let verification = verify::verify(
+        model,
+        &points,
+        &perf,
+        &Q,
+        &H,
+        gamma * gamma,
+        &gains,
+        opts.actuator.as_ref(),
+        opts.verify_tol,
+    )?;
+    Ok(SynthesisResult {
+        gains,
+        gamma_star,
+        gamma,
+        status: status_name(s2.status),
+        iterations: s1.iterations + s2.iterations,
+        solve_time_s: t0.elapsed().as_secs_f64(),
+        q: std::array::from_fn(|i| std::array::from_fn(|j| Q[(i, j)])),
+        verification,
+    })
+}

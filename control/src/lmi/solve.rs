@@ -1,0 +1,129 @@
+//! A small SDP layer over clarabel: LMIs F(x) = F₀ + Σ x_k F_k ⪰ 0 in PSD triangle cones.
+//!
+//! Clarabel solves min ½xᵀPx + cᵀx s.t. A x + s = b, s ∈ K. An LMI F(x) ⪰ 0 of size n is the
+//! cone `PSDTriangleConeT(n)` with s = svec(F(x)) (see [`super::svec`]), i.e. b = svec(F₀) and
+//! column k of A is −svec(F_k). The coefficient matrices F_k are read off an affine matrix
+//! function by evaluating it at x = 0 and at the unit vectors, so the *same* function that builds
+//! the problem is used again by the a-posteriori verification.
+#![allow(non_snake_case)]
+
+use std::time::Instant;
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+use nalgebra::DMatrix;
+
+use super::svec::{svec, svec_len};
+
+/// One LMI F(x) ⪰ 0 in coefficient form.
+pub(crate) struct AffineLmi {
+    /// Human-readable name used in error messages (e.g. "BRL vertex 3, corner 7").
+    pub name: String,
+    /// Matrix size n.
+    pub dim: usize,
+    /// svec(F₀).
+    pub f0: Vec<f64>,
+    /// (k, svec(F_k)) for the variables that appear.
+    pub fk: Vec<(usize, Vec<f64>)>,
+}
+
+impl AffineLmi {
+    /// Reads the coefficients of an affine matrix function `eval` of `n_var` variables.
+    pub fn from_affine(
+        name: String,
+        n_var: usize,
+        eval: impl Fn(&[f64]) -> DMatrix<f64>,
+    ) -> Self {
+        let mut x = vec![0.0; n_var];
+        let m0 = eval(&x);
+        let dim = m0.nrows();
+        let f0 = svec(&m0);
+        let mut fk = Vec::new();
+        for k in 0..n_var {
+            x[k] = 1.0;
+            let mk = eval(&x);
+            x[k] = 0.0;
+            let d: Vec<f64> = svec(&mk).iter().zip(&f0).map(|(a, b)| a - b).collect();
+            if d.iter().any(|v| *v != 0.0) {
+                fk.push((k, d));
+            }
+        }
+        Self { name, dim, f0, fk }
+    }
+}
+
+/// min cᵀx subject to a list of LMIs.
+pub(crate) struct Sdp {
+    /// Number of scalar decision variables.
+    pub n_var: usize,
+    /// Linear objective.
+    pub c: Vec<f64>,
+    /// Constraints F_j(x) ⪰ 0.
+    pub lmis: Vec<AffineLmi>,
+}
+
+/// Outcome of one clarabel solve.
+pub(crate) struct SdpSolution {
+    pub x: Vec<f64>,
+    pub status: SolverStatus,
+    pub iterations: u32,
+    pub solve_time_s: f64,
+    pub obj: f64,
+}
+
+/// Solver settings used by the synthesis.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SolveSettings {
+    pub max_iter: u32,
+    pub tol: f64,
+    pub verbose: bool,
+}
+
+impl Sdp {
+    /// Assembles the conic problem and solves it with clarabel.
+    pub fn solve(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
+        let t0 = Instant::now();
+        let m: usize = self.lmis.iter().map(|l| svec_len(l.dim)).sum();
+        let (mut I, mut J, mut V) = (Vec::new(), Vec::new(), Vec::new());
+        let mut b = Vec::with_capacity(m);
+        let mut cones = Vec::with_capacity(self.lmis.len());
+        let mut row = 0;
+        for l in &self.lmis {
+            b.extend_from_slice(&l.f0);
+            for (k, col) in &l.fk {
+                for (r, v) in col.iter().enumerate() {
+                    if *v != 0.0 {
+                        I.push(row + r);
+                        J.push(*k);
+                        V.push(-v);
+                    }
+                }
+            }
+            cones.push(SupportedConeT::PSDTriangleConeT(l.dim));
+            row += svec_len(l.dim);
+        }
+        let A = CscMatrix::new_from_triplets(m, self.n_var, I, J, V);
+        let P = CscMatrix::zeros((self.n_var, self.n_var));
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(s.verbose)
+            .max_iter(s.max_iter)
+            .tol_feas(s.tol)
+            .tol_gap_abs(s.tol)
+            .tol_gap_rel(s.tol)
+            .build()
+            .map_err(|e| format!("clarabel settings: {e:?}"))?;
+        let mut solver = DefaultSolver::new(&P, &self.c, &A, &b, &cones, settings)
+            .map_err(|e| format!("clarabel setup: {e:?}"))?;
+        solver.solve();
+        let sol = &solver.solution;
+        Ok(SdpSolution {
+            x: sol.x.clone(),
+            status: sol.status,
+            iterations: sol.iterations,
+            solve_time_s: t0.elapsed().as_secs_f64(),
+            obj: sol.obj_val,
+        })
+    }
+}
