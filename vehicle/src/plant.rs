@@ -1,0 +1,508 @@
+//! The plant: either model, actuators, fixed RK4 substeps, outputs, state save/restore.
+
+use crate::actuators::{DelayLine, Lag};
+use crate::integrator::{rk4, substeps};
+use crate::params::{ModelKind, ParamError, PlantParams};
+use crate::{single_track, two_track};
+use std::fmt;
+
+/// Inputs, held constant over one [`Plant::step`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantInputs {
+    /// Commanded front road-wheel angle [rad], + left (ISO 8855).
+    pub delta_cmd: f64,
+    /// Commanded total longitudinal force [N], + drive, − brake.
+    pub fx_cmd: f64,
+    /// Road friction coefficient [-], > 0 (scales LMUX/LMUY; may change during a run).
+    pub mu: f64,
+    /// Road grade [rad], + uphill, |grade| < 1.
+    pub grade: f64,
+}
+
+impl Default for PlantInputs {
+    fn default() -> Self {
+        PlantInputs {
+            delta_cmd: 0.0,
+            fx_cmd: 0.0,
+            mu: 1.0,
+            grade: 0.0,
+        }
+    }
+}
+
+/// Outputs at the current time. Wheel arrays are ordered fl, fr, rl, rr.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlantOutputs {
+    /// Ground x position of the CG [m].
+    pub x: f64,
+    /// Ground y position of the CG [m].
+    pub y: f64,
+    /// Yaw angle [rad].
+    pub psi: f64,
+    /// Longitudinal velocity, body axes [m/s].
+    pub vx: f64,
+    /// Lateral velocity, body axes [m/s].
+    pub vy: f64,
+    /// Yaw rate [rad/s].
+    pub r: f64,
+    /// Longitudinal acceleration, body axes, v̇x − r vy [m/s²] (kinematic, no gravity).
+    pub ax: f64,
+    /// Lateral acceleration, body axes, v̇y + r vx [m/s²] (kinematic, no gravity).
+    pub ay: f64,
+    /// Actual front road-wheel angle after the actuator [rad].
+    pub delta: f64,
+    /// Body side-slip angle atan2(vy, vx) [rad] (0 at standstill).
+    pub beta: f64,
+    /// Wheel loads [N].
+    pub fz: [f64; 4],
+    /// Longitudinal slip [-] (two-track: relaxed κ'; single-track: 0).
+    pub kappa: [f64; 4],
+    /// Slip angle [rad], paper eq. (4) sign: + gives a leftward force (two-track: relaxed).
+    pub alpha: [f64; 4],
+    /// Tyre utilisation √(Fx² + Fy²)/(μ Fz) [-] (0 for an unloaded wheel).
+    pub util: [f64; 4],
+    /// Largest of `util`.
+    pub util_max: f64,
+    /// Wheel spin speeds [rad/s] (single-track: vx/R).
+    pub omega: [f64; 4],
+    /// Total longitudinal tyre force [N]: two-track Σ of the wheel-axis Fx of the four tyres;
+    /// single-track the applied Fx after actuator and friction clamp.
+    pub fx_actual: f64,
+    /// Plant time [s].
+    pub time: f64,
+}
+
+/// Why a step was refused. The plant keeps its state from before the call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// An input is NaN or infinite.
+    NonFiniteInput {
+        /// Input name.
+        name: &'static str,
+        /// Value seen.
+        value: f64,
+    },
+    /// An input is finite but outside its range.
+    InputOutOfRange {
+        /// Input name.
+        name: &'static str,
+        /// Value seen.
+        value: f64,
+        /// Allowed range, in words.
+        allowed: &'static str,
+    },
+    /// The step size is not finite and > 0.
+    BadStepSize(f64),
+    /// The state became non-finite during the step.
+    NonFiniteState {
+        /// Time of the failing substep [s].
+        time: f64,
+        /// Index of the first non-finite state.
+        index: usize,
+    },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::NonFiniteInput { name, value } => {
+                write!(f, "input `{name}` = {value} is not finite; step refused")
+            }
+            StepError::InputOutOfRange {
+                name,
+                value,
+                allowed,
+            } => write!(
+                f,
+                "input `{name}` = {value} is out of range: must be {allowed}"
+            ),
+            StepError::BadStepSize(h) => write!(f, "step size h = {h} must be finite and > 0"),
+            StepError::NonFiniteState { time, index } => write!(
+                f,
+                "state {index} became non-finite at t = {time} s; step rolled back"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// Why a saved state could not be restored. The plant keeps its state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateError {
+    /// The data has the wrong length for these parameters.
+    WrongLength {
+        /// Expected number of values.
+        expected: usize,
+        /// Number of values given.
+        got: usize,
+    },
+    /// The data contains a NaN or infinity.
+    NonFinite {
+        /// Index of the first non-finite value.
+        index: usize,
+    },
+    /// The data was saved by the other model.
+    WrongModel {
+        /// Model id stored in the data.
+        found: f64,
+    },
+}
+
+impl fmt::Display for StateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StateError::WrongLength { expected, got } => write!(
+                f,
+                "saved plant state has {got} values, expected {expected} for these parameters"
+            ),
+            StateError::NonFinite { index } => {
+                write!(f, "saved plant state value {index} is not finite")
+            }
+            StateError::WrongModel { found } => write!(
+                f,
+                "saved plant state is for model {found}, not for this plant's model"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StateError {}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Core {
+    Single(single_track::State),
+    Two(two_track::State),
+}
+
+impl Core {
+    fn as_slice(&self) -> &[f64] {
+        match self {
+            Core::Single(x) => x.as_slice(),
+            Core::Two(x) => x.as_slice(),
+        }
+    }
+
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        match self {
+            Core::Single(x) => x.as_mut_slice(),
+            Core::Two(x) => x.as_mut_slice(),
+        }
+    }
+}
+
+/// Actuator states: dead-time buffers and lags.
+#[derive(Debug, Clone, PartialEq)]
+struct Actuators {
+    steer_delay: DelayLine,
+    fx_delay: DelayLine,
+    steer: Lag,
+    fx: Lag,
+}
+
+impl Actuators {
+    fn new(p: &PlantParams) -> Actuators {
+        Actuators {
+            steer_delay: DelayLine::new(p.steer_delay, p.dt_max, 0.0),
+            fx_delay: DelayLine::new(p.fx_delay, p.dt_max, 0.0),
+            steer: Lag {
+                tau: p.steer_tau,
+                rate_max: p.steer_rate_max,
+                y: 0.0,
+            },
+            fx: Lag {
+                tau: p.fx_tau,
+                rate_max: f64::INFINITY,
+                y: 0.0,
+            },
+        }
+    }
+}
+
+/// The vehicle plant (either model), stepped with fixed RK4 substeps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plant {
+    p: PlantParams,
+    core: Core,
+    act: Actuators,
+    /// Pre-allocated copy used to roll back a failed step without allocating.
+    act_backup: Actuators,
+    time: f64,
+    last: PlantInputs,
+}
+
+/// Number of f64 values before the model state in [`Plant::save`]: model id, time, 4 inputs,
+/// steer lag, force lag.
+const HEADER: usize = 8;
+
+impl Plant {
+    /// Validates `p` and builds the plant at (X0, Y0, ψ0), straight at vx0, wheels rolling
+    /// freely, actuators at rest (zero command history).
+    pub fn new(p: &PlantParams) -> Result<Plant, ParamError> {
+        p.validate()?;
+        let core = match p.model {
+            ModelKind::SingleTrack => Core::Single(single_track::initial_state(p)),
+            ModelKind::TwoTrack => Core::Two(two_track::initial_state(p)),
+        };
+        let act = Actuators::new(p);
+        Ok(Plant {
+            p: *p,
+            core,
+            act_backup: act.clone(),
+            act,
+            time: 0.0,
+            last: PlantInputs::default(),
+        })
+    }
+
+    /// The parameters the plant was built with.
+    pub fn params(&self) -> &PlantParams {
+        &self.p
+    }
+
+    /// Plant time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Raw model state (see [`single_track`] / [`two_track`] for the layout).
+    pub fn state(&self) -> &[f64] {
+        self.core.as_slice()
+    }
+
+    fn check_inputs(u: &PlantInputs, h: f64) -> Result<(), StepError> {
+        for (name, value) in [
+            ("delta_cmd", u.delta_cmd),
+            ("Fx_cmd", u.fx_cmd),
+            ("mu", u.mu),
+            ("grade", u.grade),
+        ] {
+            if !value.is_finite() {
+                return Err(StepError::NonFiniteInput { name, value });
+            }
+        }
+        if !(u.mu > 0.0 && u.mu <= 3.0) {
+            return Err(StepError::InputOutOfRange {
+                name: "mu",
+                value: u.mu,
+                allowed: "in (0, 3]",
+            });
+        }
+        if u.grade.abs() >= 1.0 {
+            return Err(StepError::InputOutOfRange {
+                name: "grade",
+                value: u.grade,
+                allowed: "in (-1, 1) rad",
+            });
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(StepError::BadStepSize(h));
+        }
+        Ok(())
+    }
+
+    /// Advances the plant by `h` [s] with the inputs `u` held: n = ceil(h/dt_max) equal RK4
+    /// substeps. Allocation-free. On error the plant keeps its state from before the call.
+    pub fn step(&mut self, u: &PlantInputs, h: f64) -> Result<(), StepError> {
+        Self::check_inputs(u, h)?;
+        let n = substeps(h, self.p.dt_max);
+        let hs = h / n as f64;
+        let t0 = self.time;
+        let core_backup = self.core.clone();
+        self.act_backup.clone_from(&self.act);
+        let steer_cmd = u.delta_cmd.clamp(-self.p.steer_max, self.p.steer_max);
+        for i in 0..n {
+            let t = t0 + i as f64 * hs;
+            let a = &mut self.act;
+            a.steer_delay.record_through(t, steer_cmd);
+            a.fx_delay.record_through(t, u.fx_cmd);
+            let delta = a.steer.advance(a.steer_delay.output(t, steer_cmd), hs);
+            let fx = a.fx.advance(a.fx_delay.output(t, u.fx_cmd), hs);
+            let p = &self.p;
+            match &mut self.core {
+                Core::Single(x) => {
+                    let held = single_track::Held {
+                        delta,
+                        fx,
+                        mu: u.mu,
+                        grade: u.grade,
+                    };
+                    *x = rk4(x, hs, |s| single_track::eval(p, s, &held).dx);
+                }
+                Core::Two(x) => {
+                    let held = two_track::Held {
+                        delta,
+                        fx,
+                        mu: u.mu,
+                        grade: u.grade,
+                    };
+                    *x = rk4(x, hs, |s| two_track::eval(p, s, &held).dx);
+                }
+            }
+            if let Some(index) = self.core.as_slice().iter().position(|v| !v.is_finite()) {
+                self.core = core_backup;
+                self.act.clone_from(&self.act_backup);
+                return Err(StepError::NonFiniteState { time: t, index });
+            }
+        }
+        self.time = t0 + h;
+        self.act.steer_delay.record_before(self.time, steer_cmd);
+        self.act.fx_delay.record_before(self.time, u.fx_cmd);
+        self.last = *u;
+        Ok(())
+    }
+
+    /// Outputs at the current time (inputs of the last step, actuators at their current value).
+    pub fn outputs(&self) -> PlantOutputs {
+        let p = &self.p;
+        let delta = self.act.steer.y;
+        let fx_act = self.act.fx.y;
+        let (mu, grade) = (self.last.mu, self.last.grade);
+        let s = self.core.as_slice();
+        let (vx, vy) = (s[3], s[4]);
+        let mut o = PlantOutputs {
+            x: s[0],
+            y: s[1],
+            psi: s[2],
+            vx,
+            vy,
+            r: s[5],
+            delta,
+            beta: if vx == 0.0 && vy == 0.0 {
+                0.0
+            } else {
+                vy.atan2(vx)
+            },
+            fx_actual: 0.0,
+            time: self.time,
+            ..PlantOutputs::default()
+        };
+        let util = |fx: f64, fy: f64, fz: f64| {
+            if fz > 0.0 {
+                fx.hypot(fy) / (mu * fz)
+            } else {
+                0.0
+            }
+        };
+        match &self.core {
+            Core::Single(x) => {
+                let e = single_track::eval(
+                    p,
+                    x,
+                    &single_track::Held {
+                        delta,
+                        fx: fx_act,
+                        mu,
+                        grade,
+                    },
+                );
+                o.ax = e.dx[3] - o.r * vy;
+                o.ay = e.dx[4] + o.r * vx;
+                let [fzf, fzr] = e.fz_axle;
+                let total = fzf + fzr;
+                let (fxf, fxr) = (e.fx * fzf / total, e.fx * fzr / total);
+                o.fz = [0.5 * fzf, 0.5 * fzf, 0.5 * fzr, 0.5 * fzr];
+                o.alpha = [e.alpha[0], e.alpha[0], e.alpha[1], e.alpha[1]];
+                let uf = util(fxf, e.fy[0], fzf);
+                let ur = util(fxr, e.fy[1], fzr);
+                o.util = [uf, uf, ur, ur];
+                o.omega = [vx / p.r_wheel; 4];
+                o.fx_actual = e.fx;
+            }
+            Core::Two(x) => {
+                let e = two_track::eval(
+                    p,
+                    x,
+                    &two_track::Held {
+                        delta,
+                        fx: fx_act,
+                        mu,
+                        grade,
+                    },
+                );
+                o.ax = e.dx[3] - o.r * vy;
+                o.ay = e.dx[4] + o.r * vx;
+                o.fz = e.fz;
+                for i in 0..4 {
+                    o.kappa[i] = x[two_track::I_KAPPA + i];
+                    o.alpha[i] = x[two_track::I_ALPHA + i].atan();
+                    o.omega[i] = x[two_track::I_OMEGA + i];
+                    o.util[i] = util(e.fx[i], e.fy[i], e.fz[i]);
+                }
+                o.fx_actual = (e.fx[0] + e.fx[1]) + (e.fx[2] + e.fx[3]);
+            }
+        }
+        o.util_max = o.util.iter().fold(0.0, |a: f64, &b| a.max(b));
+        o
+    }
+
+    fn model_id(&self) -> f64 {
+        match self.core {
+            Core::Single(_) => 1.0,
+            Core::Two(_) => 2.0,
+        }
+    }
+
+    /// Number of values [`Plant::save`] writes for these parameters.
+    pub fn saved_len(&self) -> usize {
+        HEADER
+            + self.core.as_slice().len()
+            + self.act.steer_delay.saved_len()
+            + self.act.fx_delay.saved_len()
+    }
+
+    /// Appends the complete internal state: model id, time, last inputs, actuator lags, model
+    /// states, dead-time buffers.
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&[
+            self.model_id(),
+            self.time,
+            self.last.delta_cmd,
+            self.last.fx_cmd,
+            self.last.mu,
+            self.last.grade,
+            self.act.steer.y,
+            self.act.fx.y,
+        ]);
+        out.extend_from_slice(self.core.as_slice());
+        self.act.steer_delay.save(out);
+        self.act.fx_delay.save(out);
+    }
+
+    /// Inverse of [`Plant::save`] for a plant with the same parameters. Wrong length, another
+    /// model or a non-finite value → error, state unchanged.
+    pub fn restore(&mut self, data: &[f64]) -> Result<(), StateError> {
+        let expected = self.saved_len();
+        if data.len() != expected {
+            return Err(StateError::WrongLength {
+                expected,
+                got: data.len(),
+            });
+        }
+        if let Some(index) = data.iter().position(|v| !v.is_finite()) {
+            return Err(StateError::NonFinite { index });
+        }
+        if data[0] != self.model_id() {
+            return Err(StateError::WrongModel { found: data[0] });
+        }
+        self.time = data[1];
+        self.last = PlantInputs {
+            delta_cmd: data[2],
+            fx_cmd: data[3],
+            mu: data[4],
+            grade: data[5],
+        };
+        self.act.steer.y = data[6];
+        self.act.fx.y = data[7];
+        let nx = self.core.as_slice().len();
+        self.core
+            .as_mut_slice()
+            .copy_from_slice(&data[HEADER..HEADER + nx]);
+        let mut k = HEADER + nx;
+        let ns = self.act.steer_delay.saved_len();
+        self.act.steer_delay.restore(&data[k..k + ns]);
+        k += ns;
+        self.act.fx_delay.restore(&data[k..]);
+        Ok(())
+    }
+}

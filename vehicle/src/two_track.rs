@@ -1,0 +1,164 @@
+//! Two-track model (`model = 2`): planar body, four wheel-spin states, relaxed MF 5.2 slips,
+//! lagged load transfer.
+//!
+//! State x (20): [X, Y, ψ, vx, vy, r, ω₁..₄, κ'₁..₄, t'₁..₄, ΣFx_lag, ΣFy_lag], wheel order
+//! fl, fr, rl, rr; t' = tan α' is the relaxed slip angle (paper eq. 4 sign).
+//!
+//! Per wheel i at (xᵢ, yᵢ) from the CG, steer δᵢ (δ front, parallel steer; 0 rear):
+//! - contact velocity in body axes (vx − r yᵢ, vy + r xᵢ), rotated by −δᵢ into wheel axes
+//!   (vxw, vyw); longitudinal slip velocity Vsx = vxw − ω R;
+//! - relaxation (Pacejka Sect. 7.2, first-order, in slip form): σκ κ̇' + |vxw| κ' = −Vsx,
+//!   σα ṫ' + |vxw| t' = −vyw. In steady state κ' = −Vsx/|vxw| and t' = −vyw/|vxw|; at
+//!   standstill these are tyre deflections (springs), so there is no 1/v singularity;
+//! - low-speed damping (below `v_low`, weight w = ½(1 + cos(π|vxw|/v_low))):
+//!   κ = κ' − w c_low Vsx / Kxκ, tan α = t' − w c_low vyw / Kyα;
+//! - forces (Fx, Fy) = MF 5.2 combined slip (κ, tan α, Fz, μ) ([`crate::tyre`]), rotated by δᵢ
+//!   into body axes;
+//! - wheel spin: Iw ω̇ = T_drive − T_brake tanh(ω/ε) − R Fx − f_roll Fz R tanh(ωR/v_roll).
+//!
+//! Body (ISO 8855): m(v̇x − r vy) = ΣFx,b − ½ρCdA vx|vx| − m g sin θ; m(v̇y + r vx) = ΣFy,b;
+//! Iz ṙ = Σ(xᵢ Fy,b,i − yᵢ Fx,b,i); τ_load Ḟ_lag = ΣF_b − F_lag for both load-transfer lags.
+
+use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_sign};
+use crate::drivetrain::wheel_torques;
+use crate::load_transfer::wheel_loads;
+use crate::params::PlantParams;
+use nalgebra::SVector;
+use std::f64::consts::PI;
+
+/// Number of states.
+pub const N: usize = 20;
+/// State vector (see module docs for the layout).
+pub type State = SVector<f64, N>;
+
+/// Index of the first wheel speed.
+pub const I_OMEGA: usize = 6;
+/// Index of the first relaxed longitudinal slip κ'.
+pub const I_KAPPA: usize = 10;
+/// Index of the first relaxed slip angle tangent t'.
+pub const I_ALPHA: usize = 14;
+/// Index of the lagged total tyre force along body x.
+pub const I_FX_LAG: usize = 18;
+/// Index of the lagged total tyre force along body y.
+pub const I_FY_LAG: usize = 19;
+
+/// Inputs held over one substep.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Held {
+    /// Front road-wheel steering angle after the actuator [rad].
+    pub delta: f64,
+    /// Longitudinal force command after the actuator [N] (+ drive, − brake).
+    pub fx: f64,
+    /// Road friction coefficient [-].
+    pub mu: f64,
+    /// Road grade [rad].
+    pub grade: f64,
+}
+
+/// Derivative and the per-wheel quantities the outputs need.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Eval {
+    /// ẋ.
+    pub dx: State,
+    /// Wheel loads [N].
+    pub fz: [f64; 4],
+    /// Tyre longitudinal forces, wheel axes [N].
+    pub fx: [f64; 4],
+    /// Tyre lateral forces, wheel axes [N].
+    pub fy: [f64; 4],
+    /// Sum of the tyre forces along body x [N].
+    pub fx_body: f64,
+    /// Sum of the tyre forces along body y [N].
+    pub fy_body: f64,
+}
+
+/// Wheel positions (x, y) from the CG [m], order fl, fr, rl, rr.
+#[inline]
+pub fn wheel_positions(p: &PlantParams) -> [(f64, f64); 4] {
+    let (tf, tr) = (0.5 * p.track_f, 0.5 * p.track_r);
+    [(p.lf, tf), (p.lf, -tf), (-p.lr, tr), (-p.lr, -tr)]
+}
+
+/// Initial state: pose from the parameters, straight at vx0, wheels rolling freely, no slip.
+pub fn initial_state(p: &PlantParams) -> State {
+    let mut x = State::zeros();
+    x[0] = p.x0;
+    x[1] = p.y0;
+    x[2] = p.psi0;
+    x[3] = p.vx0;
+    for i in 0..4 {
+        x[I_OMEGA + i] = p.vx0 / p.r_wheel;
+    }
+    x
+}
+
+/// Evaluates the two-track equations (module docs).
+#[inline]
+pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
+    let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
+    let normal = normal_force(p, u.grade);
+    let fz = wheel_loads(p, normal, x[I_FX_LAG], x[I_FY_LAG]);
+    let torques = wheel_torques(p, u.fx, &fz);
+    let pos = wheel_positions(p);
+    let (sd, cd) = u.delta.sin_cos();
+    let mut dx = State::zeros();
+    let mut fxw = [0.0; 4];
+    let mut fyw = [0.0; 4];
+    let mut fxb = [0.0; 4];
+    let mut fyb = [0.0; 4];
+    let mut mz = [0.0; 4];
+    let tyre = &p.tyre;
+    for i in 0..4 {
+        let (xi, yi) = pos[i];
+        let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
+        let vxb = vx - r * yi;
+        let vyb = vy + r * xi;
+        let vxw = vxb * c + vyb * s;
+        let vyw = -vxb * s + vyb * c;
+        let omega = x[I_OMEGA + i];
+        let kap = x[I_KAPPA + i];
+        let tan_a = x[I_ALPHA + i];
+        let lt = tyre.load_terms(fz[i]);
+        let vsx = vxw - omega * p.r_wheel;
+        let speed = vxw.abs();
+        let w = if speed < p.v_low {
+            0.5 * (1.0 + (PI * speed / p.v_low).cos())
+        } else {
+            0.0
+        };
+        let kappa_in = kap - w * p.c_low * vsx / lt.kx.max(1.0);
+        let tan_in = tan_a - w * p.c_low * vyw / lt.ky.max(1.0);
+        let f = tyre.forces(&lt, kappa_in, tan_in, u.mu);
+        dx[I_KAPPA + i] = (-vsx - speed * kap) / lt.sigma_kappa;
+        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / lt.sigma_alpha;
+        let t_brake = torques.brake[i] * smooth_sign(omega, p.brake_omega_eps);
+        let t_roll = p.f_roll * fz[i] * p.r_wheel * smooth_sign(omega * p.r_wheel, p.v_roll);
+        dx[I_OMEGA + i] = (torques.drive[i] - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;
+        fxw[i] = f.fx;
+        fyw[i] = f.fy;
+        fxb[i] = f.fx * c - f.fy * s;
+        fyb[i] = f.fx * s + f.fy * c;
+        mz[i] = xi * fyb[i] - yi * fxb[i];
+    }
+    // Left/right pairs first, so that mirrored states give exactly mirrored sums.
+    let sum_fx = (fxb[0] + fxb[1]) + (fxb[2] + fxb[3]);
+    let sum_fy = (fyb[0] + fyb[1]) + (fyb[2] + fyb[3]);
+    let sum_mz = (mz[0] + mz[1]) + (mz[2] + mz[3]);
+    let (xd, yd) = pose_rates(psi, vx, vy);
+    dx[0] = xd;
+    dx[1] = yd;
+    dx[2] = r;
+    dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + grade_force(p, u.grade)) / p.m;
+    dx[4] = -r * vx + sum_fy / p.m;
+    dx[5] = sum_mz / p.iz;
+    dx[I_FX_LAG] = (sum_fx - x[I_FX_LAG]) / p.tau_load;
+    dx[I_FY_LAG] = (sum_fy - x[I_FY_LAG]) / p.tau_load;
+    Eval {
+        dx,
+        fz,
+        fx: fxw,
+        fy: fyw,
+        fx_body: sum_fx,
+        fy_body: sum_fy,
+    }
+}
