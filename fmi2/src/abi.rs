@@ -7,7 +7,11 @@
 //! functions of an FMU crate, each a one-line forward to the generic function here, and checks
 //! every signature against the bindgen types of `fmi-sys` at compile time.
 
-#![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref, non_snake_case)]
+#![allow(
+    clippy::missing_safety_doc,
+    clippy::not_unsafe_ptr_arg_deref,
+    non_snake_case
+)]
 
 use crate::Status;
 use crate::fmu_state::Snapshot;
@@ -38,7 +42,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `body` on the instance behind `c` with panics caught.
-pub fn guard<M: CoSimModel>(c: fmi2Component, f: Function, body: impl FnOnce(&mut Instance<M>) -> Status) -> fmi2Status {
+pub fn guard<M: CoSimModel>(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance<M>) -> Status,
+) -> fmi2Status {
     if c.is_null() {
         return ERROR;
     }
@@ -51,7 +59,8 @@ pub fn guard<M: CoSimModel>(c: fmi2Component, f: Function, body: impl FnOnce(&mu
             let text = panic_text(payload.as_ref());
             // SAFETY: as above; the panicking borrow has ended.
             let inst = unsafe { &mut *p };
-            catch_unwind(AssertUnwindSafe(|| inst.fatal(f, &text))).map_or(fmi2Status_fmi2Fatal, |s| s.raw())
+            catch_unwind(AssertUnwindSafe(|| inst.fatal(f, &text)))
+                .map_or(fmi2Status_fmi2Fatal, |s| s.raw())
         }
     }
 }
@@ -100,13 +109,24 @@ fn make_sink(logger: fmi2CallbackLogger, env: *mut c_void, instance: &str) -> Op
     let log = logger?;
     let env = Env(env);
     let name = CString::new(instance.replace('\0', "")).unwrap_or_default();
-    Some(Box::new(move |status: Status, category: &str, message: &str| {
-        let cat = CString::new(category.replace('\0', "")).unwrap_or_default();
-        let msg = CString::new(message.replace('\0', "?")).unwrap_or_default();
-        let env = &env;
-        // SAFETY: calling the importer's variadic logger with a "%s" format and one C string.
-        unsafe { log(env.0, name.as_ptr(), status.raw(), cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr()) };
-    }))
+    Some(Box::new(
+        move |status: Status, category: &str, message: &str| {
+            let cat = CString::new(category.replace('\0', "")).unwrap_or_default();
+            let msg = CString::new(message.replace('\0', "?")).unwrap_or_default();
+            let env = &env;
+            // SAFETY: calling the importer's variadic logger with a "%s" format and one C string.
+            unsafe {
+                log(
+                    env.0,
+                    name.as_ptr(),
+                    status.raw(),
+                    cat.as_ptr(),
+                    c"%s".as_ptr(),
+                    msg.as_ptr(),
+                )
+            };
+        },
+    ))
 }
 
 /// `fmi2GetTypesPlatform`
@@ -139,14 +159,21 @@ pub unsafe fn instantiate<M: CoSimModel>(
         // SAFETY: C strings from the importer.
         let name = unsafe { text(instanceName) }.unwrap_or("");
         let iface = M::interface();
-        let sink = make_sink(cb.logger, cb.componentEnvironment, if name.is_empty() { "?" } else { name });
+        let sink = make_sink(
+            cb.logger,
+            cb.componentEnvironment,
+            if name.is_empty() { "?" } else { name },
+        );
         let logger = Logger::new(sink, &iface.info.log_categories, loggingOn != 0);
         if name.is_empty() {
             logger.error("fmi2Instantiate: missing instance name");
             return std::ptr::null_mut();
         }
         if fmuType != fmi2Type_fmi2CoSimulation {
-            logger.error(&format!("fmi2Instantiate: {} supports Co-Simulation only", iface.info.model_identifier));
+            logger.error(&format!(
+                "fmi2Instantiate: {} supports Co-Simulation only",
+                iface.info.model_identifier
+            ));
             return std::ptr::null_mut();
         }
         // SAFETY: C string from the importer.
@@ -165,13 +192,18 @@ pub unsafe fn instantiate<M: CoSimModel>(
         let resources = match unsafe { text(fmuResourceLocation) } {
             None if fmuResourceLocation.is_null() => None,
             None => {
-                logger.warning("fmi2Instantiate: fmuResourceLocation is not valid UTF-8; no resources");
+                logger.warning(
+                    "fmi2Instantiate: fmuResourceLocation is not valid UTF-8; no resources",
+                );
                 None
             }
             Some(uri) => match crate::uri::resource_path(uri) {
                 Ok(p) if p.is_dir() => Some(p),
                 Ok(p) => {
-                    logger.warning(&format!("fmi2Instantiate: resource directory {} does not exist", p.display()));
+                    logger.warning(&format!(
+                        "fmi2Instantiate: resource directory {} does not exist",
+                        p.display()
+                    ));
                     None
                 }
                 Err(e) => {
@@ -200,7 +232,12 @@ pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
 }
 
 /// `fmi2SetDebugLogging`
-pub unsafe fn set_debug_logging<M: CoSimModel>(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: CoSimModel>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     guard::<M>(c, Function::SetDebugLogging, |inst| {
         // SAFETY: array of n C strings from the importer.
         let Some(raw) = (unsafe { slice(categories, n) }) else {
@@ -219,20 +256,35 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(c: fmi2Component, on: fmi2Boolean
 }
 
 /// `fmi2SetupExperiment`
-pub fn setup_experiment<M: CoSimModel>(c: fmi2Component, tol_defined: fmi2Boolean, tol: f64, start: f64, stop_defined: fmi2Boolean, stop: f64) -> fmi2Status {
+pub fn setup_experiment<M: CoSimModel>(
+    c: fmi2Component,
+    tol_defined: fmi2Boolean,
+    tol: f64,
+    start: f64,
+    stop_defined: fmi2Boolean,
+    stop: f64,
+) -> fmi2Status {
     guard::<M>(c, Function::SetupExperiment, |inst| {
-        inst.setup_experiment((tol_defined != 0).then_some(tol), start, (stop_defined != 0).then_some(stop))
+        inst.setup_experiment(
+            (tol_defined != 0).then_some(tol),
+            start,
+            (stop_defined != 0).then_some(stop),
+        )
     })
 }
 
 /// `fmi2EnterInitializationMode`
 pub fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+    guard::<M>(c, Function::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 /// `fmi2ExitInitializationMode`
 pub fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+    guard::<M>(c, Function::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 /// `fmi2Terminate`
@@ -257,7 +309,8 @@ pub unsafe fn get_values<M: CoSimModel, T: Copy>(
 ) -> fmi2Status {
     guard::<M>(c, f, |inst| {
         // SAFETY: importer arrays of nvr elements.
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) }) else {
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
+        else {
             return inst.fail(&format!("{}: NULL array with nvr = {nvr}", f.c_name()));
         };
         inst.get(f, t, vrs, |i, v| out[i] = conv(v))
@@ -274,14 +327,24 @@ pub fn integer_of(v: &Value) -> fmi2Integer {
 }
 /// Boolean converter.
 pub fn boolean_of(v: &Value) -> fmi2Boolean {
-    if let Value::Boolean(x) = v { fmi2Boolean::from(*x) } else { 0 }
+    if let Value::Boolean(x) = v {
+        fmi2Boolean::from(*x)
+    } else {
+        0
+    }
 }
 
 /// `fmi2GetString`
-pub unsafe fn get_string<M: CoSimModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     guard::<M>(c, Function::GetString, |inst| {
         // SAFETY: importer arrays of nvr elements.
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) }) else {
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
+        else {
             return inst.fail(&format!("fmi2GetString: NULL array with nvr = {nvr}"));
         };
         let s = inst.get_strings(vrs);
@@ -306,7 +369,8 @@ pub unsafe fn set_values<M: CoSimModel, T: Copy>(
 ) -> fmi2Status {
     guard::<M>(c, f, |inst| {
         // SAFETY: importer arrays of nvr elements.
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) }) else {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
+        else {
             return inst.fail(&format!("{}: NULL array with nvr = {nvr}", f.c_name()));
         };
         let vals: Vec<SetValue<'_>> = vals.iter().map(|&v| conv(v)).collect();
@@ -315,21 +379,33 @@ pub unsafe fn set_values<M: CoSimModel, T: Copy>(
 }
 
 /// `fmi2SetString`
-pub unsafe fn set_string<M: CoSimModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     guard::<M>(c, Function::SetString, |inst| {
         // SAFETY: importer arrays of nvr elements.
-        let (Some(vrs), Some(raw)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) }) else {
+        let (Some(vrs), Some(raw)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
+        else {
             return inst.fail(&format!("fmi2SetString: NULL array with nvr = {nvr}"));
         };
         let mut vals = Vec::with_capacity(raw.len());
         for (&p, &r) in raw.iter().zip(vrs) {
             if p.is_null() {
-                return inst.fail(&format!("fmi2SetString: value for value reference {r} is NULL"));
+                return inst.fail(&format!(
+                    "fmi2SetString: value for value reference {r} is NULL"
+                ));
             }
             // SAFETY: NUL-terminated C string from the importer.
             match unsafe { CStr::from_ptr(p) }.to_str() {
                 Ok(s) => vals.push(SetValue::Str(s)),
-                Err(_) => return inst.fail(&format!("fmi2SetString: value for value reference {r} is not valid UTF-8")),
+                Err(_) => {
+                    return inst.fail(&format!(
+                        "fmi2SetString: value for value reference {r} is not valid UTF-8"
+                    ));
+                }
             }
         }
         inst.set(Function::SetString, ScalarType::String, vrs, &vals)
@@ -363,12 +439,20 @@ fn store_state(slot: &mut fmi2FMUstate, snapshot: Snapshot) {
         b.snapshot = snapshot;
         b.bytes = None;
     } else {
-        *slot = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot, bytes: None })).cast::<c_void>();
+        *slot = Box::into_raw(Box::new(StateBox {
+            magic: STATE_MAGIC,
+            snapshot,
+            bytes: None,
+        }))
+        .cast::<c_void>();
     }
 }
 
 /// `fmi2GetFMUstate`
-pub unsafe fn get_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard::<M>(c, Function::GetFMUstate, |inst| {
         if state.is_null() {
             return inst.fail("fmi2GetFMUstate: FMUstate pointer is NULL");
@@ -396,7 +480,10 @@ pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate
 }
 
 /// `fmi2FreeFMUstate`
-pub unsafe fn free_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard::<M>(c, Function::FreeFMUstate, |inst| {
         if let Err(s) = inst.check(Function::FreeFMUstate) {
             return s;
@@ -421,14 +508,19 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FM
 }
 
 /// `fmi2SerializedFMUstateSize`
-pub unsafe fn serialized_size<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_size<M: CoSimModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     guard::<M>(c, Function::SerializedFMUstateSize, |inst| {
         if let Err(s) = inst.check(Function::SerializedFMUstateSize) {
             return s;
         }
         // SAFETY: see `state_box`.
         let Some(b) = (unsafe { state_box(state) }) else {
-            return inst.fail("fmi2SerializedFMUstateSize: FMUstate is NULL or not a state of this FMU");
+            return inst
+                .fail("fmi2SerializedFMUstateSize: FMUstate is NULL or not a state of this FMU");
         };
         if size.is_null() {
             return inst.fail("fmi2SerializedFMUstateSize: size pointer is NULL");
@@ -441,7 +533,12 @@ pub unsafe fn serialized_size<M: CoSimModel>(c: fmi2Component, state: fmi2FMUsta
 }
 
 /// `fmi2SerializeFMUstate`
-pub unsafe fn serialize<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize<M: CoSimModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     guard::<M>(c, Function::SerializeFMUstate, |inst| {
         if let Err(s) = inst.check(Function::SerializeFMUstate) {
             return s;
@@ -452,7 +549,10 @@ pub unsafe fn serialize<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate, ou
         };
         let bytes = b.bytes.get_or_insert_with(|| b.snapshot.to_bytes());
         if size < bytes.len() {
-            return inst.fail(&format!("fmi2SerializeFMUstate: buffer of {size} bytes, {} needed", bytes.len()));
+            return inst.fail(&format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed",
+                bytes.len()
+            ));
         }
         // SAFETY: importer buffer of `size` bytes.
         let Some(dst) = (unsafe { slice_mut(out.cast::<u8>(), bytes.len()) }) else {
@@ -464,7 +564,12 @@ pub unsafe fn serialize<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate, ou
 }
 
 /// `fmi2DeSerializeFMUstate`
-pub unsafe fn deserialize<M: CoSimModel>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize<M: CoSimModel>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guard::<M>(c, Function::DeSerializeFMUstate, |inst| {
         if let Err(s) = inst.check(Function::DeSerializeFMUstate) {
             return s;
@@ -491,7 +596,12 @@ pub unsafe fn deserialize<M: CoSimModel>(c: fmi2Component, bytes: *const fmi2Byt
 }
 
 /// `fmi2DoStep`
-pub fn do_step<M: CoSimModel>(c: fmi2Component, t: f64, h: f64, _no_prior: fmi2Boolean) -> fmi2Status {
+pub fn do_step<M: CoSimModel>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
     guard::<M>(c, Function::DoStep, |inst| inst.do_step(t, h))
 }
 
@@ -502,14 +612,22 @@ pub fn unsupported<M: CoSimModel>(c: fmi2Component, f: Function, why: &str) -> f
 
 /// `fmi2CancelStep`: never legal (no asynchronous step can be in progress).
 pub fn cancel_step<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::CancelStep, |inst| match inst.check(Function::CancelStep) {
-        Err(s) => s,
-        Ok(()) => Status::Ok,
+    guard::<M>(c, Function::CancelStep, |inst| {
+        match inst.check(Function::CancelStep) {
+            Err(s) => s,
+            Ok(()) => Status::Ok,
+        }
     })
 }
 
 /// `fmi2GetStatus` / `fmi2GetRealStatus` / … : writes the answer through `write`.
-pub unsafe fn get_status<M: CoSimModel, T>(c: fmi2Component, f: Function, kind: fmi2StatusKind, value: *mut T, write: fn(StatusAnswer) -> Option<T>) -> fmi2Status {
+pub unsafe fn get_status<M: CoSimModel, T>(
+    c: fmi2Component,
+    f: Function,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    write: fn(StatusAnswer) -> Option<T>,
+) -> fmi2Status {
     guard::<M>(c, f, |inst| {
         if value.is_null() {
             return inst.fail(&format!("{}: value pointer is NULL", f.c_name()));
@@ -530,11 +648,19 @@ pub unsafe fn get_status<M: CoSimModel, T>(c: fmi2Component, f: Function, kind: 
 
 /// Status answer → Real.
 pub fn status_real(a: StatusAnswer) -> Option<f64> {
-    if let StatusAnswer::Real(x) = a { Some(x) } else { None }
+    if let StatusAnswer::Real(x) = a {
+        Some(x)
+    } else {
+        None
+    }
 }
 /// Status answer → Boolean.
 pub fn status_boolean(a: StatusAnswer) -> Option<fmi2Boolean> {
-    if let StatusAnswer::Boolean(x) = a { Some(fmi2Boolean::from(x)) } else { None }
+    if let StatusAnswer::Boolean(x) = a {
+        Some(fmi2Boolean::from(x))
+    } else {
+        None
+    }
 }
 /// Status answer → nothing (kinds without a value of that type).
 pub fn status_none<T>(_: StatusAnswer) -> Option<T> {

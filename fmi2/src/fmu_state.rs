@@ -135,7 +135,9 @@ impl Snapshot {
         let mut r = Reader { b: body, at: 8 };
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!("FMU state format version {version}, this FMU reads version {FORMAT_VERSION}"));
+            return Err(format!(
+                "FMU state format version {version}, this FMU reads version {FORMAT_VERSION}"
+            ));
         }
         let n = r.u32()? as usize;
         let g = r.take(n)?;
@@ -156,7 +158,10 @@ impl Snapshot {
         let terminate = r.u8()? != 0;
         let count = r.u32()? as usize;
         if count != info.variables.len() {
-            return Err(format!("FMU state has {count} variables, the FMU declares {}", info.variables.len()));
+            return Err(format!(
+                "FMU state has {count} variables, the FMU declares {}",
+                info.variables.len()
+            ));
         }
         let mut slots = Vec::with_capacity(count);
         for var in &info.variables {
@@ -167,12 +172,18 @@ impl Snapshot {
                 3 => {
                     let n = r.u32()? as usize;
                     let s = r.take(n)?;
-                    Value::String(String::from_utf8(s.to_vec()).map_err(|_| "non-UTF-8 string in FMU state")?)
+                    Value::String(
+                        String::from_utf8(s.to_vec())
+                            .map_err(|_| "non-UTF-8 string in FMU state")?,
+                    )
                 }
                 t => return Err(format!("invalid value tag {t} in FMU state")),
             };
             if v.scalar_type() != var.scalar_type {
-                return Err(format!("FMU state value of '{}' has the wrong type", var.name));
+                return Err(format!(
+                    "FMU state value of '{}' has the wrong type",
+                    var.name
+                ));
             }
             slots.push(v);
         }
@@ -210,7 +221,11 @@ struct Reader<'a> {
 
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len()).ok_or("truncated FMU state")?;
+        let end = self
+            .at
+            .checked_add(n)
+            .filter(|&e| e <= self.b.len())
+            .ok_or("truncated FMU state")?;
         let s = &self.b[self.at..end];
         self.at = end;
         Ok(s)
@@ -219,16 +234,24 @@ impl<'a> Reader<'a> {
         Ok(self.take(1)?[0])
     }
     fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().map_err(|_| "truncated")?))
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().map_err(|_| "truncated")?,
+        ))
     }
     fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().map_err(|_| "truncated")?))
+        Ok(i32::from_le_bytes(
+            self.take(4)?.try_into().map_err(|_| "truncated")?,
+        ))
     }
     fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().map_err(|_| "truncated")?))
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().map_err(|_| "truncated")?,
+        ))
     }
     fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().map_err(|_| "truncated")?))
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().map_err(|_| "truncated")?,
+        ))
     }
 }
 
@@ -245,11 +268,15 @@ pub mod f64s {
     /// Reads a sequence written by [`write`] starting at `*at`, advancing `*at`.
     pub fn read(data: &[u8], at: &mut usize) -> Result<Vec<f64>, String> {
         let n_bytes = data.get(*at..*at + 8).ok_or("model state truncated")?;
-        let n = u64::from_le_bytes(n_bytes.try_into().map_err(|_| "model state truncated")?) as usize;
+        let n =
+            u64::from_le_bytes(n_bytes.try_into().map_err(|_| "model state truncated")?) as usize;
         *at += 8;
         let len = n.checked_mul(8).ok_or("model state length overflow")?;
         let body = data.get(*at..*at + len).ok_or("model state truncated")?;
         *at += len;
-        Ok(body.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect())
+        Ok(body
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+            .collect())
     }
 }

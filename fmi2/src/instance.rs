@@ -92,7 +92,11 @@ impl<M: CoSimModel> Instance<M> {
     pub fn new(name: &str, logger: Logger, resource_dir: Option<PathBuf>) -> Result<Self, String> {
         let values = Values::from_start(&Self::iface().info);
         let model = {
-            let ctx = Context { instance_name: name, resource_dir: resource_dir.as_deref(), logger: &logger };
+            let ctx = Context {
+                instance_name: name,
+                resource_dir: resource_dir.as_deref(),
+                logger: &logger,
+            };
             M::instantiate(&values, &ctx)?
         };
         Ok(Instance {
@@ -108,7 +112,11 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     fn ctx(&self) -> Context<'_> {
-        Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger }
+        Context {
+            instance_name: &self.name,
+            resource_dir: self.resource_dir.as_deref(),
+            logger: &self.logger,
+        }
     }
 
     /// Logs an error and returns `fmi2Error`.
@@ -122,7 +130,11 @@ impl<M: CoSimModel> Instance<M> {
         if f.allowed_in(self.state) {
             Ok(())
         } else {
-            Err(self.fail(&format!("{}: illegal call sequence: not allowed in state {}", f.c_name(), self.state.name())))
+            Err(self.fail(&format!(
+                "{}: illegal call sequence: not allowed in state {}",
+                f.c_name(),
+                self.state.name()
+            )))
         }
     }
 
@@ -148,21 +160,32 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     /// `fmi2SetupExperiment`.
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         if let Err(s) = self.check(Function::SetupExperiment) {
             return s;
         }
         if !start.is_finite() {
-            return self.fail(&format!("fmi2SetupExperiment: startTime must be finite, got {start}"));
+            return self.fail(&format!(
+                "fmi2SetupExperiment: startTime must be finite, got {start}"
+            ));
         }
         if let Some(t) = tolerance {
             if !(t.is_finite() && t > 0.0) {
-                return self.fail(&format!("fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"));
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"
+                ));
             }
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start) {
-                return self.fail(&format!("fmi2SetupExperiment: stopTime must be finite and >= startTime {start}, got {s}"));
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: stopTime must be finite and >= startTime {start}, got {s}"
+                ));
             }
         }
         self.clock = Clock {
@@ -172,7 +195,8 @@ impl<M: CoSimModel> Instance<M> {
             stop_time: stop,
             ..Clock::default()
         };
-        self.logger.call(|| format!("fmi2SetupExperiment: startTime {start}, stopTime {stop:?}"));
+        self.logger
+            .call(|| format!("fmi2SetupExperiment: startTime {start}, stopTime {stop:?}"));
         Status::Ok
     }
 
@@ -192,7 +216,11 @@ impl<M: CoSimModel> Instance<M> {
             return s;
         }
         let mut values = self.values.clone();
-        let ctx = Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger };
+        let ctx = Context {
+            instance_name: &self.name,
+            resource_dir: self.resource_dir.as_deref(),
+            logger: &self.logger,
+        };
         match self.model.exit_initialization(&mut values, &ctx) {
             Ok(()) => {
                 self.values = values;
@@ -201,8 +229,16 @@ impl<M: CoSimModel> Instance<M> {
             }
             Err(e) => {
                 let status = e.status.max(Status::Error);
-                self.logger.log(status, "logStatusError", &format!("fmi2ExitInitializationMode: {}", e.message));
-                self.state = if status == Status::Fatal { MachineState::Fatal } else { MachineState::Error };
+                self.logger.log(
+                    status,
+                    "logStatusError",
+                    &format!("fmi2ExitInitializationMode: {}", e.message),
+                );
+                self.state = if status == Status::Fatal {
+                    MachineState::Fatal
+                } else {
+                    MachineState::Error
+                };
                 status
             }
         }
@@ -251,13 +287,23 @@ impl<M: CoSimModel> Instance<M> {
 
     fn refresh_init_outputs(&mut self) {
         if self.state == MachineState::InitializationMode {
-            let ctx = Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger };
+            let ctx = Context {
+                instance_name: &self.name,
+                resource_dir: self.resource_dir.as_deref(),
+                logger: &self.logger,
+            };
             self.model.initialization_outputs(&mut self.values, &ctx);
         }
     }
 
     /// `fmi2Get*`: checks every value reference first, then calls `out(i, value)`.
-    pub fn get(&mut self, f: Function, t: ScalarType, vrs: &[u32], mut out: impl FnMut(usize, &Value)) -> Status {
+    pub fn get(
+        &mut self,
+        f: Function,
+        t: ScalarType,
+        vrs: &[u32],
+        mut out: impl FnMut(usize, &Value),
+    ) -> Status {
         if let Err(s) = self.check(f) {
             return s;
         }
@@ -291,7 +337,13 @@ impl<M: CoSimModel> Instance<M> {
 
     /// `fmi2Set*`: all values are validated (reference, type, causality/variability in this
     /// state, finiteness, declared range) before any is applied, so a rejected call changes nothing.
-    pub fn set(&mut self, f: Function, t: ScalarType, vrs: &[u32], values: &[SetValue<'_>]) -> Status {
+    pub fn set(
+        &mut self,
+        f: Function,
+        t: ScalarType,
+        vrs: &[u32],
+        values: &[SetValue<'_>],
+    ) -> Status {
         if let Err(s) = self.check(f) {
             return s;
         }
@@ -314,7 +366,11 @@ impl<M: CoSimModel> Instance<M> {
             let x = match val {
                 SetValue::Real(x) => {
                     if !x.is_finite() {
-                        return self.fail(&format!("{}: '{}' must be finite, got {x}", f.c_name(), var.name));
+                        return self.fail(&format!(
+                            "{}: '{}' must be finite, got {x}",
+                            f.c_name(),
+                            var.name
+                        ));
                     }
                     Some(*x)
                 }
@@ -357,7 +413,11 @@ impl<M: CoSimModel> Instance<M> {
             }
         }
         for vr in tunables {
-            let ctx = Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger };
+            let ctx = Context {
+                instance_name: &self.name,
+                resource_dir: self.resource_dir.as_deref(),
+                logger: &self.logger,
+            };
             if let Err(e) = self.model.tunable_changed(&self.values, vr, &ctx) {
                 self.values = before;
                 let name = &Self::iface().info.variables[vr as usize].name;
@@ -375,18 +435,29 @@ impl<M: CoSimModel> Instance<M> {
         let now = self.clock.time();
         let tol = 1e-9 * now.abs().max(1.0);
         if !t.is_finite() || (t - now).abs() > tol {
-            return self.fail(&format!("fmi2DoStep: currentCommunicationPoint {t} does not match the FMU time {now}"));
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the FMU time {now}"
+            ));
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.fail(&format!("fmi2DoStep: communicationStepSize must be finite and > 0, got {h}"));
+            return self.fail(&format!(
+                "fmi2DoStep: communicationStepSize must be finite and > 0, got {h}"
+            ));
         }
         if let Some(stop) = self.clock.stop_time {
             if now + h > stop + tol {
-                return self.fail(&format!("fmi2DoStep: step to {} would pass stopTime {stop}", now + h));
+                return self.fail(&format!(
+                    "fmi2DoStep: step to {} would pass stopTime {stop}",
+                    now + h
+                ));
             }
         }
         let mut values = self.values.clone();
-        let ctx = Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger };
+        let ctx = Context {
+            instance_name: &self.name,
+            resource_dir: self.resource_dir.as_deref(),
+            logger: &self.logger,
+        };
         match self.model.do_step(&mut values, now, h, &ctx) {
             Ok(()) => {
                 self.values = values;
@@ -401,8 +472,16 @@ impl<M: CoSimModel> Instance<M> {
                 Status::Ok
             }
             Err(e) => {
-                let cat = if e.status == Status::Discard { "logStatusDiscard" } else { "logStatusError" };
-                self.logger.log(e.status, cat, &format!("fmi2DoStep at t = {now}: {}", e.message));
+                let cat = if e.status == Status::Discard {
+                    "logStatusDiscard"
+                } else {
+                    "logStatusError"
+                };
+                self.logger.log(
+                    e.status,
+                    cat,
+                    &format!("fmi2DoStep at t = {now}: {}", e.message),
+                );
                 self.clock.last_successful_time = now;
                 self.clock.terminate = e.terminate;
                 self.state = match e.status {
@@ -444,9 +523,19 @@ impl<M: CoSimModel> Instance<M> {
         if s.values.slots().len() != Self::iface().info.variables.len() {
             return self.fail("fmi2SetFMUstate: the state does not match this FMU's variables");
         }
-        let initialized = !matches!(s.machine, MachineState::Instantiated | MachineState::InitializationMode);
-        let ctx = Context { instance_name: &self.name, resource_dir: self.resource_dir.as_deref(), logger: &self.logger };
-        if let Err(e) = self.model.restore_state(&s.values, initialized, &s.model, &ctx) {
+        let initialized = !matches!(
+            s.machine,
+            MachineState::Instantiated | MachineState::InitializationMode
+        );
+        let ctx = Context {
+            instance_name: &self.name,
+            resource_dir: self.resource_dir.as_deref(),
+            logger: &self.logger,
+        };
+        if let Err(e) = self
+            .model
+            .restore_state(&s.values, initialized, &s.model, &ctx)
+        {
             return self.fail(&format!("fmi2SetFMUstate: {e}"));
         }
         self.values = s.values.clone();
@@ -457,11 +546,19 @@ impl<M: CoSimModel> Instance<M> {
 
     /// `fmi2GetStatus` etc.: only `fmi2LastSuccessfulTime` (Real) and `fmi2Terminated`
     /// (Boolean) are defined for a synchronous FMU; everything else is `fmi2Discard`.
-    pub fn status_query(&mut self, f: Function, kind: Option<StatusKind>) -> Result<StatusAnswer, Status> {
+    pub fn status_query(
+        &mut self,
+        f: Function,
+        kind: Option<StatusKind>,
+    ) -> Result<StatusAnswer, Status> {
         self.check(f)?;
         let answer = match (f, kind) {
-            (Function::GetRealStatus, Some(StatusKind::LastSuccessfulTime)) => Some(StatusAnswer::Real(self.clock.last_successful_time)),
-            (Function::GetBooleanStatus, Some(StatusKind::Terminated)) => Some(StatusAnswer::Boolean(self.clock.terminate)),
+            (Function::GetRealStatus, Some(StatusKind::LastSuccessfulTime)) => {
+                Some(StatusAnswer::Real(self.clock.last_successful_time))
+            }
+            (Function::GetBooleanStatus, Some(StatusKind::Terminated)) => {
+                Some(StatusAnswer::Boolean(self.clock.terminate))
+            }
             _ => None,
         };
         match answer {
@@ -470,7 +567,10 @@ impl<M: CoSimModel> Instance<M> {
                 self.logger.log(
                     Status::Discard,
                     "logStatusDiscard",
-                    &format!("{}: status kind {kind:?} is not available (fmi2DoStep is synchronous)", f.c_name()),
+                    &format!(
+                        "{}: status kind {kind:?} is not available (fmi2DoStep is synchronous)",
+                        f.c_name()
+                    ),
                 );
                 Err(Status::Discard)
             }
@@ -488,7 +588,11 @@ impl<M: CoSimModel> Instance<M> {
     /// After a caught panic: fatal, logged.
     pub fn fatal(&mut self, f: Function, what: &str) -> Status {
         self.state = MachineState::Fatal;
-        self.logger.log(Status::Fatal, "logStatusFatal", &format!("{}: internal error (panic): {what}", f.c_name()));
+        self.logger.log(
+            Status::Fatal,
+            "logStatusFatal",
+            &format!("{}: internal error (panic): {what}", f.c_name()),
+        );
         Status::Fatal
     }
 }

@@ -70,126 +70,394 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, missing_docs, clippy::missing_safety_doc)]
         mod fmi2_exports {
             use super::*;
+            use ::std::ffi::c_char;
             use $crate::abi;
             use $crate::instance::SetValue;
             use $crate::model_description::ScalarType;
             use $crate::state_machine::Function;
             use $crate::sys::*;
-            use ::std::ffi::c_char;
 
             type M = $model;
 
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { abi::get_types_platform() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                abi::get_types_platform()
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char { abi::get_version() }
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                abi::get_version()
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::set_debug_logging::<M>(c, on, n, cats) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component {
-                unsafe { abi::instantiate::<M>(name, kind, guid, resources, functions, visible, logging_on) }
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                kind: fmi2Type,
+                guid: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe {
+                    abi::instantiate::<M>(
+                        name, kind, guid, resources, functions, visible, logging_on,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { unsafe { abi::free_instance::<M>(c) } }
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { abi::free_instance::<M>(c) }
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status {
+            pub extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
                 abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { abi::enter_initialization_mode::<M>(c) }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { abi::exit_initialization_mode::<M>(c) }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { abi::terminate::<M>(c) }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { abi::reset::<M>(c) }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-                unsafe { abi::get_values::<M, fmi2Real>(c, Function::GetReal, ScalarType::Real, vr, nvr, value, abi::real_of) }
+            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                abi::enter_initialization_mode::<M>(c)
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-                unsafe { abi::get_values::<M, fmi2Integer>(c, Function::GetInteger, ScalarType::Integer, vr, nvr, value, abi::integer_of) }
+            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                abi::exit_initialization_mode::<M>(c)
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { abi::get_values::<M, fmi2Boolean>(c, Function::GetBoolean, ScalarType::Boolean, vr, nvr, value, abi::boolean_of) }
+            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                abi::terminate::<M>(c)
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                abi::reset::<M>(c)
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_values::<M, fmi2Real>(
+                        c,
+                        Function::GetReal,
+                        ScalarType::Real,
+                        vr,
+                        nvr,
+                        value,
+                        abi::real_of,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_values::<M, fmi2Integer>(
+                        c,
+                        Function::GetInteger,
+                        ScalarType::Integer,
+                        vr,
+                        nvr,
+                        value,
+                        abi::integer_of,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_values::<M, fmi2Boolean>(
+                        c,
+                        Function::GetBoolean,
+                        ScalarType::Boolean,
+                        vr,
+                        nvr,
+                        value,
+                        abi::boolean_of,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::get_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-                unsafe { abi::set_values::<M, fmi2Real>(c, Function::SetReal, ScalarType::Real, vr, nvr, value, SetValue::Real) }
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::set_values::<M, fmi2Real>(
+                        c,
+                        Function::SetReal,
+                        ScalarType::Real,
+                        vr,
+                        nvr,
+                        value,
+                        SetValue::Real,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-                unsafe { abi::set_values::<M, fmi2Integer>(c, Function::SetInteger, ScalarType::Integer, vr, nvr, value, SetValue::Integer) }
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::set_values::<M, fmi2Integer>(
+                        c,
+                        Function::SetInteger,
+                        ScalarType::Integer,
+                        vr,
+                        nvr,
+                        value,
+                        SetValue::Integer,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-                unsafe { abi::set_values::<M, fmi2Boolean>(c, Function::SetBoolean, ScalarType::Boolean, vr, nvr, value, |b| SetValue::Boolean(b != 0)) }
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::set_values::<M, fmi2Boolean>(
+                        c,
+                        Function::SetBoolean,
+                        ScalarType::Boolean,
+                        vr,
+                        nvr,
+                        value,
+                        |b| SetValue::Boolean(b != 0),
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::set_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status { unsafe { abi::get_fmu_state::<M>(c, state) } }
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { abi::get_fmu_state::<M>(c, state) }
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status { unsafe { abi::set_fmu_state::<M>(c, state) } }
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { abi::set_fmu_state::<M>(c, state) }
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status { unsafe { abi::free_fmu_state::<M>(c, state) } }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { abi::free_fmu_state::<M>(c, state) }
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
                 unsafe { abi::serialized_size::<M>(c, state, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
                 unsafe { abi::serialize::<M>(c, state, bytes, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::deserialize::<M>(c, bytes, size, state) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status {
-                abi::unsupported::<M>(c, Function::GetDirectionalDerivative, "providesDirectionalDerivative = false")
+            pub extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _k: *const fmi2ValueReference,
+                _nk: usize,
+                _dk: *const fmi2Real,
+                _du: *mut fmi2Real,
+            ) -> fmi2Status {
+                abi::unsupported::<M>(
+                    c,
+                    Function::GetDirectionalDerivative,
+                    "providesDirectionalDerivative = false",
+                )
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status {
-                abi::unsupported::<M>(c, Function::SetRealInputDerivatives, "canInterpolateInputs = false")
+            pub extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                abi::unsupported::<M>(
+                    c,
+                    Function::SetRealInputDerivatives,
+                    "canInterpolateInputs = false",
+                )
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status {
-                abi::unsupported::<M>(c, Function::GetRealOutputDerivatives, "maxOutputDerivativeOrder = 0")
+            pub extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                abi::unsupported::<M>(
+                    c,
+                    Function::GetRealOutputDerivatives,
+                    "maxOutputDerivativeOrder = 0",
+                )
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status { abi::do_step::<M>(c, t, h, no_prior) }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { abi::cancel_step::<M>(c) }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-                unsafe { abi::get_status::<M, fmi2Status>(c, Function::GetStatus, s, value, abi::status_none) }
+            pub extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                abi::do_step::<M>(c, t, h, no_prior)
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-                unsafe { abi::get_status::<M, fmi2Real>(c, Function::GetRealStatus, s, value, abi::status_real) }
+            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                abi::cancel_step::<M>(c)
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-                unsafe { abi::get_status::<M, fmi2Integer>(c, Function::GetIntegerStatus, s, value, abi::status_none) }
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Status>(
+                        c,
+                        Function::GetStatus,
+                        s,
+                        value,
+                        abi::status_none,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { abi::get_status::<M, fmi2Boolean>(c, Function::GetBooleanStatus, s, value, abi::status_boolean) }
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Real>(
+                        c,
+                        Function::GetRealStatus,
+                        s,
+                        value,
+                        abi::status_real,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
-                unsafe { abi::get_status::<M, fmi2String>(c, Function::GetStringStatus, s, value, abi::status_none) }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Integer>(
+                        c,
+                        Function::GetIntegerStatus,
+                        s,
+                        value,
+                        abi::status_none,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2Boolean>(
+                        c,
+                        Function::GetBooleanStatus,
+                        s,
+                        value,
+                        abi::status_boolean,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::get_status::<M, fmi2String>(
+                        c,
+                        Function::GetStringStatus,
+                        s,
+                        value,
+                        abi::status_none,
+                    )
+                }
             }
 
             // Every signature equals the bindgen type of fmi-sys (compile-time check).

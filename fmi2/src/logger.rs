@@ -10,12 +10,30 @@ use model_description::LogCategory;
 
 /// Log categories every pathfmu FMU declares (models may add their own).
 pub const STANDARD_LOG_CATEGORIES: &[LogCategory] = &[
-    LogCategory { name: "logStatusWarning", description: "Warnings (always reported when enabled)" },
-    LogCategory { name: "logStatusDiscard", description: "Discarded steps and the reason" },
-    LogCategory { name: "logStatusError", description: "Errors: invalid calls, arguments and failed computations (always logged)" },
-    LogCategory { name: "logStatusFatal", description: "Fatal errors, e.g. an internal panic (always logged)" },
-    LogCategory { name: "logCalls", description: "Every FMI function call with its arguments" },
-    LogCategory { name: "logEvents", description: "Model events: initialization summary, parameter changes" },
+    LogCategory {
+        name: "logStatusWarning",
+        description: "Warnings (always reported when enabled)",
+    },
+    LogCategory {
+        name: "logStatusDiscard",
+        description: "Discarded steps and the reason",
+    },
+    LogCategory {
+        name: "logStatusError",
+        description: "Errors: invalid calls, arguments and failed computations (always logged)",
+    },
+    LogCategory {
+        name: "logStatusFatal",
+        description: "Fatal errors, e.g. an internal panic (always logged)",
+    },
+    LogCategory {
+        name: "logCalls",
+        description: "Every FMI function call with its arguments",
+    },
+    LogCategory {
+        name: "logEvents",
+        description: "Model events: initialization summary, parameter changes",
+    },
 ];
 
 /// The sink the ABI layer gives the logger (wraps the C callback).
@@ -40,7 +58,11 @@ impl Logger {
 
     /// A logger that discards everything (tests, or a null callback).
     pub fn silent() -> Self {
-        Logger { sink: None, categories: Vec::new(), enabled: Vec::new() }
+        Logger {
+            sink: None,
+            categories: Vec::new(),
+            enabled: Vec::new(),
+        }
     }
 
     /// `fmi2SetDebugLogging`: enable/disable the named categories (all when `names` is empty).
@@ -70,7 +92,10 @@ impl Logger {
 
     /// Whether messages of `category` are currently passed on.
     pub fn enabled(&self, category: &str) -> bool {
-        self.categories.iter().zip(&self.enabled).any(|(c, e)| *c == category && *e)
+        self.categories
+            .iter()
+            .zip(&self.enabled)
+            .any(|(c, e)| *c == category && *e)
     }
 
     /// Logs `message` under `category` with `status`. Error and fatal messages are always

@@ -50,15 +50,27 @@ pub struct ModelError {
 impl ModelError {
     /// An `fmi2Error` with a message.
     pub fn error(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Error, message: message.into(), terminate: false }
+        ModelError {
+            status: Status::Error,
+            message: message.into(),
+            terminate: false,
+        }
     }
     /// An `fmi2Discard` with a message (state unchanged by the failed call).
     pub fn discard(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Discard, message: message.into(), terminate: false }
+        ModelError {
+            status: Status::Discard,
+            message: message.into(),
+            terminate: false,
+        }
     }
     /// An `fmi2Discard` that also asks the master to terminate (e.g. end of the path).
     pub fn terminate(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Discard, message: message.into(), terminate: true }
+        ModelError {
+            status: Status::Discard,
+            message: message.into(),
+            terminate: true,
+        }
     }
 }
 
@@ -77,15 +89,30 @@ pub trait CoSimModel: Sized + Send + 'static {
 
     /// `fmi2ExitInitializationMode`: validate parameters, build the model, compute calculated
     /// parameters and initial outputs.
-    fn exit_initialization(&mut self, values: &mut Values, ctx: &Context<'_>) -> Result<(), ModelError>;
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        ctx: &Context<'_>,
+    ) -> Result<(), ModelError>;
 
     /// `fmi2DoStep` from `t` to `t + h` with the inputs in `values`; writes outputs into `values`.
     /// On `Err`, the model must leave its state as before the call (the layer restores `values`).
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, ctx: &Context<'_>) -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        ctx: &Context<'_>,
+    ) -> Result<(), ModelError>;
 
     /// A tunable parameter `vr` was set after initialization (the new value is in `values`).
     /// Returning `Err` rejects the change (the layer restores the old value).
-    fn tunable_changed(&mut self, _values: &Values, _vr: u32, _ctx: &Context<'_>) -> Result<(), String> {
+    fn tunable_changed(
+        &mut self,
+        _values: &Values,
+        _vr: u32,
+        _ctx: &Context<'_>,
+    ) -> Result<(), String> {
         Ok(())
     }
 
@@ -95,5 +122,11 @@ pub trait CoSimModel: Sized + Send + 'static {
     /// Restores from [`CoSimModel::save_state`] bytes; `values` are the snapshot's values and
     /// `initialized` tells whether the snapshot was taken after initialization. On `Err` the
     /// model must be unchanged.
-    fn restore_state(&mut self, values: &Values, initialized: bool, data: &[u8], ctx: &Context<'_>) -> Result<(), String>;
+    fn restore_state(
+        &mut self,
+        values: &Values,
+        initialized: bool,
+        data: &[u8],
+        ctx: &Context<'_>,
+    ) -> Result<(), String>;
 }

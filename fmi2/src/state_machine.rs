@@ -129,12 +129,18 @@ pub const ALLOWED: &[(Function, u32)] = &[
     (Function::GetVersion, NOT_FATAL | FATAL),
     (Function::SetDebugLogging, NOT_FATAL),
     (Function::Instantiate, 0), // only before an instance exists
-    (Function::FreeInstance, INST | INIT | DONE | FAIL | CANC | TERM | ERR | FATAL),
+    (
+        Function::FreeInstance,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR | FATAL,
+    ),
     (Function::SetupExperiment, INST),
     (Function::EnterInitializationMode, INST),
     (Function::ExitInitializationMode, INIT),
     (Function::Terminate, DONE | FAIL | CANC),
-    (Function::Reset, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
+    (
+        Function::Reset,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
     (Function::GetReal, INIT | DONE | FAIL | CANC | TERM | ERR),
     (Function::GetInteger, INIT | DONE | FAIL | CANC | TERM | ERR),
     (Function::GetBoolean, INIT | DONE | FAIL | CANC | TERM | ERR),
@@ -143,15 +149,39 @@ pub const ALLOWED: &[(Function, u32)] = &[
     (Function::SetInteger, INST | INIT | DONE),
     (Function::SetBoolean, INST | INIT | DONE),
     (Function::SetString, INST | INIT | DONE),
-    (Function::GetFMUstate, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::SetFMUstate, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::FreeFMUstate, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::SerializedFMUstateSize, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::SerializeFMUstate, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::DeSerializeFMUstate, INST | INIT | DONE | FAIL | CANC | TERM | ERR),
-    (Function::GetDirectionalDerivative, INIT | DONE | FAIL | CANC | TERM | ERR),
+    (
+        Function::GetFMUstate,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::SetFMUstate,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::FreeFMUstate,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::SerializedFMUstateSize,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::SerializeFMUstate,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::DeSerializeFMUstate,
+        INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
+    (
+        Function::GetDirectionalDerivative,
+        INIT | DONE | FAIL | CANC | TERM | ERR,
+    ),
     (Function::SetRealInputDerivatives, INST | INIT | DONE),
-    (Function::GetRealOutputDerivatives, DONE | FAIL | CANC | TERM | ERR),
+    (
+        Function::GetRealOutputDerivatives,
+        DONE | FAIL | CANC | TERM | ERR,
+    ),
     (Function::DoStep, DONE),
     (Function::CancelStep, PROG),
     (Function::GetStatus, DONE | PROG | FAIL | CANC),
@@ -192,7 +222,10 @@ mod tests {
     fn fatal_refuses_all_but_free_and_version_queries() {
         for (f, _) in ALLOWED {
             let ok = f.allowed_in(MachineState::Fatal);
-            let expected = matches!(f, Function::FreeInstance | Function::GetTypesPlatform | Function::GetVersion);
+            let expected = matches!(
+                f,
+                Function::FreeInstance | Function::GetTypesPlatform | Function::GetVersion
+            );
             assert_eq!(ok, expected, "{f:?} in fatal");
         }
     }

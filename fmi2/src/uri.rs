@@ -34,7 +34,9 @@ fn percent_decode(s: &str, whole: &str) -> Result<String, UriError> {
     let mut i = 0;
     while i < b.len() {
         if b[i] == b'%' {
-            let hex = b.get(i + 1..i + 3).ok_or_else(|| UriError::BadEscape(whole.into()))?;
+            let hex = b
+                .get(i + 1..i + 3)
+                .ok_or_else(|| UriError::BadEscape(whole.into()))?;
             let hs = std::str::from_utf8(hex).map_err(|_| UriError::BadEscape(whole.into()))?;
             let v = u8::from_str_radix(hs, 16).map_err(|_| UriError::BadEscape(whole.into()))?;
             out.push(v);
@@ -78,18 +80,45 @@ mod tests {
 
     #[test]
     fn forms() {
-        for u in ["file:///tmp/a%20b/resources", "file:/tmp/a%20b/resources", "file://localhost/tmp/a%20b/resources", "file://tmp/a%20b/resources"] {
-            assert_eq!(resource_path(u).unwrap(), PathBuf::from("/tmp/a b/resources"), "{u}");
+        for u in [
+            "file:///tmp/a%20b/resources",
+            "file:/tmp/a%20b/resources",
+            "file://localhost/tmp/a%20b/resources",
+            "file://tmp/a%20b/resources",
+        ] {
+            assert_eq!(
+                resource_path(u).unwrap(),
+                PathBuf::from("/tmp/a b/resources"),
+                "{u}"
+            );
         }
-        assert_eq!(resource_path("file:///tmp/r/").unwrap(), PathBuf::from("/tmp/r/"));
+        assert_eq!(
+            resource_path("file:///tmp/r/").unwrap(),
+            PathBuf::from("/tmp/r/")
+        );
     }
 
     #[test]
     fn errors() {
-        assert!(matches!(resource_path("http://x/y"), Err(UriError::NotFile(_))));
-        assert!(matches!(resource_path("file:///tmp/%zz"), Err(UriError::BadEscape(_))));
-        assert!(matches!(resource_path("file:///tmp/%4"), Err(UriError::BadEscape(_))));
-        assert!(matches!(resource_path("file:///tmp/%ff"), Err(UriError::BadEscape(_))));
-        assert!(matches!(resource_path("file://host:80/x"), Err(UriError::RemoteHost(_))));
+        assert!(matches!(
+            resource_path("http://x/y"),
+            Err(UriError::NotFile(_))
+        ));
+        assert!(matches!(
+            resource_path("file:///tmp/%zz"),
+            Err(UriError::BadEscape(_))
+        ));
+        assert!(matches!(
+            resource_path("file:///tmp/%4"),
+            Err(UriError::BadEscape(_))
+        ));
+        assert!(matches!(
+            resource_path("file:///tmp/%ff"),
+            Err(UriError::BadEscape(_))
+        ));
+        assert!(matches!(
+            resource_path("file://host:80/x"),
+            Err(UriError::RemoteHost(_))
+        ));
     }
 }

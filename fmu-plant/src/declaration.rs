@@ -120,7 +120,10 @@ pub fn declare(v: PlantVar) -> Variable {
 /// The whole interface.
 pub fn model_info() -> ModelInfo {
     let mut cats = fmi2::STANDARD_LOG_CATEGORIES.to_vec();
-    cats.push(LogCategory { name: "logPlant", description: "Plant parameter summary at initialization" });
+    cats.push(LogCategory {
+        name: "logPlant",
+        description: "Plant parameter summary at initialization",
+    });
     ModelInfo::from_handles(
         "VehiclePlant",
         "VehiclePlant",

@@ -58,7 +58,12 @@ pub fn params_from(v: &Values) -> Result<PlantParams, String> {
 
 fn inputs_from(v: &Values) -> PlantInputs {
     use PlantVar::*;
-    PlantInputs { delta_cmd: v.real(DeltaCmd), fx_cmd: v.real(FxCmd), mu: v.real(Mu), grade: v.real(Grade) }
+    PlantInputs {
+        delta_cmd: v.real(DeltaCmd),
+        fx_cmd: v.real(FxCmd),
+        mu: v.real(Mu),
+        grade: v.real(Grade),
+    }
 }
 
 /// Writes the plant outputs into the values.
@@ -110,7 +115,11 @@ impl CoSimModel for PlantModel {
         }
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, ctx: &Context<'_>) -> Result<(), ModelError> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
         let p = params_from(values).map_err(ModelError::error)?;
         let plant = Plant::new(&p).map_err(|e| ModelError::error(e.to_string()))?;
         write_outputs(values, &plant.outputs());
@@ -126,9 +135,20 @@ impl CoSimModel for PlantModel {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _ctx: &Context<'_>) -> Result<(), ModelError> {
-        let plant = self.plant.as_mut().ok_or_else(|| ModelError::error("plant not initialised"))?;
-        plant.step(&inputs_from(values), h).map_err(|e| ModelError::discard(e.to_string()))?;
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        _t: f64,
+        h: f64,
+        _ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
+        let plant = self
+            .plant
+            .as_mut()
+            .ok_or_else(|| ModelError::error("plant not initialised"))?;
+        plant
+            .step(&inputs_from(values), h)
+            .map_err(|e| ModelError::discard(e.to_string()))?;
         write_outputs(values, &plant.outputs());
         Ok(())
     }
@@ -141,7 +161,13 @@ impl CoSimModel for PlantModel {
         f64s::write(out, &xs);
     }
 
-    fn restore_state(&mut self, values: &Values, initialized: bool, data: &[u8], _ctx: &Context<'_>) -> Result<(), String> {
+    fn restore_state(
+        &mut self,
+        values: &Values,
+        initialized: bool,
+        data: &[u8],
+        _ctx: &Context<'_>,
+    ) -> Result<(), String> {
         let mut at = 0;
         let xs = f64s::read(data, &mut at)?;
         if at != data.len() {

@@ -10,7 +10,14 @@ use sha2::{Digest, Sha256};
 pub fn guid_of(xml_without_guid: &str) -> String {
     let d = Sha256::digest(xml_without_guid.as_bytes());
     let h: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    )
 }
 
 /// GUID of a model interface.

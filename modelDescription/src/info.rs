@@ -1,7 +1,7 @@
 //! The whole static interface of one FMU: identity, capabilities, experiment, variables.
 
 use crate::units;
-use crate::variable::{Causality, Initial, Start, Variable, Variability};
+use crate::variable::{Causality, Initial, Start, Variability, Variable};
 use std::fmt;
 
 /// `DefaultExperiment` element.
@@ -96,7 +96,9 @@ impl ModelInfo {
     /// reference = index, start values where required and of the declared type, no `initial`
     /// on inputs, known units, consistent ranges.
     pub fn validate(&self) -> Result<(), ModelInfoError> {
-        let err = |v: &Variable, what: &str| Err(ModelInfoError(format!("variable '{}': {what}", v.name)));
+        let err = |v: &Variable, what: &str| {
+            Err(ModelInfoError(format!("variable '{}': {what}", v.name)))
+        };
         let mut names = std::collections::HashSet::new();
         for (i, v) in self.variables.iter().enumerate() {
             if !names.insert(v.name.as_str()) {
@@ -129,7 +131,10 @@ impl ModelInfo {
             let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter)
                 || matches!(v.initial, Some(Initial::Exact | Initial::Approx));
             if needs_start && v.start.is_none() {
-                return err(v, "inputs, parameters and exact/approx variables need a start value");
+                return err(
+                    v,
+                    "inputs, parameters and exact/approx variables need a start value",
+                );
             }
             if v.initial == Some(Initial::Calculated) && v.start.is_some() {
                 return err(v, "initial=calculated must not have a start value");
@@ -137,7 +142,8 @@ impl ModelInfo {
             if v.causality == Causality::Input && v.initial.is_some() {
                 return err(v, "inputs must not declare 'initial'");
             }
-            if v.variability == Variability::Continuous && v.scalar_type != crate::ScalarType::Real {
+            if v.variability == Variability::Continuous && v.scalar_type != crate::ScalarType::Real
+            {
                 return err(v, "only Real variables can be continuous");
             }
             if let Some(u) = v.unit {
@@ -187,7 +193,10 @@ impl ModelInfo {
             .enumerate()
             .filter(|(_, v)| {
                 (v.causality == Causality::Output
-                    && matches!(v.initial, Some(Initial::Approx | Initial::Calculated) | None))
+                    && matches!(
+                        v.initial,
+                        Some(Initial::Approx | Initial::Calculated) | None
+                    ))
                     || v.causality == Causality::CalculatedParameter
             })
             .map(|(i, _)| i + 1)

@@ -18,7 +18,7 @@ pub mod variable;
 pub mod xml;
 
 pub use info::{DefaultExperiment, LogCategory, ModelInfo, ModelInfoError};
-pub use variable::{Causality, Initial, ScalarType, Start, Variable, Variability};
+pub use variable::{Causality, Initial, ScalarType, Start, Variability, Variable};
 
 /// Declares the variable handles of an FMU: a `#[repr(u32)]` enum whose discriminant is the
 /// value reference, plus `ALL`, the handles in declaration order.

@@ -34,14 +34,16 @@ pub fn pack_fmu(out: &Path, entries: &[Entry<'_>]) -> io::Result<()> {
                 let opts = zip::write::SimpleFileOptions::default()
                     .last_modified_time(zip::DateTime::default())
                     .unix_permissions(0o755);
-                zip.add_directory(acc.as_str(), opts).map_err(io::Error::other)?;
+                zip.add_directory(acc.as_str(), opts)
+                    .map_err(io::Error::other)?;
             }
         }
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(if e.executable { 0o755 } else { 0o644 });
-        zip.start_file(e.path.as_str(), opts).map_err(io::Error::other)?;
+        zip.start_file(e.path.as_str(), opts)
+            .map_err(io::Error::other)?;
         zip.write_all(e.data)?;
     }
     zip.finish().map_err(io::Error::other)?;

@@ -131,7 +131,13 @@ impl Variable {
 
     /// A continuous Real input with its start value.
     pub fn input(name: &str, start: f64, unit: &'static str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Real, Causality::Input, Variability::Continuous, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Real,
+            Causality::Input,
+            Variability::Continuous,
+            description,
+        );
         v.start = Some(Start::Real(start));
         v.unit = Some(unit);
         v
@@ -139,7 +145,13 @@ impl Variable {
 
     /// A continuous Real output computed by the FMU (`initial = "calculated"`, no start).
     pub fn output(name: &str, unit: &'static str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Real, Causality::Output, Variability::Continuous, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Real,
+            Causality::Output,
+            Variability::Continuous,
+            description,
+        );
         v.initial = Some(Initial::Calculated);
         v.unit = Some(unit);
         v
@@ -147,21 +159,39 @@ impl Variable {
 
     /// A discrete Integer output (`initial = "calculated"`).
     pub fn output_integer(name: &str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Integer, Causality::Output, Variability::Discrete, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Integer,
+            Causality::Output,
+            Variability::Discrete,
+            description,
+        );
         v.initial = Some(Initial::Calculated);
         v
     }
 
     /// A discrete Boolean output (`initial = "calculated"`).
     pub fn output_boolean(name: &str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Boolean, Causality::Output, Variability::Discrete, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Boolean,
+            Causality::Output,
+            Variability::Discrete,
+            description,
+        );
         v.initial = Some(Initial::Calculated);
         v
     }
 
     /// A fixed Real parameter (`initial = "exact"`) with start value and unit.
     pub fn parameter(name: &str, start: f64, unit: &'static str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Real, Causality::Parameter, Variability::Fixed, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Real,
+            Causality::Parameter,
+            Variability::Fixed,
+            description,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Some(Start::Real(start));
         v.unit = Some(unit);
@@ -170,7 +200,13 @@ impl Variable {
 
     /// A fixed Integer parameter.
     pub fn parameter_integer(name: &str, start: i32, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Integer, Causality::Parameter, Variability::Fixed, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Integer,
+            Causality::Parameter,
+            Variability::Fixed,
+            description,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Some(Start::Integer(start));
         v
@@ -178,7 +214,13 @@ impl Variable {
 
     /// A fixed Boolean parameter.
     pub fn parameter_boolean(name: &str, start: bool, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Boolean, Causality::Parameter, Variability::Fixed, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Boolean,
+            Causality::Parameter,
+            Variability::Fixed,
+            description,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Some(Start::Boolean(start));
         v
@@ -186,7 +228,13 @@ impl Variable {
 
     /// A fixed String parameter.
     pub fn parameter_string(name: &str, start: &str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::String, Causality::Parameter, Variability::Fixed, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::String,
+            Causality::Parameter,
+            Variability::Fixed,
+            description,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Some(Start::String(start.to_string()));
         v
@@ -194,7 +242,13 @@ impl Variable {
 
     /// A Real calculated parameter (computed at exit of initialization, `initial = "calculated"`).
     pub fn calculated(name: &str, unit: &'static str, description: &str) -> Self {
-        let mut v = Self::new(name, ScalarType::Real, Causality::CalculatedParameter, Variability::Fixed, description);
+        let mut v = Self::new(
+            name,
+            ScalarType::Real,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            description,
+        );
         v.initial = Some(Initial::Calculated);
         v.unit = Some(unit);
         v

@@ -12,7 +12,11 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 /// Formats a real so that it parses back to the same f64 (shortest round-trip representation).
 pub fn fmt_real(x: f64) -> String {
     let a = x.abs();
-    if a != 0.0 && !(1e-5..1e15).contains(&a) { format!("{x:e}") } else { format!("{x}") }
+    if a != 0.0 && !(1e-5..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 fn causality(c: Causality) -> &'static str {
@@ -86,7 +90,13 @@ fn type_attrs(v: &Variable) -> Vec<(&'static str, String)> {
         }
     }
     if matches!(v.scalar_type, ScalarType::Real | ScalarType::Integer) {
-        let f = |x: f64| if v.scalar_type == ScalarType::Integer { format!("{}", x as i64) } else { fmt_real(x) };
+        let f = |x: f64| {
+            if v.scalar_type == ScalarType::Integer {
+                format!("{}", x as i64)
+            } else {
+                fmt_real(x)
+            }
+        };
         if let Some(m) = v.min {
             a.push(("min", f(m)));
         }
@@ -175,7 +185,13 @@ pub fn write(info: &ModelInfo, guid: &str) -> String {
     if !info.log_categories.is_empty() {
         x.start("LogCategories", &[]);
         for c in &info.log_categories {
-            x.empty("Category", &[("name", c.name.into()), ("description", c.description.into())]);
+            x.empty(
+                "Category",
+                &[
+                    ("name", c.name.into()),
+                    ("description", c.description.into()),
+                ],
+            );
         }
         x.end("LogCategories");
     }
@@ -191,7 +207,10 @@ pub fn write(info: &ModelInfo, guid: &str) -> String {
     );
     x.start("ModelVariables", &[]);
     for (i, v) in info.variables.iter().enumerate() {
-        x.event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1))));
+        x.event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+            " index {} ",
+            i + 1
+        ))));
         let mut attrs = vec![
             ("name", v.name.clone()),
             ("valueReference", v.value_reference.to_string()),
@@ -208,7 +227,10 @@ pub fn write(info: &ModelInfo, guid: &str) -> String {
     }
     x.end("ModelVariables");
     x.start("ModelStructure", &[]);
-    for (tag, idx) in [("Outputs", info.output_indices()), ("InitialUnknowns", info.initial_unknown_indices())] {
+    for (tag, idx) in [
+        ("Outputs", info.output_indices()),
+        ("InitialUnknowns", info.initial_unknown_indices()),
+    ] {
         if idx.is_empty() {
             continue;
         }

@@ -20,25 +20,57 @@ struct Fmu {
 }
 
 const FMUS: &[Fmu] = &[
-    Fmu { package: "fmu-plant", id: "VehiclePlant", xml_bin: "fmu-plant-xml", doc: "docs/plant.md", resources: "fmu-plant/resources" },
-    Fmu { package: "fmu-controller", id: "PathController", xml_bin: "fmu-controller-xml", doc: "docs/controller.md", resources: "fmu-controller/resources" },
+    Fmu {
+        package: "fmu-plant",
+        id: "VehiclePlant",
+        xml_bin: "fmu-plant-xml",
+        doc: "docs/plant.md",
+        resources: "fmu-plant/resources",
+    },
+    Fmu {
+        package: "fmu-controller",
+        id: "PathController",
+        xml_bin: "fmu-controller-xml",
+        doc: "docs/controller.md",
+        resources: "fmu-controller/resources",
+    },
 ];
 
 /// Shared libraries a packaged binary may depend on (the C runtime).
-const ALLOWED_LIBS: &[&str] = &["linux-vdso.so", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libpthread.so", "libdl.so", "librt.so"];
+const ALLOWED_LIBS: &[&str] = &[
+    "linux-vdso.so",
+    "libc.so",
+    "libm.so",
+    "libgcc_s.so",
+    "ld-linux",
+    "libpthread.so",
+    "libdl.so",
+    "librt.so",
+];
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
 }
 
 /// FMUs whose crate provides its XML printer (a crate without one is not an FMU yet).
 fn available() -> Vec<&'static Fmu> {
     FMUS.iter()
-        .filter(|f| root().join(f.package).join("src/bin").join(format!("{}.rs", f.xml_bin)).exists())
+        .filter(|f| {
+            root()
+                .join(f.package)
+                .join("src/bin")
+                .join(format!("{}.rs", f.xml_bin))
+                .exists()
+        })
         .collect()
 }
 
@@ -50,11 +82,18 @@ struct Built {
 fn build(fmus: &[&Fmu]) -> Result<Vec<Built>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.current_dir(root()).args(["build", "--release", "--message-format=json-render-diagnostics"]);
+    cmd.current_dir(root()).args([
+        "build",
+        "--release",
+        "--message-format=json-render-diagnostics",
+    ]);
     for f in fmus {
         cmd.args(["-p", f.package]);
     }
-    let out = cmd.stderr(std::process::Stdio::inherit()).output().map_err(|e| format!("cannot run cargo: {e}"))?;
+    let out = cmd
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !out.status.success() {
         return Err("cargo build --release failed".into());
     }
@@ -63,14 +102,24 @@ fn build(fmus: &[&Fmu]) -> Result<Vec<Built>, String> {
         let mut cdylib = None;
         let mut xml_bin = None;
         for line in String::from_utf8_lossy(&out.stdout).lines() {
-            let Ok(msg) = serde_json::from_str::<serde_json::Value>(line) else { continue };
+            let Ok(msg) = serde_json::from_str::<serde_json::Value>(line) else {
+                continue;
+            };
             if msg["reason"] != "compiler-artifact" {
                 continue;
             }
             let name = msg["target"]["name"].as_str().unwrap_or("");
-            let kinds: Vec<&str> = msg["target"]["kind"].as_array().map(|k| k.iter().filter_map(|x| x.as_str()).collect()).unwrap_or_default();
+            let kinds: Vec<&str> = msg["target"]["kind"]
+                .as_array()
+                .map(|k| k.iter().filter_map(|x| x.as_str()).collect())
+                .unwrap_or_default();
             if kinds.contains(&"cdylib") && name == f.package.replace('-', "_") {
-                cdylib = msg["filenames"].as_array().and_then(|fs| fs.iter().filter_map(|x| x.as_str()).find(|p| p.ends_with(".so")).map(PathBuf::from));
+                cdylib = msg["filenames"].as_array().and_then(|fs| {
+                    fs.iter()
+                        .filter_map(|x| x.as_str())
+                        .find(|p| p.ends_with(".so"))
+                        .map(PathBuf::from)
+                });
             }
             if kinds.contains(&"bin") && name == f.xml_bin {
                 xml_bin = msg["executable"].as_str().map(PathBuf::from);
@@ -85,7 +134,9 @@ fn build(fmus: &[&Fmu]) -> Result<Vec<Built>, String> {
 }
 
 fn xml_of(b: &Built) -> Result<String, String> {
-    let out = Command::new(&b.xml_bin).output().map_err(|e| format!("cannot run {}: {e}", b.xml_bin.display()))?;
+    let out = Command::new(&b.xml_bin)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", b.xml_bin.display()))?;
     if !out.status.success() {
         return Err(format!("{} failed", b.xml_bin.display()));
     }
@@ -93,10 +144,16 @@ fn xml_of(b: &Built) -> Result<String, String> {
 }
 
 fn documentation(f: &Fmu, xml: &str) -> String {
-    let md = std::fs::read_to_string(root().join(f.doc)).unwrap_or_else(|_| format!("# {}\n\n(no documentation page at {})\n", f.id, f.doc));
+    let md = std::fs::read_to_string(root().join(f.doc))
+        .unwrap_or_else(|_| format!("# {}\n\n(no documentation page at {})\n", f.id, f.doc));
     let mut body = String::new();
-    pulldown_cmark::html::push_html(&mut body, pulldown_cmark::Parser::new_ext(&md, pulldown_cmark::Options::ENABLE_TABLES));
-    let mut vars = String::from("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    pulldown_cmark::html::push_html(
+        &mut body,
+        pulldown_cmark::Parser::new_ext(&md, pulldown_cmark::Options::ENABLE_TABLES),
+    );
+    let mut vars = String::from(
+        "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
+    );
     // The variable table is read back from the generated XML so it always matches the binary.
     let doc = quick_table(xml);
     vars.push_str(&doc);
@@ -112,7 +169,10 @@ fn documentation(f: &Fmu, xml: &str) -> String {
 fn quick_table(xml: &str) -> String {
     fn attr<'a>(tag: &'a str, name: &str) -> &'a str {
         let key = format!(" {name}=\"");
-        tag.find(&key).map(|i| &tag[i + key.len()..]).and_then(|r| r.find('"').map(|j| &r[..j])).unwrap_or("")
+        tag.find(&key)
+            .map(|i| &tag[i + key.len()..])
+            .and_then(|r| r.find('"').map(|j| &r[..j]))
+            .unwrap_or("")
     }
     let mut rows = String::new();
     for chunk in xml.split("<ScalarVariable").skip(1) {
@@ -135,32 +195,58 @@ fn quick_table(xml: &str) -> String {
 }
 
 fn check_symbols(so: &Path) -> Result<usize, String> {
-    let out = Command::new("nm").args(["-D", "--defined-only"]).arg(so).output().map_err(|e| format!("cannot run nm: {e}"))?;
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(so)
+        .output()
+        .map_err(|e| format!("cannot run nm: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout);
-    let syms: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
+    let syms: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
     let bad: Vec<&&str> = syms.iter().filter(|s| !s.starts_with("fmi2")).collect();
     if !bad.is_empty() {
         return Err(format!("{} exports non-FMI symbols: {bad:?}", so.display()));
     }
     if syms.len() != 34 {
-        return Err(format!("{} exports {} fmi2 symbols, expected 34", so.display(), syms.len()));
+        return Err(format!(
+            "{} exports {} fmi2 symbols, expected 34",
+            so.display(),
+            syms.len()
+        ));
     }
     Ok(syms.len())
 }
 
 fn check_libs(so: &Path) -> Result<Vec<String>, String> {
-    let out = Command::new("ldd").arg(so).output().map_err(|e| format!("cannot run ldd: {e}"))?;
+    let out = Command::new("ldd")
+        .arg(so)
+        .output()
+        .map_err(|e| format!("cannot run ldd: {e}"))?;
     let text = String::from_utf8_lossy(&out.stdout);
-    let libs: Vec<String> = text.lines().filter_map(|l| l.split_whitespace().next()).map(str::to_string).collect();
-    let bad: Vec<&String> = libs.iter().filter(|l| !ALLOWED_LIBS.iter().any(|a| l.contains(a))).collect();
+    let libs: Vec<String> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .map(str::to_string)
+        .collect();
+    let bad: Vec<&String> = libs
+        .iter()
+        .filter(|l| !ALLOWED_LIBS.iter().any(|a| l.contains(a)))
+        .collect();
     if !bad.is_empty() {
-        return Err(format!("{} is not self-contained: depends on {bad:?}", so.display()));
+        return Err(format!(
+            "{} is not self-contained: depends on {bad:?}",
+            so.display()
+        ));
     }
     Ok(libs)
 }
 
 fn add_dir(entries: &mut Vec<(String, Vec<u8>)>, dir: &Path, prefix: &str) -> Result<(), String> {
-    let Ok(rd) = std::fs::read_dir(dir) else { return Ok(()) };
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return Ok(());
+    };
     let mut items: Vec<_> = rd.filter_map(Result::ok).collect();
     items.sort_by_key(|e| e.file_name());
     for e in items {
@@ -187,16 +273,40 @@ fn fmu() -> Result<(), String> {
         let mut extra = Vec::new();
         add_dir(&mut extra, &root().join(f.resources), "resources")?;
         let mut entries = vec![
-            Entry { path: "modelDescription.xml".into(), data: xml.as_bytes(), executable: false },
-            Entry { path: format!("binaries/linux64/{}.so", f.id), data: &so, executable: true },
-            Entry { path: "documentation/index.html".into(), data: doc.as_bytes(), executable: false },
+            Entry {
+                path: "modelDescription.xml".into(),
+                data: xml.as_bytes(),
+                executable: false,
+            },
+            Entry {
+                path: format!("binaries/linux64/{}.so", f.id),
+                data: &so,
+                executable: true,
+            },
+            Entry {
+                path: "documentation/index.html".into(),
+                data: doc.as_bytes(),
+                executable: false,
+            },
         ];
         for (p, d) in &extra {
-            entries.push(Entry { path: p.clone(), data: d, executable: false });
+            entries.push(Entry {
+                path: p.clone(),
+                data: d,
+                executable: false,
+            });
         }
         let path = out_dir.join(format!("{}.fmu", f.id));
         pack_fmu(&path, &entries).map_err(|e| format!("writing {}: {e}", path.display()))?;
-        println!("{} -> {} ({} KiB; {n} fmi2 symbols; ldd: {})", f.id, path.display(), std::fs::metadata(&path).map(|m| m.len() / 1024).unwrap_or(0), libs.join(" "));
+        println!(
+            "{} -> {} ({} KiB; {n} fmi2 symbols; ldd: {})",
+            f.id,
+            path.display(),
+            std::fs::metadata(&path)
+                .map(|m| m.len() / 1024)
+                .unwrap_or(0),
+            libs.join(" ")
+        );
     }
     for f in FMUS.iter().filter(|f| !fmus.iter().any(|a| a.id == f.id)) {
         println!("{}: crate {} has no FMU yet; skipped", f.id, f.package);
@@ -208,7 +318,9 @@ fn golden() -> Result<(), String> {
     let fmus = available();
     let built = build(&fmus)?;
     for (f, b) in fmus.iter().zip(&built) {
-        let path = root().join("modelDescription/golden").join(format!("{}.xml", f.id));
+        let path = root()
+            .join("modelDescription/golden")
+            .join(format!("{}.xml", f.id));
         std::fs::create_dir_all(path.parent().expect("has parent")).map_err(|e| e.to_string())?;
         std::fs::write(&path, xml_of(b)?).map_err(|e| e.to_string())?;
         println!("wrote {}", path.display());
@@ -222,7 +334,9 @@ fn main() -> ExitCode {
         "fmu" => fmu(),
         "golden" => golden(),
         _ => {
-            eprintln!("usage: cargo xtask fmu     build and package target/fmu/*.fmu\n       cargo xtask golden  refresh modelDescription/golden/*.xml");
+            eprintln!(
+                "usage: cargo xtask fmu     build and package target/fmu/*.fmu\n       cargo xtask golden  refresh modelDescription/golden/*.xml"
+            );
             return ExitCode::from(2);
         }
     };
