@@ -1,0 +1,551 @@
+//! All controller parameters with documented defaults and reasons, and their validation.
+//!
+//! The FMU exposes each field as a parameter of the same name (`Cf0` for `cf0`, `Iz_nom` for
+//! `iz_nom`, `S_delta` for `s_delta`, …). Defaults describe the paper's DLC case (Sect. 4.1)
+//! on the C-class plant of the `vehicle` crate; the ramp case changes `v_cruise` and `mu_est`.
+
+use std::fmt;
+
+use crate::feedforward::{Feedforward, understeer_gradient};
+use crate::limits::SteeringLimits;
+use crate::rbf_smc::RbfSmcParams;
+use crate::smc::{ExpReachingSmc, ReachingLaw, SurfaceParams};
+use crate::speed_profile::SpeedProfileParams;
+
+/// Which controller `PathController` runs (`controller` parameter).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// 1: the paper's integrated controller: robust LMI feedback designed for Cf, Cr, m and Iz
+    /// uncertainty + RBF-NN adaptive SMC.
+    Integrated = 1,
+    /// 2: the paper's comparison: LMI feedback with Cf, Cr uncertainty only (m, Iz at nominal) +
+    /// SMC with exponential reaching law (eq. 58).
+    Comparison = 2,
+    /// 3: LQR on the same error model (nominal parameters), speed-scheduled, + feedforward.
+    Lqr = 3,
+    /// 4: Stanley steering law + feedforward.
+    Stanley = 4,
+}
+
+impl ControllerKind {
+    /// From the integer `controller` parameter.
+    pub fn from_index(i: i32) -> Option<Self> {
+        match i {
+            1 => Some(Self::Integrated),
+            2 => Some(Self::Comparison),
+            3 => Some(Self::Lqr),
+            4 => Some(Self::Stanley),
+            _ => None,
+        }
+    }
+
+    /// Whether this controller needs LMI-synthesised [`crate::gains::ScheduledGains`].
+    pub fn needs_lmi_gains(self) -> bool {
+        matches!(self, Self::Integrated | Self::Comparison)
+    }
+}
+
+/// An invalid or inconsistent parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    /// Parameter name (as in the FMU).
+    pub name: &'static str,
+    /// Value seen.
+    pub value: f64,
+    /// What is required.
+    pub requirement: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "parameter {} = {}: {}",
+            self.name, self.value, self.requirement
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Controller parameters (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerParams {
+    /// `controller`: 1 integrated (paper), 2 comparison (paper eq. 58), 3 LQR, 4 Stanley.
+    /// Default 1.
+    pub controller: i32,
+    /// `v_cruise`: desired speed where curvature allows [m/s]. Default 25 (paper Sect. 4.1 DLC).
+    pub v_cruise: f64,
+    /// `mu_est`: friction estimate for the feedforward limit (eq. 9) and the speed profile
+    /// (eq. 51–57) [-]. Default 0.75 (paper Sect. 4.1).
+    pub mu_est: f64,
+    /// `m_nom`: design mass for the feedforward gradient G, the initial τ̂ and controller 2's
+    /// eq. (58) [kg]. Default 1200 (paper Sect. 4).
+    pub m_nom: f64,
+    /// `Iz_nom`: design yaw inertia (controller 2's and the LQR's model) [kg·m²]. Default 1081
+    /// (paper Sect. 4).
+    pub iz_nom: f64,
+    /// `m_min`: smallest mass of the robust design (eq. 15) [kg]. Default 1200 (errata 10).
+    pub m_min: f64,
+    /// `m_max`: largest mass of the robust design (eq. 15) [kg]. Default 1600 (errata 10).
+    pub m_max: f64,
+    /// `Iz_min`: smallest yaw inertia (eq. 16) [kg·m²]. Default 1081 (errata 10).
+    pub iz_min: f64,
+    /// `Iz_max`: largest yaw inertia (eq. 16) [kg·m²]. Default 1900 (errata 10).
+    pub iz_max: f64,
+    /// `lf`: CG to front axle [m]. Default 1.06 (the plant's C-class value).
+    pub lf: f64,
+    /// `lr`: CG to rear axle [m]. Default 1.85 (the plant's C-class value; L = 2.91 m).
+    pub lr: f64,
+    /// `Cf0`: nominal front axle cornering stiffness (eq. 14) [N/rad]. Default 160000 (the
+    /// plant's tyre at the static front load).
+    pub cf0: f64,
+    /// `Cr0`: nominal rear axle cornering stiffness (eq. 14) [N/rad]. Default 103500.
+    pub cr0: f64,
+    /// `C_unc`: relative cornering-stiffness uncertainty C̃/C0 (eq. 14) [-]. Default 0.3 (paper
+    /// Sect. 4: 30 %).
+    pub c_unc: f64,
+    /// `h_g`: CG height for the rollover limit (eq. 38) [m]. Default 0.54 (C-class).
+    pub h_g: f64,
+    /// `track`: track width b for the rollover limit (eq. 38, errata 16) [m]. Default 1.675.
+    pub track: f64,
+    /// `vx_min`: lower end of the scheduling polytope (eq. 18) [m/s]. Default 5.
+    pub vx_min: f64,
+    /// `vx_max`: upper end of the scheduling polytope (eq. 18) [m/s]. Default 30.
+    pub vx_max: f64,
+    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) [-]. Default 1.3
+    /// (errata 12 suggests 1.2–1.5).
+    pub gamma_factor: f64,
+    /// `t_preview`: feedforward preview time Δt (eq. 7–8) [s]. Default 0.3: the mean-curvature
+    /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag.
+    pub t_preview: f64,
+    /// `S_delta`: steering safety factor S_δ (eq. 39) [-]. Default 0.9 (paper).
+    pub s_delta: f64,
+    /// `sf_v`: speed safety factor (eq. 53) [-]. Default 0.95 (paper).
+    pub sf_v: f64,
+    /// `sf_ax`: acceleration safety factor (eq. 55) [-]. Default 0.85 (paper).
+    pub sf_ax: f64,
+    /// `delta_max`: steering-system limit δ_flim (eq. 39) [rad]. Default 0.6 (the plant's lock).
+    pub delta_max: f64,
+    /// `drive_share`: static load share of the driven axle for traction in the speed profile
+    /// (errata 23) [-]. Default 0.64 = lr/L, front-wheel drive as the plant.
+    pub drive_share: f64,
+    /// `ax_max`: comfort cap on the profile's |a_x| [m/s²]. Default 3.0.
+    pub ax_max: f64,
+    /// `Fx_max`: largest force command [N]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
+    /// friction-limited traction of the test cases).
+    pub fx_max: f64,
+    /// `Fx_min`: most negative (braking) force command [N]. Default −15000 (≈ 1.1 g).
+    pub fx_min: f64,
+    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) [1/s]. Default 1.0.
+    pub xi: f64,
+    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) [m/s²]. Default 0.2.
+    pub eta: f64,
+    /// `k_s`: proportional reaching gain k_s (eq. 45) [1/s]. Default 1.5.
+    pub k_s: f64,
+    /// `phi`: boundary layer Φ of sat(S/Φ) (errata 20) [m/s]. Default 0.05 (errata: 0.05–0.1).
+    pub phi: f64,
+    /// `int_max`: anti-windup clamp of |∫e_x| [m]. Default 5.
+    pub int_max: f64,
+    /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) [1/m]. Default 5: learns a 0.3 m/s² resistance
+    /// within a few seconds at S ≈ 0.03 m/s.
+    pub sigma_w: f64,
+    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) [s²/(kg²·m)]. Default 3e-6:
+    /// σ_m F_x² ≈ 10 1/s at 1.8 kN, so mass dominates the adaptation while accelerating and the
+    /// disturbance (σ_w) at cruise.
+    pub sigma_m: f64,
+    /// `rbf_step_e`: spacing of the node centres along e_x [m/s]. Default 0.5.
+    pub rbf_step_e: f64,
+    /// `rbf_step_i`: spacing of the node centres along ∫e_x [m]. Default 0.5.
+    pub rbf_step_i: f64,
+    /// `rbf_width`: Gaussian width b (eq. 42). Default 1.0.
+    pub rbf_width: f64,
+    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) [m/s]. Default 0.005.
+    pub dead_zone: f64,
+    /// `leakage`: σ-modification rate towards the initial weights [1/s]. Default 0.
+    pub leakage: f64,
+    /// `w_max`: projection bound of the ŵ5 weights [m/s²]. Default 3.
+    pub w_max: f64,
+    /// `smc2_literal`: controller 2 uses eq. (58) literally (η, k_s in N) instead of the fair
+    /// reading (×m_nom, errata 21). Default false.
+    pub smc2_literal: bool,
+    /// `lqr_q_ey`: LQR weight on e_y² [1/m²]. Default 0.05 (Apollo's default lateral weight).
+    pub lqr_q_ey: f64,
+    /// `lqr_q_epsi`: LQR weight on Δψ² [1/rad²]. Default 1.0 (Apollo's default heading weight).
+    pub lqr_q_epsi: f64,
+    /// `lqr_q_vy`: LQR weight on v_y² [s²/m²]. Default 0.
+    pub lqr_q_vy: f64,
+    /// `lqr_q_r`: LQR weight on r² [s²/rad²]. Default 0.
+    pub lqr_q_r: f64,
+    /// `lqr_r`: LQR weight on δ_fb² [1/rad²]. Default 1.0.
+    pub lqr_r: f64,
+    /// `k_stanley`: Stanley cross-track gain k in atan(k e/(k_soft + v)) [1/s]. Default 1.0.
+    pub k_stanley: f64,
+    /// `k_soft`: Stanley softening speed [m/s]. Default 1.0.
+    pub k_soft: f64,
+    /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ [s]. Default 0.05.
+    pub k_yaw: f64,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        ControllerParams {
+            controller: 1,
+            v_cruise: 25.0,
+            mu_est: 0.75,
+            m_nom: 1200.0,
+            iz_nom: 1081.0,
+            m_min: 1200.0,
+            m_max: 1600.0,
+            iz_min: 1081.0,
+            iz_max: 1900.0,
+            lf: 1.06,
+            lr: 1.85,
+            cf0: 160_000.0,
+            cr0: 103_500.0,
+            c_unc: 0.3,
+            h_g: 0.54,
+            track: 1.675,
+            vx_min: 5.0,
+            vx_max: 30.0,
+            gamma_factor: 1.3,
+            t_preview: 0.3,
+            s_delta: 0.9,
+            sf_v: 0.95,
+            sf_ax: 0.85,
+            delta_max: 0.6,
+            drive_share: 0.64,
+            ax_max: 3.0,
+            fx_max: 8000.0,
+            fx_min: -15000.0,
+            xi: 1.0,
+            eta: 0.2,
+            k_s: 1.5,
+            phi: 0.05,
+            int_max: 5.0,
+            sigma_w: 5.0,
+            sigma_m: 3e-6,
+            rbf_step_e: 0.5,
+            rbf_step_i: 0.5,
+            rbf_width: 1.0,
+            dead_zone: 0.005,
+            leakage: 0.0,
+            w_max: 3.0,
+            smc2_literal: false,
+            lqr_q_ey: 0.05,
+            lqr_q_epsi: 1.0,
+            lqr_q_vy: 0.0,
+            lqr_q_r: 0.0,
+            lqr_r: 1.0,
+            k_stanley: 1.0,
+            k_soft: 1.0,
+            k_yaw: 0.05,
+        }
+    }
+}
+
+fn check(name: &'static str, value: f64, ok: bool, requirement: &str) -> Result<(), ParamError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement: requirement.to_string(),
+        })
+    }
+}
+
+impl ControllerParams {
+    /// The controller kind, if `controller` is valid.
+    pub fn kind(&self) -> Option<ControllerKind> {
+        ControllerKind::from_index(self.controller)
+    }
+
+    /// Check ranges and consistency; the first violation is returned with the value seen.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let p = self;
+        check(
+            "controller",
+            p.controller as f64,
+            p.kind().is_some(),
+            "must be 1, 2, 3 or 4",
+        )?;
+        check(
+            "v_cruise",
+            p.v_cruise,
+            p.v_cruise > 0.0 && p.v_cruise <= 100.0,
+            "must be in (0, 100] m/s",
+        )?;
+        check(
+            "mu_est",
+            p.mu_est,
+            p.mu_est > 0.0 && p.mu_est <= 2.0,
+            "must be in (0, 2]",
+        )?;
+        for (n, v) in [("m_nom", p.m_nom), ("m_min", p.m_min), ("m_max", p.m_max)] {
+            check(n, v, v > 0.0, "must be > 0 kg")?;
+        }
+        for (n, v) in [
+            ("Iz_nom", p.iz_nom),
+            ("Iz_min", p.iz_min),
+            ("Iz_max", p.iz_max),
+        ] {
+            check(n, v, v > 0.0, "must be > 0 kg·m²")?;
+        }
+        check(
+            "m_min",
+            p.m_min,
+            p.m_min <= p.m_max,
+            &format!("must be ≤ m_max = {}", p.m_max),
+        )?;
+        check(
+            "Iz_min",
+            p.iz_min,
+            p.iz_min <= p.iz_max,
+            &format!("must be ≤ Iz_max = {}", p.iz_max),
+        )?;
+        for (n, v) in [
+            ("lf", p.lf),
+            ("lr", p.lr),
+            ("h_g", p.h_g),
+            ("track", p.track),
+        ] {
+            check(n, v, v > 0.0 && v < 10.0, "must be in (0, 10) m")?;
+        }
+        for (n, v) in [("Cf0", p.cf0), ("Cr0", p.cr0)] {
+            check(n, v, v > 0.0, "must be > 0 N/rad")?;
+        }
+        check(
+            "C_unc",
+            p.c_unc,
+            (0.0..1.0).contains(&p.c_unc),
+            "must be in [0, 1)",
+        )?;
+        check(
+            "vx_min",
+            p.vx_min,
+            p.vx_min > 0.0,
+            "must be > 0 m/s (1/vx is a scheduling variable)",
+        )?;
+        check(
+            "vx_max",
+            p.vx_max,
+            p.vx_max > p.vx_min,
+            &format!("must be > vx_min = {}", p.vx_min),
+        )?;
+        check(
+            "gamma_factor",
+            p.gamma_factor,
+            p.gamma_factor >= 1.0,
+            "must be ≥ 1",
+        )?;
+        check(
+            "t_preview",
+            p.t_preview,
+            (0.0..=5.0).contains(&p.t_preview),
+            "must be in [0, 5] s",
+        )?;
+        for (n, v) in [
+            ("S_delta", p.s_delta),
+            ("sf_v", p.sf_v),
+            ("sf_ax", p.sf_ax),
+            ("drive_share", p.drive_share),
+        ] {
+            check(n, v, v > 0.0 && v <= 1.0, "must be in (0, 1]")?;
+        }
+        check(
+            "delta_max",
+            p.delta_max,
+            p.delta_max > 0.0 && p.delta_max < 1.5,
+            "must be in (0, 1.5) rad",
+        )?;
+        check("ax_max", p.ax_max, p.ax_max > 0.0, "must be > 0 m/s²")?;
+        check("Fx_max", p.fx_max, p.fx_max > 0.0, "must be > 0 N")?;
+        check("Fx_min", p.fx_min, p.fx_min < 0.0, "must be < 0 N")?;
+        for (n, v) in [
+            ("xi", p.xi),
+            ("eta", p.eta),
+            ("k_s", p.k_s),
+            ("phi", p.phi),
+            ("int_max", p.int_max),
+            ("rbf_step_e", p.rbf_step_e),
+            ("rbf_step_i", p.rbf_step_i),
+            ("rbf_width", p.rbf_width),
+            ("w_max", p.w_max),
+            ("lqr_r", p.lqr_r),
+            ("k_stanley", p.k_stanley),
+            ("k_soft", p.k_soft),
+        ] {
+            check(n, v, v > 0.0, "must be > 0")?;
+        }
+        for (n, v) in [
+            ("sigma_w", p.sigma_w),
+            ("sigma_m", p.sigma_m),
+            ("dead_zone", p.dead_zone),
+            ("leakage", p.leakage),
+            ("lqr_q_vy", p.lqr_q_vy),
+            ("lqr_q_r", p.lqr_q_r),
+            ("k_yaw", p.k_yaw),
+        ] {
+            check(n, v, v >= 0.0, "must be ≥ 0")?;
+        }
+        for (n, v) in [("lqr_q_ey", p.lqr_q_ey), ("lqr_q_epsi", p.lqr_q_epsi)] {
+            check(
+                n,
+                v,
+                v > 0.0,
+                "must be > 0 (the LQR needs e_y and Δψ weighted to be detectable)",
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Wheelbase L = lf + lr [m].
+    pub fn wheelbase(&self) -> f64 {
+        self.lf + self.lr
+    }
+
+    /// Feedforward with G from m_nom and the nominal stiffnesses (eq. 6, errata 1).
+    pub fn feedforward(&self) -> Feedforward {
+        Feedforward {
+            wheelbase: self.wheelbase(),
+            understeer_gradient: understeer_gradient(
+                self.m_nom, self.lf, self.lr, self.cf0, self.cr0,
+            ),
+            t_preview: self.t_preview,
+        }
+    }
+
+    /// Steering limits (eq. 38–39).
+    pub fn steering_limits(&self) -> SteeringLimits {
+        SteeringLimits {
+            delta_max: self.delta_max,
+            s_delta: self.s_delta,
+            track: self.track,
+            h_g: self.h_g,
+        }
+    }
+
+    /// Speed-profile parameters (eq. 51–57).
+    pub fn speed_profile(&self) -> SpeedProfileParams {
+        SpeedProfileParams {
+            v_cruise: self.v_cruise,
+            mu: self.mu_est,
+            sf_v: self.sf_v,
+            sf_ax: self.sf_ax,
+            drive_share: self.drive_share,
+            ax_max: self.ax_max,
+        }
+    }
+
+    fn surface(&self) -> SurfaceParams {
+        SurfaceParams {
+            xi: self.xi,
+            int_max: self.int_max,
+        }
+    }
+
+    /// RBF-SMC parameters (eq. 40–50); τ̂ band [1/(1.2 m_max), 1/(0.9 m_min)] (errata 19).
+    pub fn rbf_smc(&self) -> RbfSmcParams {
+        RbfSmcParams {
+            surface: self.surface(),
+            eta: self.eta,
+            k_s: self.k_s,
+            phi: self.phi,
+            sigma_w: self.sigma_w,
+            sigma_m: self.sigma_m,
+            center_step: [self.rbf_step_e, self.rbf_step_i],
+            width: self.rbf_width,
+            dead_zone: self.dead_zone,
+            leakage: self.leakage,
+            tau0: 1.0 / self.m_nom,
+            tau_min: 1.0 / (1.2 * self.m_max.max(self.m_nom)),
+            tau_max: 1.0 / (0.9 * self.m_min.min(self.m_nom)),
+            w_max: self.w_max,
+            fx_min: self.fx_min,
+            fx_max: self.fx_max,
+        }
+    }
+
+    /// Controller 2's SMC (eq. 58, errata 21).
+    pub fn exp_reaching_smc(&self) -> ExpReachingSmc {
+        ExpReachingSmc {
+            surface: self.surface(),
+            m_nom: self.m_nom,
+            eta: self.eta,
+            k_s: self.k_s,
+            phi: self.phi,
+            reaching: if self.smc2_literal {
+                ReachingLaw::Literal
+            } else {
+                ReachingLaw::ScaledByMass
+            },
+            fx_min: self.fx_min,
+            fx_max: self.fx_max,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        ControllerParams::default().validate().unwrap();
+    }
+
+    #[test]
+    fn precise_errors() {
+        let d = ControllerParams::default();
+        let e = ControllerParams { m_min: 1700.0, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!(e.name, "m_min");
+        assert!(
+            e.to_string().contains("1700") && e.to_string().contains("m_max = 1600"),
+            "{e}"
+        );
+        let e = ControllerParams { vx_min: 0.0, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!((e.name, e.value), ("vx_min", 0.0));
+        let e = ControllerParams { vx_max: 4.0, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!(e.name, "vx_max");
+        let e = ControllerParams { controller: 7, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!((e.name, e.value), ("controller", 7.0));
+        let e = ControllerParams {
+            mu_est: f64::NAN,
+            ..d
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e.name, "mu_est");
+        let e = ControllerParams {
+            iz_min: 2000.0,
+            ..d
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e.name, "Iz_min");
+        let e = ControllerParams { s_delta: 1.2, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!(e.name, "S_delta");
+        let e = ControllerParams { fx_min: 10.0, ..d }
+            .validate()
+            .unwrap_err();
+        assert_eq!(e.name, "Fx_min");
+    }
+
+    #[test]
+    fn tau_band_contains_nominal() {
+        let r = ControllerParams::default().rbf_smc();
+        assert!(r.tau_min < r.tau0 && r.tau0 < r.tau_max);
+    }
+}
