@@ -7,20 +7,50 @@ use std::sync::OnceLock;
 
 model_description::variables! {
     /// Demo variables.
-    pub enum DemoVar { U, K, X0, X, Label, Mode, Flag, PanicAt, Calc }
+    pub enum DemoVar {
+        /// `u`: Real input.
+        U,
+        /// `k`: tunable Real parameter in [-10, 10].
+        K,
+        /// `x0`: fixed Real parameter in [-100, 100].
+        X0,
+        /// `x`: Real output.
+        X,
+        /// `label`: fixed String parameter (empty makes exit of initialization fail).
+        Label,
+        /// `mode`: fixed Integer parameter in [1, 3].
+        Mode,
+        /// `flag`: fixed Boolean parameter.
+        Flag,
+        /// `panic_at`: doStep panics from this time on (negative: never).
+        PanicAt,
+        /// `x0_twice`: calculated parameter 2·x0.
+        Calc,
+    }
 }
 
 fn declare(v: DemoVar) -> Variable {
     match v {
         DemoVar::U => Variable::input("u", 0.0, "1", "input rate"),
-        DemoVar::K => Variable::parameter("k", 1.0, "1", "tunable gain").tunable().range(-10.0, 10.0),
+        DemoVar::K => Variable::parameter("k", 1.0, "1", "tunable gain")
+            .tunable()
+            .range(-10.0, 10.0),
         DemoVar::X0 => Variable::parameter("x0", 0.0, "m", "initial state").range(-100.0, 100.0),
         DemoVar::X => Variable::output("x", "m", "integrated state"),
         DemoVar::Label => Variable::parameter_string("label", "demo", "a string parameter"),
-        DemoVar::Mode => Variable::parameter_integer("mode", 1, "an integer parameter").range(1.0, 3.0),
+        DemoVar::Mode => {
+            Variable::parameter_integer("mode", 1, "an integer parameter").range(1.0, 3.0)
+        }
         DemoVar::Flag => Variable::parameter_boolean("flag", false, "a boolean parameter"),
-        DemoVar::PanicAt => Variable::parameter("panic_at", -1.0, "s", "panic in doStep at this time (test hook)"),
-        DemoVar::Calc => Variable::calculated("x0_twice", "m", "2·x0, computed at exit of initialization"),
+        DemoVar::PanicAt => Variable::parameter(
+            "panic_at",
+            -1.0,
+            "s",
+            "panic in doStep at this time (test hook)",
+        ),
+        DemoVar::Calc => {
+            Variable::calculated("x0_twice", "m", "2·x0, computed at exit of initialization")
+        }
     }
 }
 
@@ -34,7 +64,10 @@ impl CoSimModel for Demo {
         static I: OnceLock<Interface> = OnceLock::new();
         I.get_or_init(|| {
             let mut cats = fmi2::STANDARD_LOG_CATEGORIES.to_vec();
-            cats.push(model_description::LogCategory { name: "logDemo", description: "demo" });
+            cats.push(model_description::LogCategory {
+                name: "logDemo",
+                description: "demo",
+            });
             Interface::new(
                 ModelInfo::from_handles(
                     "Demo",
@@ -42,7 +75,12 @@ impl CoSimModel for Demo {
                     "Export-layer test model",
                     "0.1",
                     cats,
-                    DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: 1e-6, step_size: 0.1 },
+                    DefaultExperiment {
+                        start_time: 0.0,
+                        stop_time: 1.0,
+                        tolerance: 1e-6,
+                        step_size: 0.1,
+                    },
                     DemoVar::ALL,
                     declare,
                 )
@@ -51,15 +89,26 @@ impl CoSimModel for Demo {
         })
     }
 
-    fn instantiate(values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
-        Ok(Demo { x: values.real(DemoVar::X0) })
+    fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String> {
+        // Lets the tests see which resource directory the layer resolved.
+        if let Some(dir) = ctx.resource_dir {
+            ctx.logger
+                .event(&format!("resource directory: {}", dir.display()));
+        }
+        Ok(Demo {
+            x: values.real(DemoVar::X0),
+        })
     }
 
     fn initialization_outputs(&mut self, values: &mut Values, _ctx: &Context<'_>) {
         values.set_real(DemoVar::X, values.real(DemoVar::X0));
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, _ctx: &Context<'_>) -> Result<(), ModelError> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        _ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
         if values.string(DemoVar::Label).is_empty() {
             return Err(ModelError::error("label must not be empty"));
         }
@@ -69,7 +118,13 @@ impl CoSimModel for Demo {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _ctx: &Context<'_>) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        _ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
         let p = values.real(DemoVar::PanicAt);
         if p >= 0.0 && t >= p {
             panic!("deliberate test panic at t = {t}");
@@ -87,7 +142,13 @@ impl CoSimModel for Demo {
         f64s::write(out, &[self.x]);
     }
 
-    fn restore_state(&mut self, _values: &Values, _initialized: bool, data: &[u8], _ctx: &Context<'_>) -> Result<(), String> {
+    fn restore_state(
+        &mut self,
+        _values: &Values,
+        _initialized: bool,
+        data: &[u8],
+        _ctx: &Context<'_>,
+    ) -> Result<(), String> {
         let mut at = 0;
         let xs = f64s::read(data, &mut at)?;
         match xs.as_slice() {
