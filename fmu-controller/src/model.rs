@@ -1,0 +1,205 @@
+//! The FMI model over `control::PathController`.
+//!
+//! - `fmi2ExitInitializationMode`: parameters → validation → path → LMI synthesis (controllers 1
+//!   and 2; verified a posteriori inside `control::lmi`) → controller. Any failure is an
+//!   `fmi2Error` with the reason (e.g. which LMI failed and by how much); there is no fallback to
+//!   fixed gains. The synthesis results are exposed as calculated parameters and logged.
+//! - `fmi2DoStep(t, h)`: one control sample from the inputs at t (sample-and-hold: the outputs
+//!   are the commands for [t, t + h]). After the step that reaches the path end, the next
+//!   `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
+//! - FMU state: the controller's internal state (∫e_x, RBF weights, τ̂, last s, …); a restore
+//!   rebuilds the controller from the snapshot's parameters and its calculated gains (no new
+//!   synthesis), so a restored instance continues bit-identically.
+
+use crate::declaration::{CtrlVar, REAL_PARAMETERS, model_info, real_param_vr};
+use control::gains::ScheduledGains;
+use control::lmi::{Formulation, SynthesisResult};
+use control::params::ControllerParams;
+use control::{Command, Measurement, Path, PathController};
+use fmi2::fmu_state::f64s;
+use fmi2::{CoSimModel, Context, Interface, ModelError, Status, Values};
+use std::sync::OnceLock;
+
+/// PathController's model state.
+pub struct ControllerModel {
+    ctrl: Option<PathController>,
+}
+
+/// The controller parameters from the FMU's values.
+pub fn params_from(v: &Values) -> ControllerParams {
+    let mut p = ControllerParams { controller: v.integer(CtrlVar::Controller), smc2_literal: v.boolean(CtrlVar::Smc2Literal), ..ControllerParams::default() };
+    for (i, rp) in REAL_PARAMETERS.iter().enumerate() {
+        *(rp.field)(&mut p) = v.real(real_param_vr(i));
+    }
+    p
+}
+
+/// Resolves the `path` parameter: built-in names, then a file in the resources, then as given.
+pub fn load_path(spec: &str, ctx: &Context<'_>) -> Result<Path, String> {
+    let trimmed = spec.trim();
+    let resolved = match (trimmed, ctx.resource_dir) {
+        ("dlc" | "ramp" | "", _) => trimmed.to_string(),
+        (f, Some(dir)) if std::path::Path::new(f).is_relative() && dir.join(f).is_file() => dir.join(f).to_string_lossy().into_owned(),
+        (f, _) => f.to_string(),
+    };
+    Path::from_spec(&resolved).map_err(|e| format!("path '{spec}': {e}"))
+}
+
+fn measurement(v: &Values) -> Measurement {
+    use CtrlVar::*;
+    Measurement { x: v.real(X), y: v.real(Y), psi: v.real(Psi), vx: v.real(Vx), vy: v.real(Vy), r: v.real(R) }
+}
+
+fn write_command(v: &mut Values, c: &Command) {
+    use CtrlVar::*;
+    for (h, x) in [
+        (DeltaCmd, c.delta_cmd),
+        (FxCmd, c.fx_cmd),
+        (EY, c.e_y),
+        (EPsi, c.e_psi),
+        (S, c.s),
+        (Kappa, c.kappa),
+        (KappaPreview, c.kappa_preview),
+        (VxRef, c.vx_ref),
+        (AxRef, c.ax_ref),
+        (Ex, c.e_x),
+        (DeltaFfw, c.delta_ffw),
+        (DeltaFb, c.delta_fb),
+        (DeltaLimit, c.delta_limit),
+        (MHat, c.m_hat),
+        (W5Hat, c.w5_hat),
+        (Sliding, c.sliding),
+        (IntEx, c.int_ex),
+    ] {
+        v.set_real(h, x);
+    }
+    v.set_boolean(PathEnd, c.path_end_reached);
+}
+
+fn write_synthesis(v: &mut Values, r: &SynthesisResult) {
+    use CtrlVar::*;
+    v.set_real(GammaStar, r.gamma_star);
+    v.set_real(Gamma, r.gamma);
+    v.set_real(SynthesisTime, r.solve_time_s);
+    v.set_real(SynthesisIterations, f64::from(r.iterations));
+    v.set_real(LmiMaxEig, r.verification.lmi_max_eig);
+    v.set_real(ClosedLoopMaxRe, r.verification.closed_loop_max_re);
+    for (i, k) in r.gains.k.iter().enumerate() {
+        for (j, x) in k.iter().enumerate() {
+            v.set_real(K1Ey.vr() + (4 * i + j) as u32, *x);
+        }
+    }
+}
+
+fn gains_from(v: &Values, p: &ControllerParams) -> ScheduledGains {
+    let mut k = [[0.0; 4]; 4];
+    for (i, row) in k.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = v.real(CtrlVar::K1Ey.vr() + (4 * i + j) as u32);
+        }
+    }
+    ScheduledGains { vx_min: p.vx_min, vx_max: p.vx_max, k }
+}
+
+fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, ModelError> {
+    let p = params_from(values);
+    p.validate().map_err(|e| ModelError::error(e.to_string()))?;
+    let kind = p.kind().ok_or_else(|| ModelError::error(format!("controller = {} must be 1..4", p.controller)))?;
+    let path = load_path(values.string(CtrlVar::PathSpec), ctx).map_err(ModelError::error)?;
+    let gains = if kind.needs_lmi_gains() {
+        let mut opts = p.synthesis_options();
+        opts.formulation = match values.integer(CtrlVar::Formulation) {
+            2 => Formulation::PaperTheorem1,
+            _ => Formulation::VertexExact,
+        };
+        let r = control::lmi::synthesize(&p.design_model(kind), &opts).map_err(|e| ModelError::error(format!("LMI synthesis for controller {}: {e}", p.controller)))?;
+        ctx.logger.log(
+            Status::Ok,
+            "logSynthesis",
+            &format!(
+                "LMI synthesis ({:?}, controller {}): {} in {} iterations, {:.1} ms; gamma* = {:.6}, gamma = {:.6}; max LMI eigenvalue {:.3e}, closed-loop max Re {:.4} 1/s over {} frozen points; K = {:?}",
+                opts.formulation,
+                p.controller,
+                r.status,
+                r.iterations,
+                1e3 * r.solve_time_s,
+                r.gamma_star,
+                r.gamma,
+                r.verification.lmi_max_eig,
+                r.verification.closed_loop_max_re,
+                r.verification.grid_points,
+                r.gains.k
+            ),
+        );
+        write_synthesis(values, &r);
+        Some(r.gains)
+    } else {
+        None
+    };
+    PathController::new(p, path, gains).map_err(|e| ModelError::error(e.to_string()))
+}
+
+impl CoSimModel for ControllerModel {
+    fn interface() -> &'static Interface {
+        static I: OnceLock<Interface> = OnceLock::new();
+        I.get_or_init(|| Interface::new(model_info()))
+    }
+
+    fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
+        Ok(ControllerModel { ctrl: None })
+    }
+
+    fn exit_initialization(&mut self, values: &mut Values, ctx: &Context<'_>) -> Result<(), ModelError> {
+        let ctrl = build(values, ctx)?;
+        // Initial outputs: the command the first sample would give for the initial inputs (a
+        // preview on a copy; the controller's state is untouched), so that masters reading the
+        // outputs before the first doStep see a meaningful command.
+        let h = Self::interface().info.default_experiment.step_size;
+        if let Ok(c) = ctrl.clone().step(&measurement(values), h) {
+            write_command(values, &c);
+        }
+        self.ctrl = Some(ctrl);
+        Ok(())
+    }
+
+    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _ctx: &Context<'_>) -> Result<(), ModelError> {
+        let ctrl = self.ctrl.as_mut().ok_or_else(|| ModelError::error("controller not initialised"))?;
+        if values.boolean(CtrlVar::PathEnd) {
+            return Err(ModelError::terminate(format!("end of the path reached at s = {:.3} m", values.real(CtrlVar::S))));
+        }
+        let c = ctrl.step(&measurement(values), h).map_err(|e| ModelError::discard(e.to_string()))?;
+        write_command(values, &c);
+        Ok(())
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) {
+        let mut xs = Vec::new();
+        if let Some(c) = &self.ctrl {
+            c.save(&mut xs);
+        }
+        f64s::write(out, &xs);
+    }
+
+    fn restore_state(&mut self, values: &Values, initialized: bool, data: &[u8], ctx: &Context<'_>) -> Result<(), String> {
+        let mut at = 0;
+        let xs = f64s::read(data, &mut at)?;
+        if at != data.len() {
+            return Err("PathController state has trailing bytes".into());
+        }
+        if !initialized {
+            if !xs.is_empty() {
+                return Err("PathController state before initialization must be empty".into());
+            }
+            self.ctrl = None;
+            return Ok(());
+        }
+        let p = params_from(values);
+        let kind = p.kind().ok_or("invalid controller in the state")?;
+        let path = load_path(values.string(CtrlVar::PathSpec), ctx)?;
+        let gains = kind.needs_lmi_gains().then(|| gains_from(values, &p));
+        let mut ctrl = PathController::new(p, path, gains).map_err(|e| e.to_string())?;
+        ctrl.restore(&xs).map_err(|e| e.to_string())?;
+        self.ctrl = Some(ctrl);
+        Ok(())
+    }
+}
