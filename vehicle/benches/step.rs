@@ -1,4 +1,6 @@
 //! One 10 ms communication step (10 RK4 substeps of 1 ms) of each model.
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};

@@ -79,6 +79,16 @@ impl DelayLine {
         self.buf[j.max(self.next - cap).rem_euclid(cap) as usize]
     }
 
+    /// Copies `other` into `self` without allocating (same capacity).
+    pub fn copy_from(&mut self, other: &DelayLine) {
+        self.delay = other.delay;
+        self.ts = other.ts;
+        self.initial = other.initial;
+        self.next = other.next;
+        self.buf.clear();
+        self.buf.extend_from_slice(&other.buf);
+    }
+
     /// Number of f64 values written by [`DelayLine::save`].
     pub fn saved_len(&self) -> usize {
         self.buf.len() + 1

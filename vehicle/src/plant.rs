@@ -201,6 +201,14 @@ struct Actuators {
 }
 
 impl Actuators {
+    /// Allocation-free copy (the buffers have the same capacity).
+    fn copy_from(&mut self, other: &Actuators) {
+        self.steer_delay.copy_from(&other.steer_delay);
+        self.fx_delay.copy_from(&other.fx_delay);
+        self.steer = other.steer;
+        self.fx = other.fx;
+    }
+
     fn new(p: &PlantParams) -> Actuators {
         Actuators {
             steer_delay: DelayLine::new(p.steer_delay, p.dt_max, 0.0),
@@ -220,7 +228,9 @@ impl Actuators {
 }
 
 /// The vehicle plant (either model), stepped with fixed RK4 substeps.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Equality compares parameters and the complete state (not the internal rollback scratch).
+#[derive(Debug, Clone)]
 pub struct Plant {
     p: PlantParams,
     core: Core,
@@ -229,6 +239,16 @@ pub struct Plant {
     act_backup: Actuators,
     time: f64,
     last: PlantInputs,
+}
+
+impl PartialEq for Plant {
+    fn eq(&self, other: &Plant) -> bool {
+        self.p == other.p
+            && self.core == other.core
+            && self.act == other.act
+            && self.time.to_bits() == other.time.to_bits()
+            && self.last == other.last
+    }
 }
 
 /// Number of f64 values before the model state in [`Plant::save`]: model id, time, 4 inputs,
@@ -309,7 +329,7 @@ impl Plant {
         let hs = h / n as f64;
         let t0 = self.time;
         let core_backup = self.core.clone();
-        self.act_backup.clone_from(&self.act);
+        self.act_backup.copy_from(&self.act);
         let steer_cmd = u.delta_cmd.clamp(-self.p.steer_max, self.p.steer_max);
         for i in 0..n {
             let t = t0 + i as f64 * hs;
@@ -341,7 +361,7 @@ impl Plant {
             }
             if let Some(index) = self.core.as_slice().iter().position(|v| !v.is_finite()) {
                 self.core = core_backup;
-                self.act.clone_from(&self.act_backup);
+                self.act.copy_from(&self.act_backup);
                 return Err(StepError::NonFiniteState { time: t, index });
             }
         }

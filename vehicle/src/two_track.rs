@@ -9,7 +9,10 @@
 //!   (vxw, vyw); longitudinal slip velocity Vsx = vxw − ω R;
 //! - relaxation (Pacejka Sect. 7.2, first-order, in slip form): σκ κ̇' + |vxw| κ' = −Vsx,
 //!   σα ṫ' + |vxw| t' = −vyw. In steady state κ' = −Vsx/|vxw| and t' = −vyw/|vxw|; at
-//!   standstill these are tyre deflections (springs), so there is no 1/v singularity;
+//!   standstill these are tyre deflections (springs), so there is no 1/v singularity. The
+//!   relaxation lengths are σ = max(σ0·g, σ_min) with g the pure-slip secant ratio
+//!   F0(s)/(K s) ∈ (0, 1] of the MF curve (nonlinear relaxation: the carcass deflection σ·s
+//!   = F/C stays bounded when the tyre slides, so a stopped car does not spring back);
 //! - low-speed damping (below `v_low`, weight w = ½(1 + cos(π|vxw|/v_low))):
 //!   κ = κ' − w c_low Vsx / Kxκ, tan α = t' − w c_low vyw / Kyα;
 //! - forces (Fx, Fy) = MF 5.2 combined slip (κ, tan α, Fz, μ) ([`crate::tyre`]), rotated by δᵢ
@@ -23,6 +26,7 @@ use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_si
 use crate::drivetrain::wheel_torques;
 use crate::load_transfer::wheel_loads;
 use crate::params::PlantParams;
+use crate::tyre::SIGMA_MIN;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
@@ -128,9 +132,11 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
         };
         let kappa_in = kap - w * p.c_low * vsx / lt.kx.max(1.0);
         let tan_in = tan_a - w * p.c_low * vyw / lt.ky.max(1.0);
-        let f = tyre.forces(&lt, kappa_in, tan_in, u.mu);
-        dx[I_KAPPA + i] = (-vsx - speed * kap) / lt.sigma_kappa;
-        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / lt.sigma_alpha;
+        let (f, gx, gy) = tyre.forces_and_secants(&lt, kappa_in, tan_in, u.mu);
+        let sigma_k = (lt.sigma_kappa * gx).max(SIGMA_MIN);
+        let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);
+        dx[I_KAPPA + i] = (-vsx - speed * kap) / sigma_k;
+        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / sigma_a;
         let t_brake = torques.brake[i] * smooth_sign(omega, p.brake_omega_eps);
         let t_roll = p.f_roll * fz[i] * p.r_wheel * smooth_sign(omega * p.r_wheel, p.v_roll);
         dx[I_OMEGA + i] = (torques.drive[i] - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;

@@ -268,8 +268,22 @@ impl TyreParams {
     /// `kappa`: longitudinal slip [-], `tan_alpha`: tan α (paper eq. 4 sign), `mu`: road
     /// friction, applied as λμx = λμy = μ.
     pub fn forces(&self, lt: &LoadTerms, kappa: f64, tan_alpha: f64, mu: f64) -> TyreForces {
+        self.forces_and_secants(lt, kappa, tan_alpha, mu).0
+    }
+
+    /// [`TyreParams::forces`] plus the pure-slip secant ratios gx = Fx0/(Kxκ κ) and
+    /// gy = Fy0/(Kyα tan α), each in (0, 1] (1 at zero slip). They scale the relaxation lengths
+    /// (σ = σ0·g, Pacejka Sect. 7.2: the carcass deflection σ·slip equals F/C_carcass and so
+    /// stays bounded when the tyre slides).
+    pub fn forces_and_secants(
+        &self,
+        lt: &LoadTerms,
+        kappa: f64,
+        tan_alpha: f64,
+        mu: f64,
+    ) -> (TyreForces, f64, f64) {
         if lt.fz < FZ_MIN {
-            return TyreForces::default();
+            return (TyreForces::default(), 1.0, 1.0);
         }
         let fx0 = self.fx_pure(lt, kappa, mu);
         let fy0 = self.fy_pure(lt, tan_alpha, mu);
@@ -282,10 +296,22 @@ impl TyreParams {
         let byk = self.rby1 / (1.0 + w * w).sqrt();
         let eyk = (self.rey1 + self.rey2 * lt.dfz).min(1.0);
         let gyk = weight(byk, self.rcy1, eyk, kappa);
-        TyreForces {
-            fx: gxa * fx0,
-            fy: gyk * fy0,
-        }
+        let secant = |f: f64, k: f64, s: f64| {
+            let lin = k * s;
+            if lin.abs() < 1e-9 * lt.fz {
+                1.0
+            } else {
+                (f / lin).clamp(0.0, 1.0)
+            }
+        };
+        (
+            TyreForces {
+                fx: gxa * fx0,
+                fy: gyk * fy0,
+            },
+            secant(fx0, lt.kx, kappa),
+            secant(fy0, lt.ky, tan_alpha),
+        )
     }
 }
 

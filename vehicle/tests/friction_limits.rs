@@ -1,0 +1,80 @@
+//! Issue 3 check 5: friction limits.
+//! - maximum quasi-steady lateral acceleration (slow steering ramp at 20 m/s, speed held) is
+//!   0.9–1.05 μg at μ = 1, and about halves at μ = 0.5 (each within 0.9–1.05 μg, ratio 0.45–0.55);
+//! - the MF combined-slip resultant √(Fx² + Fy²) never exceeds the larger pure-slip peak
+//!   max(Dx, Dy) by more than 7 % over a (κ, α, Fz) grid.
+
+mod common;
+use common::*;
+use vehicle::{G, ModelKind, Plant, PlantInputs, TyreParams};
+
+/// Largest 0.5 s mean of a_y during a steering ramp of `rate` deg/s over 30 s.
+fn max_lateral_acceleration(mu: f64, rate_deg: f64) -> f64 {
+    let v = 20.0;
+    let p = params(ModelKind::TwoTrack, v);
+    let mut plant = Plant::new(&p).unwrap();
+    let mut hold = SpeedHold::new(v);
+    let mut window = std::collections::VecDeque::new();
+    let mut best: f64 = 0.0;
+    run(
+        &mut plant,
+        3000,
+        |t, o| PlantInputs {
+            delta_cmd: (rate_deg * t).to_radians(),
+            fx_cmd: hold.fx(&p, o),
+            mu,
+            grade: 0.0,
+        },
+        |o| {
+            window.push_back(o.ay);
+            if window.len() > 50 {
+                window.pop_front();
+            }
+            best = best.max(window.iter().sum::<f64>() / window.len() as f64);
+        },
+    );
+    best
+}
+
+#[test]
+fn maximum_lateral_acceleration_scales_with_mu() {
+    let a1 = max_lateral_acceleration(1.0, 0.5);
+    let a05 = max_lateral_acceleration(0.5, 0.3);
+    println!(
+        "max a_y: mu = 1: {a1:.3} m/s^2 = {:.3} g; mu = 0.5: {a05:.3} m/s^2 = {:.3} mu g; ratio {:.3}",
+        a1 / G,
+        a05 / (0.5 * G),
+        a05 / a1
+    );
+    assert!((0.9..=1.05).contains(&(a1 / G)));
+    assert!((0.9..=1.05).contains(&(a05 / (0.5 * G))));
+    assert!((0.45..=0.55).contains(&(a05 / a1)));
+}
+
+#[test]
+fn combined_slip_resultant_stays_near_the_pure_slip_peak() {
+    let t = TyreParams::default();
+    let mut worst: f64 = 0.0;
+    let mut at = (0.0, 0.0, 0.0);
+    for fz in [1000.0, 2500.0, 4000.0, 5500.0, 7000.0] {
+        let lt = t.load_terms(fz);
+        let peak = t.peak_fx(fz, 1.0).max(t.peak_fy(fz, 1.0));
+        for i in -100..=100 {
+            let kappa = i as f64 * 0.01;
+            for j in -60..=60 {
+                let tan_a = (j as f64 * 0.01).tan();
+                let f = t.forces(&lt, kappa, tan_a, 1.0);
+                let ratio = f.fx.hypot(f.fy) / peak;
+                if ratio > worst {
+                    worst = ratio;
+                    at = (fz, kappa, j as f64 * 0.01);
+                }
+            }
+        }
+    }
+    println!(
+        "largest combined resultant / pure peak = {worst:.4} at Fz = {} N, kappa = {}, alpha = {} rad",
+        at.0, at.1, at.2
+    );
+    assert!(worst <= 1.07);
+}
