@@ -1,0 +1,67 @@
+"""VehiclePlant through fmpy.simulate_fmu (Co-Simulation) against reviewed reference CSVs.
+
+Manoeuvre and band are defined once in scripts/pathfmu_reference.py; regenerate the CSVs with
+scripts/make_reference.py --plant after an intended model change, and review them.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.util import read_csv
+
+import pathfmu_fmu as pf
+import pathfmu_reference as ref
+from make_reference import single_track_yaw_rate
+
+
+@pytest.fixture(scope="module", params=(1, 2), ids=("model1", "model2"))
+def step_steer(request: pytest.FixtureRequest, plant_fmu: Path) -> tuple[int, np.ndarray]:
+    """(model, result) of the reference step steer."""
+    return request.param, ref.simulate_step_steer(plant_fmu, request.param)
+
+
+def _reference(model: int) -> np.ndarray:
+    path = ref.plant_reference_path(model)
+    assert path.is_file(), f"{path} missing: run scripts/make_reference.py --plant and review it"
+    return read_csv(str(path))
+
+
+def test_step_steer_within_reference_band(step_steer: tuple[int, np.ndarray]) -> None:
+    model, res = step_steer
+    report = ref.band_violations(res, _reference(model), ref.PLANT_BAND)
+    bad = {k: v for k, v in report.items() if v["outside"]}
+    assert not bad, f"model {model} outside the band: {bad}"
+
+
+def test_band_detects_a_five_percent_yaw_rate_change(step_steer: tuple[int, np.ndarray]) -> None:
+    model, res = step_steer
+    perturbed = res.copy()
+    perturbed["r"] = perturbed["r"] * 1.05
+    report = ref.band_violations(perturbed, _reference(model), ref.PLANT_BAND)
+    assert report["r"]["outside"] > 0
+
+
+def test_band_detects_a_truncated_run(step_steer: tuple[int, np.ndarray]) -> None:
+    model, res = step_steer
+    report = ref.band_violations(res[: len(res) // 2], _reference(model), ref.PLANT_BAND)
+    assert report["vx"]["outside"] > 0
+
+
+def test_single_track_steady_yaw_rate_matches_eq6(step_steer: tuple[int, np.ndarray],
+                                                 plant_info: pf.FmuInfo) -> None:
+    model, res = step_steer
+    if model != 1:
+        pytest.skip("eq. 6 is exact only for the linear single-track model (model 1)")
+    params = plant_info.start_values(("parameter",))
+    r_th = single_track_yaw_rate(params, float(res["vx"][-1]), ref.STEP_STEER_ANGLE)
+    assert res["r"][-1] == pytest.approx(r_th, rel=0.02)
+
+
+def test_no_response_before_the_step(step_steer: tuple[int, np.ndarray]) -> None:
+    _, res = step_steer
+    before = res["time"] < ref.STEP_STEER_TIME
+    assert np.max(np.abs(res["r"][before])) < 1e-9
+    assert np.max(np.abs(res["Y"][before])) < 1e-9

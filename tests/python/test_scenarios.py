@@ -1,0 +1,109 @@
+"""Closed-loop scenarios through fmpy: sanity bounds and reference-trajectory regression.
+
+Each (scenario, controller) pair runs once per session. Bounds are the issue's requirements,
+not fitted to results: stay within the 1 m corridor, no NaN, the ramp's safe speed profile
+keeps tyre utilisation below 1 for controller 1.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from fmpy.util import read_csv
+
+import pathfmu_fmu as pf
+import pathfmu_reference as ref
+from pathfmu_run import RunRecord, run_scenario
+from pathfmu_scenario import resolve_scenario
+
+_CACHE: dict[tuple[str, int], RunRecord] = {}
+
+
+@pytest.fixture(scope="session")
+def run(plant_fmu, controller_fmu):  # noqa: ANN001, ANN201 - fixture returning a function
+    """run(name, controller) -> RunRecord, cached for the session."""
+    plant_info, controller_info = pf.load_info(plant_fmu), pf.load_info(controller_fmu)
+
+    def _run(name: str, controller: int) -> RunRecord:
+        key = (name, controller)
+        if key not in _CACHE:
+            sc = resolve_scenario(name).with_overrides(controller=controller)
+            _CACHE[key] = run_scenario(sc, plant_info=plant_info, controller_info=controller_info)
+        return _CACHE[key]
+
+    return _run
+
+
+PAIRS = [(s, c) for s in ("dlc", "ramp") for c in (1, 2)]
+
+
+@pytest.mark.parametrize("name, controller", PAIRS)
+def test_run_completes_finite_in_corridor(run, name: str, controller: int) -> None:  # noqa: ANN001
+    rec = run(name, controller)
+    m = rec.metrics
+    assert rec.result.error is None
+    assert rec.result.completed_steps == rec.scenario.n_steps
+    assert m.finite
+    assert m.max_ey <= 1.0, f"left the 1 m corridor: max |e_y| = {m.max_ey:.3f} m"
+    assert m.corridor_pass
+
+
+@pytest.mark.parametrize("name, controller", PAIRS)
+def test_manoeuvre_is_completed(run, name: str, controller: int) -> None:  # noqa: ANN001
+    d = run(name, controller).result.data
+    if name == "dlc":
+        assert d["X"][-1] > 160.0  # past the second lane change (straight after X = 160 m)
+        assert abs(d["Y"][-1]) < 0.5  # back in the original lane
+    else:
+        # the ramp turns left by 90 deg + two 25.5 deg clothoids = 140.9 deg
+        assert d["psi"][-1] == pytest.approx(math.radians(140.9), abs=math.radians(5))
+
+
+def test_ramp_speed_profile_keeps_utilisation_below_one(run) -> None:  # noqa: ANN001
+    m = run("ramp", 1).metrics
+    assert m.max_util < 1.0, f"max tyre utilisation {m.max_util:.3f}"
+
+
+def test_ramp_speed_profile_is_active(run) -> None:  # noqa: ANN001
+    d = run("ramp", 1).result.data
+    # 0.95 sqrt(0.35 g 45) = 11.8 m/s on the arc, below the 15 m/s start
+    assert np.min(d["vx_ref"]) < 12.5
+    assert d["vx_ref"][0] == pytest.approx(15.0, abs=0.5)
+
+
+def test_dlc_reference_speed_is_constant(run) -> None:  # noqa: ANN001
+    d = run("dlc", 1).result.data
+    assert np.max(np.abs(d["vx_ref"] - 25.0)) < 1e-6
+
+
+@pytest.mark.parametrize("name, controller", PAIRS)
+def test_physical_sanity(run, name: str, controller: int) -> None:  # noqa: ANN001
+    rec = run(name, controller)
+    m = rec.metrics
+    steer_max = float(rec.plant_parameters.get("steer_max", 0.6))
+    assert m.max_delta <= steer_max + 1e-9
+    assert m.max_beta < math.radians(10.0)
+    assert m.max_steer_rate <= float(rec.plant_parameters.get("steer_rate_max", math.inf)) * 1.001
+    assert 0.0 < m.vx_min and m.vx_max < 30.0
+
+
+@pytest.mark.parametrize("name, controller", ref.REFERENCE_SCENARIOS)
+def test_reference_trajectory(run, name: str, controller: int) -> None:  # noqa: ANN001
+    path = ref.scenario_reference_path(name, controller)
+    assert path.is_file(), f"{path} missing: run scripts/make_reference.py --scenarios and review it"
+    report = ref.band_violations(run(name, controller).result.data, read_csv(str(path)), ref.SCENARIO_BAND)
+    bad = {k: v for k, v in report.items() if v["outside"]}
+    assert not bad, f"{name} ctrl{controller} outside the reference band: {bad}"
+
+
+def test_extra_controllers_complete(run, controller_info) -> None:  # noqa: ANN001
+    extra = [c for c in pf.controller_options(controller_info) if c > 2]
+    if not extra:
+        pytest.skip("this PathController.fmu offers only controllers 1 and 2")
+    for c in extra:
+        for name in ("dlc", "ramp"):
+            m = run(name, c).metrics
+            assert m.finite, (name, c)
+            assert m.corridor_pass, f"{name} controller {c}: max |e_y| = {m.max_ey:.3f} m"
