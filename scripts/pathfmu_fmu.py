@@ -190,7 +190,8 @@ class Slave:
 
     Lifecycle: ``Slave(info)`` extracts and instantiates; :meth:`initialize` sets start values,
     runs setup/enter/exit initialization; :meth:`do_step` advances; :meth:`close` terminates and
-    frees the instance and removes the extracted directory. Usable as a context manager.
+    frees the instance and removes the extracted directory (unless the caller passed its own
+    ``unzipdir``, e.g. to run several instances of one loaded library). Usable as a context manager.
     """
 
     def __init__(
@@ -199,11 +200,14 @@ class Slave:
         instance_name: str | None = None,
         log: LogCapture | None = None,
         logging_on: bool = False,
+        unzipdir: str | None = None,
     ) -> None:
         self.info = info
         self.log = log if log is not None else LogCapture()
         self._vars = info.variables
-        self._unzipdir = extract(str(info.path))
+        # a shared, caller-owned extraction loads the same shared library for several instances
+        self._owns_dir = unzipdir is None
+        self._unzipdir = unzipdir if unzipdir is not None else extract(str(info.path))
         self._fmu = FMU2Slave(
             guid=info.md.guid,
             unzipDirectory=self._unzipdir,
@@ -332,4 +336,5 @@ class Slave:
                     pass
             self._fmu.freeInstance()
         finally:
-            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            if self._owns_dir:
+                shutil.rmtree(self._unzipdir, ignore_errors=True)

@@ -119,13 +119,15 @@ def test_reset_loop_reproduces_the_first_run(fmu_info: pf.FmuInfo) -> None:
             np.testing.assert_array_equal(again, first)
 
 
-def test_two_instances_are_independent(fmu_info: pf.FmuInfo) -> None:
+def test_two_instances_are_independent(fmu_info: pf.FmuInfo, unzipdir: str) -> None:
     is_plant = fmu_info.md.coSimulation.modelIdentifier == pf.PLANT_NAME
     start_a = {"vx0": 10.0} if is_plant else {"v_cruise": 10.0}
     start_b = {"vx0": 20.0} if is_plant else {"v_cruise": 20.0}
     with pf.Slave(fmu_info, instance_name="solo") as solo:
         ref_a = _simulate(solo, fmu_info, 30, start_a)
-    with pf.Slave(fmu_info, instance_name="a") as a, pf.Slave(fmu_info, instance_name="b") as b:
+    # both instances from one extraction: the same shared library, so global state would show
+    with pf.Slave(fmu_info, instance_name="a", unzipdir=unzipdir) as a, \
+            pf.Slave(fmu_info, instance_name="b", unzipdir=unzipdir) as b:
         a.initialize(start_a, 0.0, None, init_inputs=_inputs(fmu_info))
         b.initialize(start_b, 0.0, None, init_inputs=_inputs(fmu_info))
         names = _watch(fmu_info)
