@@ -64,6 +64,7 @@ fn main() {
             "gamma_factor" => o.gamma_factor = x,
             "u_weight" => o.u_weight = x,
             "tie_stiffness" => o.tie_stiffness = x != 0.0,
+            "verbose" => o.verbose = x != 0.0,
             "theorem1" if x != 0.0 => o.formulation = Formulation::PaperTheorem1,
             "theorem1" => {}
             "w_weights" if v.len() == 5 => o.w_weights.copy_from_slice(v),

@@ -101,6 +101,11 @@ pub struct SynthesisOptions {
     pub tie_stiffness: bool,
     /// Actuator model the verified closed loop must be stable with (errata 14); `None` skips it.
     pub actuator: Option<ActuatorModel>,
+    /// Errata 14: if the step-2 gains are not stable with `actuator`, relax γ (f ← 1.25·f) and
+    /// re-solve step 2, up to `max_gamma_factor`. Off: the first failure is an error.
+    pub relax_for_actuator: bool,
+    /// Upper limit of f for `relax_for_actuator` [-].
+    pub max_gamma_factor: f64,
     /// Print clarabel's iteration log (keep off inside an FMU).
     pub verbose: bool,
 }
@@ -120,6 +125,8 @@ impl Default for SynthesisOptions {
             decay_rate: 0.0,
             tie_stiffness: false,
             actuator: Some(ActuatorModel::default()),
+            relax_for_actuator: true,
+            max_gamma_factor: 20.0,
             verbose: false,
         }
     }
@@ -218,6 +225,12 @@ impl SynthesisOptions {
                 self.z_weights, self.u_weight, self.w_weights
             ));
         }
+        if self.relax_for_actuator && !(self.max_gamma_factor >= self.gamma_factor) {
+            return bad(format!(
+                "max_gamma_factor = {} must be ≥ gamma_factor = {}",
+                self.max_gamma_factor, self.gamma_factor
+            ));
+        }
         if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
             return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
         }
@@ -229,20 +242,20 @@ impl SynthesisOptions {
         Ok(())
     }
 
-    fn settings(&self) -> SolveSettings {
+    pub(crate) fn settings(&self) -> SolveSettings {
         SolveSettings { max_iter: self.max_iter, tol: self.tol, verbose: self.verbose }
     }
 }
 
-fn status_name(s: SolverStatus) -> String {
+pub(crate) fn status_name(s: SolverStatus) -> String {
     format!("{s:?}")
 }
 
-fn usable(s: SolverStatus) -> bool {
+pub(crate) fn usable(s: SolverStatus) -> bool {
     matches!(s, SolverStatus::Solved | SolverStatus::AlmostSolved)
 }
 
-fn infeasible(s: SolverStatus) -> bool {
+pub(crate) fn infeasible(s: SolverStatus) -> bool {
     matches!(s, SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible)
 }
 
@@ -301,28 +314,65 @@ fn synthesize_vertex(
         });
     }
     let gamma_star = g2_star.sqrt();
-    let gamma = opts.gamma_factor * gamma_star;
+    let mut factor = opts.gamma_factor;
+    let mut iterations = s1.iterations;
+    loop {
+        let gamma = factor * gamma_star;
+        let (gains, q, status, it, verified) =
+            gain_step(model, opts, &points, &perf, &sc, gamma)?;
+        iterations += it;
+        let actuator_failed = matches!(
+            &verified,
+            Err(SynthesisError::VerificationFailed { which, .. }) if which.contains("actuator")
+        );
+        if actuator_failed && opts.relax_for_actuator && factor * 1.25 <= opts.max_gamma_factor {
+            factor *= 1.25;
+            continue;
+        }
+        let verification = verified?;
+        return Ok(SynthesisResult {
+            gains,
+            gamma_star,
+            gamma,
+            status,
+            iterations,
+            solve_time_s: t0.elapsed().as_secs_f64(),
+            q,
+            verification,
+        });
+    }
+}
 
-    // Step 2: fixed γ, min gain energy.
+/// Step 2 at fixed γ (min gain energy), unscaling, K_i = H_i Q⁻¹ and verification.
+#[allow(clippy::type_complexity)]
+fn gain_step(
+    model: &DesignModel,
+    opts: &SynthesisOptions,
+    points: &[vertex::VertexPoint],
+    perf: &Performance,
+    sc: &Scaling,
+    gamma: f64,
+) -> Result<
+    (ScheduledGains, [[f64; NX]; NX], String, u32, Result<Verification, SynthesisError>),
+    SynthesisError,
+> {
     let (n_var, c, lmis) = vertex::build_lmis(
         model,
-        &points,
-        &perf,
-        &sc,
+        points,
+        perf,
+        sc,
         Stage::MinGain { g2: gamma * gamma },
         opts.lmi_margin,
     );
-    let s2 = Sdp { n_var, c, lmis }.solve(&settings).map_err(|e| {
+    let s2 = Sdp { n_var, c, lmis }.solve(&opts.settings()).map_err(|e| {
         SynthesisError::SolverFailed { stage: "step 2: min gain energy".into(), status: e }
     })?;
     if !usable(s2.status) {
         return Err(SynthesisError::SolverFailed {
-            stage: "step 2: min gain energy".into(),
+            stage: format!("step 2: min gain energy at γ = {gamma:.4}"),
             status: status_name(s2.status),
         });
     }
-
-    // Unscale and form K_i = H_i Q⁻¹.
     let Q = sc.unscale_q(&vertex::q_of(&s2.x));
     let H: [_; 4] = std::array::from_fn(|i| sc.unscale_h(&vertex::h_of(&s2.x, i)));
     let Qinv = Q.try_inverse().ok_or_else(|| SynthesisError::VerificationFailed {
@@ -343,25 +393,17 @@ fn synthesize_vertex(
         });
     }
     let gains = ScheduledGains { vx_min: model.vx_min, vx_max: model.vx_max, k };
-    let verification = verify::verify(
+    let verified = verify::verify(
         model,
-        &points,
-        &perf,
+        points,
+        perf,
         &Q,
         &H,
         gamma * gamma,
         &gains,
         opts.actuator.as_ref(),
         opts.verify_tol,
-    )?;
-    Ok(SynthesisResult {
-        gains,
-        gamma_star,
-        gamma,
-        status: status_name(s2.status),
-        iterations: s1.iterations + s2.iterations,
-        solve_time_s: t0.elapsed().as_secs_f64(),
-        q: std::array::from_fn(|i| std::array::from_fn(|j| Q[(i, j)])),
-        verification,
-    })
+    );
+    let q = std::array::from_fn(|i| std::array::from_fn(|j| Q[(i, j)]));
+    Ok((gains, q, status_name(s2.status), s2.iterations, verified))
 }

@@ -112,6 +112,7 @@ impl Sdp {
             .tol_feas(s.tol)
             .tol_gap_abs(s.tol)
             .tol_gap_rel(s.tol)
+            .chordal_decomposition_enable(false)
             .build()
             .map_err(|e| format!("clarabel settings: {e:?}"))?;
         let mut solver = DefaultSolver::new(&P, &self.c, &A, &b, &cones, settings)

@@ -229,6 +229,25 @@ pub(crate) fn verify(
     })
 }
 
+/// Largest real part of the frozen closed loop A + B1 K(vx) over the grid, and where.
+pub(crate) fn frozen_closed_loop(model: &DesignModel, gains: &ScheduledGains) -> (f64, String) {
+    let mut worst = (f64::NEG_INFINITY, String::new());
+    for (vx, p) in frozen_grid(model) {
+        let plant = model.plant(vx, 1.0 / vx, &p);
+        let K = SMatrix::<f64, 1, NX>::from_row_slice(&gains.gain(vx));
+        let re = max_re(plant.A + plant.B1 * K);
+        if re.is_nan() || re > worst.0 {
+            worst = (re, format!("vx = {vx:.2} m/s, Cf = {:.0}, Cr = {:.0}, m = {:.1}, Iz = {:.1}", p.cf, p.cr, 1.0 / p.a, 1.0 / p.b));
+        }
+    }
+    worst
+}
+
+/// Number of points of the frozen verification grid.
+pub(crate) fn grid_len(model: &DesignModel) -> usize {
+    frozen_grid(model).len()
+}
+
 /// Largest closed-loop real part over the frozen grid for given gains and actuator model,
 /// for tests and studies (errata 14).
 pub fn actuator_margin(model: &DesignModel, gains: &ScheduledGains, actuator: &ActuatorModel) -> f64 {

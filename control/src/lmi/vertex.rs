@@ -129,14 +129,16 @@ impl Scaling {
     pub fn plant(&self, p: &Plant, w: &[f64; NW]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let mut A = dense(&p.A);
         let mut B1 = dense(&p.B1);
-        let mut B2 = dense(&p.B2);
+        // Disturbance columns with weight 0 are dropped (smaller LMIs, same constraint).
+        let cols: Vec<usize> = (0..NW).filter(|&j| w[j] != 0.0).collect();
+        let mut B2 = DMatrix::zeros(NX, cols.len());
         for i in 0..NX {
             for j in 0..NX {
                 A[(i, j)] *= self.t[j] / self.t[i];
             }
             B1[(i, 0)] *= self.su / self.t[i];
-            for (j, wj) in w.iter().enumerate() {
-                B2[(i, j)] *= wj / self.t[i];
+            for (c, &j) in cols.iter().enumerate() {
+                B2[(i, c)] = p.B2[(i, j)] * w[j] / self.t[i];
             }
         }
         (A, B1, B2)
@@ -165,6 +167,7 @@ impl Scaling {
 }
 
 /// The bounded-real-lemma matrix M (must be ≺ 0) for given Q, H_i and γ².
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn brl_matrix(
     A: &DMatrix<f64>,
     B1: &DMatrix<f64>,
@@ -193,6 +196,63 @@ pub(crate) fn brl_matrix(
     }
     for k in 0..nz {
         M[(NX + nw + k, NX + nw + k)] = -1.0;
+    }
+    M
+}
+
+/// The bounded-real-lemma matrix for a *fixed* γ with the disturbance block eliminated by a
+/// Schur complement (exactly equivalent, since −γ²I ≺ 0):
+/// [He(AQ + B1H) + 2αQ + γ⁻² B2B2ᵀ, (CQ + DH)ᵀ; CQ + DH, −I] ≺ 0. Used in step 2 (8×8 instead of
+/// 13×13 blocks); the verification always rebuilds the full matrix of [`brl_matrix`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn brl_matrix_fixed_gamma(
+    A: &DMatrix<f64>,
+    B1: &DMatrix<f64>,
+    B2: &DMatrix<f64>,
+    C: &DMatrix<f64>,
+    D: &DMatrix<f64>,
+    alpha: f64,
+    Q: &DMatrix<f64>,
+    H: &DMatrix<f64>,
+    g2: f64,
+) -> DMatrix<f64> {
+    let nz = C.nrows();
+    let n = NX + nz;
+    let mut M = DMatrix::zeros(n, n);
+    let aq = A * Q + B1 * H;
+    let he = &aq + aq.transpose() + Q * (2.0 * alpha) + B2 * B2.transpose() / g2;
+    let z = C * Q + D * H;
+    M.view_mut((0, 0), (NX, NX)).copy_from(&he);
+    M.view_mut((0, NX), (NX, nz)).copy_from(&z.transpose());
+    M.view_mut((NX, 0), (nz, NX)).copy_from(&z);
+    for k in 0..nz {
+        M[(NX + k, NX + k)] = -1.0;
+    }
+    M
+}
+
+/// Step-1 form of the bounded-real lemma with γ² moved onto the output block:
+/// [He(AQ̂ + B1Ĥ) + 2αQ̂ + B2B2ᵀ, (CQ̂ + DĤ)ᵀ; CQ̂ + DĤ, −γ²I] ≺ 0, an LMI in (Q̂, Ĥ, γ²).
+///
+/// Derivation: the Schur complement of −γ²I in [`brl_matrix`] gives
+/// He(AQ + B1H) + γ⁻²B2B2ᵀ + ZᵀZ ≺ 0 (Z = CQ + DH); multiplying by γ² and substituting
+/// Q̂ = γ²Q, Ĥ = γ²H gives He(AQ̂ + B1Ĥ) + B2B2ᵀ + γ⁻²ẐᵀẐ ≺ 0, whose Schur complement is the
+/// matrix above. Same γ* and K = ĤQ̂⁻¹ = HQ⁻¹ as the 13×13 form, with 8×8 blocks.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn brl_matrix_gamma_on_z(
+    A: &DMatrix<f64>,
+    B1: &DMatrix<f64>,
+    B2: &DMatrix<f64>,
+    C: &DMatrix<f64>,
+    D: &DMatrix<f64>,
+    alpha: f64,
+    Q: &DMatrix<f64>,
+    H: &DMatrix<f64>,
+    g2: f64,
+) -> DMatrix<f64> {
+    let mut M = brl_matrix_fixed_gamma(A, B1, B2, C, D, alpha, Q, H, 1.0);
+    for k in NX..M.nrows() {
+        M[(k, k)] = -g2;
     }
     M
 }
@@ -279,11 +339,12 @@ pub(crate) fn build_lmis(
         let lmi = AffineLmi::from_affine(point_name(v), n_var, |x| {
             let q = dense(&q_of(x));
             let h = dense(&h_of(x, i));
-            let g2 = match stage {
-                Stage::MinGamma => x[S0],
-                Stage::MinGain { g2 } => g2,
+            let M = match stage {
+                Stage::MinGamma => brl_matrix_gamma_on_z(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, x[S0]),
+                Stage::MinGain { g2 } => {
+                    brl_matrix_fixed_gamma(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, g2)
+                }
             };
-            let M = brl_matrix(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, g2);
             let n = M.nrows();
             -M - DMatrix::identity(n, n) * margin
         });
