@@ -1,30 +1,45 @@
 //! One 10 ms communication step (10 RK4 substeps of 1 ms) of each model.
+//!
+//! Criterion reports wall-clock time, which on a shared machine includes time the thread
+//! waited for a core. After the criterion run the bench also prints the thread's CPU time per
+//! step (from `/proc/thread-self/schedstat`, Linux), which excludes that waiting.
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, black_box, criterion_group};
 use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};
 
+const MODELS: [(&str, ModelKind); 2] = [
+    ("single_track_10ms", ModelKind::SingleTrack),
+    ("two_track_10ms", ModelKind::TwoTrack),
+];
+
+fn inputs() -> PlantInputs {
+    PlantInputs {
+        delta_cmd: 0.02,
+        fx_cmd: 400.0,
+        mu: 1.0,
+        grade: 0.0,
+    }
+}
+
+/// A plant warmed up into a steady turn so the tyres are loaded and slipping.
+fn warm_plant(model: ModelKind) -> Plant {
+    let p = PlantParams {
+        model,
+        ..PlantParams::default()
+    };
+    let mut plant = Plant::new(&p).expect("default parameters are valid");
+    for _ in 0..300 {
+        plant.step(&inputs(), 0.01).expect("step");
+    }
+    plant
+}
+
 fn bench_step(c: &mut Criterion) {
-    for (name, model) in [
-        ("single_track_10ms", ModelKind::SingleTrack),
-        ("two_track_10ms", ModelKind::TwoTrack),
-    ] {
-        let p = PlantParams {
-            model,
-            ..PlantParams::default()
-        };
-        let mut plant = Plant::new(&p).expect("default parameters are valid");
-        let u = PlantInputs {
-            delta_cmd: 0.02,
-            fx_cmd: 400.0,
-            mu: 1.0,
-            grade: 0.0,
-        };
-        // Warm up into a steady turn so the tyres are loaded and slipping.
-        for _ in 0..300 {
-            plant.step(&u, 0.01).expect("step");
-        }
+    for (name, model) in MODELS {
+        let mut plant = warm_plant(model);
+        let u = inputs();
         c.bench_function(name, |b| {
             b.iter(|| {
                 plant.step(black_box(&u), black_box(0.01)).expect("step");
@@ -35,4 +50,35 @@ fn bench_step(c: &mut Criterion) {
 }
 
 criterion_group!(benches, bench_step);
-criterion_main!(benches);
+
+/// CPU time of this thread [ns], or None where /proc/thread-self/schedstat is unavailable.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+fn cpu_time_table() {
+    let n = 20_000;
+    println!("\nCPU time per 10 ms step (thread CPU time / {n} steps, 1 ms RK4 substeps):");
+    for (name, model) in MODELS {
+        let mut plant = warm_plant(model);
+        let u = inputs();
+        let (Some(t0), w0) = (thread_cpu_ns(), std::time::Instant::now()) else {
+            println!("  {name}: thread CPU time not available on this system");
+            continue;
+        };
+        for _ in 0..n {
+            plant.step(black_box(&u), black_box(0.01)).expect("step");
+            black_box(plant.outputs().r);
+        }
+        let cpu = (thread_cpu_ns().unwrap() - t0) as f64 / n as f64 / 1000.0;
+        let wall = w0.elapsed().as_secs_f64() / n as f64 * 1e6;
+        println!("  {name:18} cpu {cpu:7.2} us   wall {wall:7.2} us");
+    }
+}
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    cpu_time_table();
+}

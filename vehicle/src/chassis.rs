@@ -30,7 +30,10 @@ pub fn normal_force(p: &PlantParams, grade: f64) -> f64 {
 }
 
 /// Smooth sign used for Coulomb-like resistances: tanh(v/scale).
+///
+/// For |v/scale| > 20, tanh rounds to ±1 in f64, which is returned without evaluating it.
 #[inline]
 pub fn smooth_sign(v: f64, scale: f64) -> f64 {
-    (v / scale).tanh()
+    let x = v / scale;
+    if x.abs() > 20.0 { x.signum() } else { x.tanh() }
 }

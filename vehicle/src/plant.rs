@@ -350,12 +350,7 @@ impl Plant {
                     *x = rk4(x, hs, |s| single_track::eval(p, s, &held).dx);
                 }
                 Core::Two(x) => {
-                    let held = two_track::Held {
-                        delta,
-                        fx,
-                        mu: u.mu,
-                        grade: u.grade,
-                    };
+                    let held = two_track::Held::new(p, delta, fx, u.mu, u.grade);
                     *x = rk4(x, hs, |s| two_track::eval(p, s, &held).dx);
                 }
             }
@@ -430,16 +425,7 @@ impl Plant {
                 o.fx_actual = e.fx;
             }
             Core::Two(x) => {
-                let e = two_track::eval(
-                    p,
-                    x,
-                    &two_track::Held {
-                        delta,
-                        fx: fx_act,
-                        mu,
-                        grade,
-                    },
-                );
+                let e = two_track::eval(p, x, &two_track::Held::new(p, delta, fx_act, mu, grade));
                 o.ax = e.dx[3] - o.r * vy;
                 o.ay = e.dx[4] + o.r * vx;
                 o.fz = e.fz;

@@ -46,17 +46,36 @@ pub const I_FX_LAG: usize = 18;
 /// Index of the lagged total tyre force along body y.
 pub const I_FY_LAG: usize = 19;
 
-/// Inputs held over one substep.
+/// Inputs held over one substep, with the input-only terms evaluated once.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Held {
-    /// Front road-wheel steering angle after the actuator [rad].
-    pub delta: f64,
+    /// sin of the front road-wheel angle after the actuator.
+    pub sin_delta: f64,
+    /// cos of the front road-wheel angle after the actuator.
+    pub cos_delta: f64,
     /// Longitudinal force command after the actuator [N] (+ drive, − brake).
     pub fx: f64,
     /// Road friction coefficient [-].
     pub mu: f64,
-    /// Road grade [rad].
-    pub grade: f64,
+    /// Normal force m g cos(grade) [N].
+    pub normal: f64,
+    /// Grade force −m g sin(grade) [N].
+    pub grade_force: f64,
+}
+
+impl Held {
+    /// Held inputs from the actuator outputs and road inputs.
+    pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
+        let (sin_delta, cos_delta) = delta.sin_cos();
+        Held {
+            sin_delta,
+            cos_delta,
+            fx,
+            mu,
+            normal: normal_force(p, grade),
+            grade_force: grade_force(p, grade),
+        }
+    }
 }
 
 /// Derivative and the per-wheel quantities the outputs need.
@@ -100,11 +119,11 @@ pub fn initial_state(p: &PlantParams) -> State {
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
-    let normal = normal_force(p, u.grade);
+    let normal = u.normal;
     let fz = wheel_loads(p, normal, x[I_FX_LAG], x[I_FY_LAG]);
     let torques = wheel_torques(p, u.fx, &fz);
     let pos = wheel_positions(p);
-    let (sd, cd) = u.delta.sin_cos();
+    let (sd, cd) = (u.sin_delta, u.cos_delta);
     let mut dx = State::zeros();
     let mut fxw = [0.0; 4];
     let mut fyw = [0.0; 4];
@@ -137,7 +156,11 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
         let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);
         dx[I_KAPPA + i] = (-vsx - speed * kap) / sigma_k;
         dx[I_ALPHA + i] = (-vyw - speed * tan_a) / sigma_a;
-        let t_brake = torques.brake[i] * smooth_sign(omega, p.brake_omega_eps);
+        let t_brake = if torques.brake[i] > 0.0 {
+            torques.brake[i] * smooth_sign(omega, p.brake_omega_eps)
+        } else {
+            0.0
+        };
         let t_roll = p.f_roll * fz[i] * p.r_wheel * smooth_sign(omega * p.r_wheel, p.v_roll);
         dx[I_OMEGA + i] = (torques.drive[i] - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;
         fxw[i] = f.fx;
@@ -154,7 +177,7 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     dx[0] = xd;
     dx[1] = yd;
     dx[2] = r;
-    dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + grade_force(p, u.grade)) / p.m;
+    dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + u.grade_force) / p.m;
     dx[4] = -r * vx + sum_fy / p.m;
     dx[5] = sum_mz / p.iz;
     dx[I_FX_LAG] = (sum_fx - x[I_FX_LAG]) / p.tau_load;
