@@ -1,17 +1,25 @@
-//! `Plant::step` and `Plant::outputs` never allocate (counting global allocator).
+//! `Plant::step` and `Plant::outputs` never allocate (counting global allocator; only the
+//! test's own thread is counted, the harness may allocate on other threads meanwhile).
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Const-initialised, no destructor: accessing it never allocates.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
 
 // SAFETY: forwards to the system allocator unchanged and only counts calls.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
     }
@@ -38,7 +46,7 @@ fn step_does_not_allocate() {
             mu: 0.8,
             grade: 0.03,
         };
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        let before = allocations();
         let mut sum = 0.0;
         for _ in 0..200 {
             plant.step(&u, 0.01).unwrap();
@@ -46,7 +54,7 @@ fn step_does_not_allocate() {
         }
         // A refused step (rollback path) does not allocate either.
         let _ = plant.step(&PlantInputs { mu: f64::NAN, ..u }, 0.01);
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        let after = allocations();
         assert!(sum.is_finite());
         assert_eq!(
             after - before,
