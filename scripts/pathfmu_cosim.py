@@ -101,13 +101,16 @@ def run_coupled(
     t0: float = 0.0,
     progress: ProgressFn | None = None,
     stop_on_error: bool = True,
+    stop: Callable[[], bool] | None = None,
 ) -> CoSimResult:
     """Run ``scenario`` with the coupling scheme it names and record the trajectories.
 
     ``plant_outputs`` / ``controller_outputs`` are the Real variables recorded each step; they
     must include :data:`PLANT_TO_CONTROLLER` and :data:`CONTROLLER_TO_PLANT` respectively.
     If a step raises and ``stop_on_error`` is false, the rows recorded so far are returned with
-    ``error`` set (used to report a run that diverges instead of losing it).
+    ``error`` set (used to report a run that diverges instead of losing it). ``stop`` is asked
+    after every step; when it returns true the run ends normally after that step (e.g. the
+    controller reports the end of its path).
     """
     missing = [n for n in PLANT_TO_CONTROLLER if n not in plant_outputs]
     missing += [n for n in CONTROLLER_TO_PLANT if n not in controller_outputs]
@@ -173,11 +176,14 @@ def run_coupled(
             break
         if progress is not None:
             progress(k + 1, n)
+        if stop is not None and stop():
+            k += 1
+            break
     else:
         k = n
 
     completed = k
-    rows = rows[: max(completed, 0)] if error else rows
+    rows = rows[:completed]
     dtype = [(c, np.float64) for c in cols]
     data = np.zeros(len(rows), dtype=dtype)
     for j, c in enumerate(cols):
@@ -186,6 +192,6 @@ def run_coupled(
         data=data,
         plant_outputs=plant_outputs,
         controller_outputs=tuple(ctrl_cols),
-        completed_steps=completed if error else n,
+        completed_steps=completed,
         error=error,
     )

@@ -26,6 +26,8 @@ from pathfmu_metrics import Metrics, compute_metrics
 from pathfmu_scenario import Scenario, ScenarioError, named_scenarios, resolve_scenario
 
 DEFAULT_OUT = pf.REPO_ROOT / "results"
+PATH_END_OUTPUT = "path_end_reached"
+"""PathController output that tells the vehicle has reached the end of its path."""
 
 COUPLING_HELP = """\
 coupling schemes (--coupling):
@@ -150,6 +152,12 @@ def run_scenario(
     with pf.Slave(plant_info, instance_name="plant") as plant, \
             pf.Slave(controller_info, instance_name="controller", logging_on=True) as controller:
         controller.raw.setDebugLogging(True, [])
+        stop = None
+        if scenario.stop_at_path_end:
+            var = controller_info.variables.get(PATH_END_OUTPUT)
+            if var is None or var.causality != "output":
+                raise ScenarioError(f"stop_at_path_end needs a PathController output {PATH_END_OUTPUT!r}")
+            stop = lambda: bool(controller.get([PATH_END_OUTPUT])[PATH_END_OUTPUT])  # noqa: E731
         result = cosim.run_coupled(
             plant,
             controller,
@@ -160,6 +168,7 @@ def run_scenario(
             controller_start=ctrl_start,
             progress=progress,
             stop_on_error=stop_on_error,
+            stop=stop,
         )
         plant_params = _parameter_values(plant)
         ctrl_params = _parameter_values(controller)

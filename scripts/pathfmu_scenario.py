@@ -10,6 +10,7 @@ A scenario file has four parts (see ``docs/scenarios.md`` for the full reference
     controller = 1             # PathController `controller` option
     coupling = "gauss-seidel"  # or "jacobi"
     corridor = 1.0             # m, half-width of the pass/fail corridor around the path
+    stop_at_path_end = false   # end the run early when the controller reports the path's end
 
     [road]                     # VehiclePlant inputs that the scenario (not the controller) drives
     mu = 0.75                  # constant, or [[t0, mu0], [t1, mu1], ...] held piecewise constant
@@ -71,6 +72,12 @@ def _schedule(key: str, value: Any) -> Schedule:
     raise ScenarioError(f"road.{key} must be a number or a list of [time, value] pairs, got {value!r}")
 
 
+def _bool(key: str, value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ScenarioError(f"scenario.{key} must be true or false, got {value!r}")
+    return value
+
+
 def schedule_value(schedule: Schedule, t: float) -> float:
     """Value of a piecewise-constant :data:`Schedule` at time ``t`` (first value before t0)."""
     value = schedule[0][1]
@@ -92,6 +99,7 @@ class Scenario:
     controller: int = 1
     coupling: str = "gauss-seidel"
     corridor: float = 1.0
+    stop_at_path_end: bool = False
     description: str = ""
     mu: Schedule = ((0.0, 1.0),)
     grade: Schedule = ((0.0, 0.0),)
@@ -143,6 +151,7 @@ class Scenario:
                 "controller": self.controller,
                 "coupling": self.coupling,
                 "corridor": self.corridor,
+                "stop_at_path_end": self.stop_at_path_end,
                 "source": self.source,
             },
             "road": {"mu": [list(p) for p in self.mu], "grade": [list(p) for p in self.grade]},
@@ -152,7 +161,8 @@ class Scenario:
 
 
 _ALLOWED_SECTIONS = {"scenario", "road", "plant", "controller"}
-_ALLOWED_SCENARIO_KEYS = {"name", "description", "duration", "step", "controller", "coupling", "corridor"}
+_ALLOWED_SCENARIO_KEYS = {"name", "description", "duration", "step", "controller", "coupling", "corridor",
+                          "stop_at_path_end"}
 
 
 def _resolve_path_value(value: Any, base: Path) -> Any:
@@ -192,6 +202,7 @@ def scenario_from_dict(data: Mapping[str, Any], base: Path | None = None, source
             controller=sc.get("controller", 1),
             coupling=str(sc.get("coupling", "gauss-seidel")),
             corridor=float(sc.get("corridor", 1.0)),
+            stop_at_path_end=_bool("stop_at_path_end", sc.get("stop_at_path_end", False)),
             mu=_schedule("mu", road.get("mu", 1.0)),
             grade=_schedule("grade", road.get("grade", 0.0)),
             plant=dict(data.get("plant", {})),

@@ -177,3 +177,13 @@ def test_progress_callback_reaches_n() -> None:
     cosim.run_coupled(PointMassPlant(), SpeedController(), _scenario(duration=0.1), PLANT_OUT,
                       CTRL_OUT, {}, {}, progress=lambda k, n: seen.append((k, n)))
     assert seen[-1] == (10, 10) and len(seen) == 10
+
+
+def test_stop_predicate_ends_the_run_normally() -> None:
+    plant, ctrl = PointMassPlant(), SpeedController()
+    res = cosim.run_coupled(plant, ctrl, _scenario(), PLANT_OUT, CTRL_OUT, {}, {},
+                            stop=lambda: plant.x >= 1.0)
+    assert res.error is None
+    # x reaches 1 m after the step that started at the last recorded row
+    assert plant.x >= 1.0 and res.data["X"][-1] < 1.0
+    assert res.completed_steps == len(res.data) == len(plant.steps)
