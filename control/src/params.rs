@@ -8,6 +8,7 @@ use std::fmt;
 
 use crate::feedforward::{Feedforward, understeer_gradient};
 use crate::limits::SteeringLimits;
+use crate::lmi::{DesignModel, SynthesisError, SynthesisOptions, SynthesisResult, synthesize};
 use crate::rbf_smc::RbfSmcParams;
 use crate::smc::{ExpReachingSmc, ReachingLaw, SurfaceParams};
 use crate::speed_profile::SpeedProfileParams;
@@ -113,8 +114,10 @@ pub struct ControllerParams {
     pub vx_min: f64,
     /// `vx_max`: upper end of the scheduling polytope (eq. 18) [m/s]. Default 30.
     pub vx_max: f64,
-    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) [-]. Default 1.3
-    /// (errata 12 suggests 1.2–1.5).
+    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) [-]. Default 2.5, the
+    /// synthesis default: errata 12 suggests 1.2–1.5, but with 1.3 the minimum-energy gains
+    /// destabilise the loop with the plant's 0.1 s steering lag + 0.05 s dead time (errata 14;
+    /// see [`crate::lmi`]).
     pub gamma_factor: f64,
     /// `t_preview`: feedforward preview time Δt (eq. 7–8) [s]. Default 0.3: the mean-curvature
     /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag.
@@ -132,6 +135,9 @@ pub struct ControllerParams {
     pub drive_share: f64,
     /// `ax_max`: comfort cap on the profile's |a_x| [m/s²]. Default 3.0.
     pub ax_max: f64,
+    /// `profile_smoothing`: window of the speed profile's jerk smoothing [m] (not in the paper,
+    /// see [`crate::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
+    pub profile_smoothing: f64,
     /// `Fx_max`: largest force command [N]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
     /// friction-limited traction of the test cases).
     pub fx_max: f64,
@@ -150,9 +156,11 @@ pub struct ControllerParams {
     /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) [1/m]. Default 5: learns a 0.3 m/s² resistance
     /// within a few seconds at S ≈ 0.03 m/s.
     pub sigma_w: f64,
-    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) [s²/(kg²·m)]. Default 3e-6:
-    /// σ_m F_x² ≈ 10 1/s at 1.8 kN, so mass dominates the adaptation while accelerating and the
-    /// disturbance (σ_w) at cruise.
+    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) [s²/(kg²·m)]. Default 1e-6:
+    /// σ_m F_x² ≈ 3 1/s at 1.8 kN, so mass dominates the adaptation while accelerating hard and the
+    /// disturbance (σ_w) at cruise. 3e-6 learned faster on a point mass but, with the plant's
+    /// 0.15 s force lag, read the lag at the braking onset as mass (m̂ up to 1840 kg on the `ramp`,
+    /// tyre utilisation > 1).
     pub sigma_m: f64,
     /// `rbf_step_e`: spacing of the node centres along e_x [m/s]. Default 0.5.
     pub rbf_step_e: f64,
@@ -160,7 +168,9 @@ pub struct ControllerParams {
     pub rbf_step_i: f64,
     /// `rbf_width`: Gaussian width b (eq. 42). Default 1.0.
     pub rbf_width: f64,
-    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) [m/s]. Default 0.005.
+    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) [m/s]. Default 0.005 (0.1 Φ).
+    /// Larger zones hide small mass errors: the steady boundary-layer offset of S at cruise
+    /// (≈ 0.02 m/s) then sits inside the zone and a 10 % lighter point mass stops adapting.
     pub dead_zone: f64,
     /// `leakage`: σ-modification rate towards the initial weights [1/s]. Default 0.
     pub leakage: f64,
@@ -177,7 +187,9 @@ pub struct ControllerParams {
     pub lqr_q_vy: f64,
     /// `lqr_q_r`: LQR weight on r² [s²/rad²]. Default 0.
     pub lqr_q_r: f64,
-    /// `lqr_r`: LQR weight on δ_fb² [1/rad²]. Default 1.0.
+    /// `lqr_r`: LQR weight on δ_fb² [1/rad²]. Default 10: with Apollo's R = 1 the gains ignore the
+    /// plant's 0.05 s steering dead time + 0.1 s lag and the DLC at 25 m/s oscillates out of the
+    /// lane (errata 14); R = 10 is the smallest of {1, 5, 10, 20, 50} that was well damped.
     pub lqr_r: f64,
     /// `k_stanley`: Stanley cross-track gain k in atan(k e/(k_soft + v)) [1/s]. Default 1.0.
     pub k_stanley: f64,
@@ -208,7 +220,7 @@ impl Default for ControllerParams {
             track: 1.675,
             vx_min: 5.0,
             vx_max: 30.0,
-            gamma_factor: 1.3,
+            gamma_factor: 2.5,
             t_preview: 0.3,
             s_delta: 0.9,
             sf_v: 0.95,
@@ -216,6 +228,7 @@ impl Default for ControllerParams {
             delta_max: 0.6,
             drive_share: 0.64,
             ax_max: 3.0,
+            profile_smoothing: 10.0,
             fx_max: 8000.0,
             fx_min: -15000.0,
             xi: 1.0,
@@ -224,7 +237,7 @@ impl Default for ControllerParams {
             phi: 0.05,
             int_max: 5.0,
             sigma_w: 5.0,
-            sigma_m: 3e-6,
+            sigma_m: 1e-6,
             rbf_step_e: 0.5,
             rbf_step_i: 0.5,
             rbf_width: 1.0,
@@ -236,7 +249,7 @@ impl Default for ControllerParams {
             lqr_q_epsi: 1.0,
             lqr_q_vy: 0.0,
             lqr_q_r: 0.0,
-            lqr_r: 1.0,
+            lqr_r: 10.0,
             k_stanley: 1.0,
             k_soft: 1.0,
             k_yaw: 0.05,
@@ -257,6 +270,67 @@ fn check(name: &'static str, value: f64, ok: bool, requirement: &str) -> Result<
 }
 
 impl ControllerParams {
+    /// Set a parameter by its FMU name (`Cf0`, `Iz_nom`, `S_delta`, `Fx_max`, …; booleans and the
+    /// integer `controller` as numbers). Returns false for an unknown name. No validation here:
+    /// call [`ControllerParams::validate`] afterwards.
+    pub fn set(&mut self, name: &str, value: f64) -> bool {
+        match name {
+            "controller" => self.controller = value as i32,
+            "v_cruise" => self.v_cruise = value,
+            "mu_est" => self.mu_est = value,
+            "m_nom" => self.m_nom = value,
+            "Iz_nom" => self.iz_nom = value,
+            "m_min" => self.m_min = value,
+            "m_max" => self.m_max = value,
+            "Iz_min" => self.iz_min = value,
+            "Iz_max" => self.iz_max = value,
+            "lf" => self.lf = value,
+            "lr" => self.lr = value,
+            "Cf0" => self.cf0 = value,
+            "Cr0" => self.cr0 = value,
+            "C_unc" => self.c_unc = value,
+            "h_g" => self.h_g = value,
+            "track" => self.track = value,
+            "vx_min" => self.vx_min = value,
+            "vx_max" => self.vx_max = value,
+            "gamma_factor" => self.gamma_factor = value,
+            "t_preview" => self.t_preview = value,
+            "S_delta" => self.s_delta = value,
+            "sf_v" => self.sf_v = value,
+            "sf_ax" => self.sf_ax = value,
+            "delta_max" => self.delta_max = value,
+            "drive_share" => self.drive_share = value,
+            "ax_max" => self.ax_max = value,
+            "profile_smoothing" => self.profile_smoothing = value,
+            "Fx_max" => self.fx_max = value,
+            "Fx_min" => self.fx_min = value,
+            "xi" => self.xi = value,
+            "eta" => self.eta = value,
+            "k_s" => self.k_s = value,
+            "phi" => self.phi = value,
+            "int_max" => self.int_max = value,
+            "sigma_w" => self.sigma_w = value,
+            "sigma_m" => self.sigma_m = value,
+            "rbf_step_e" => self.rbf_step_e = value,
+            "rbf_step_i" => self.rbf_step_i = value,
+            "rbf_width" => self.rbf_width = value,
+            "dead_zone" => self.dead_zone = value,
+            "leakage" => self.leakage = value,
+            "w_max" => self.w_max = value,
+            "smc2_literal" => self.smc2_literal = value != 0.0,
+            "lqr_q_ey" => self.lqr_q_ey = value,
+            "lqr_q_epsi" => self.lqr_q_epsi = value,
+            "lqr_q_vy" => self.lqr_q_vy = value,
+            "lqr_q_r" => self.lqr_q_r = value,
+            "lqr_r" => self.lqr_r = value,
+            "k_stanley" => self.k_stanley = value,
+            "k_soft" => self.k_soft = value,
+            "k_yaw" => self.k_yaw = value,
+            _ => return false,
+        }
+        true
+    }
+
     /// The controller kind, if `controller` is valid.
     pub fn kind(&self) -> Option<ControllerKind> {
         ControllerKind::from_index(self.controller)
@@ -384,6 +458,7 @@ impl ControllerParams {
             ("sigma_m", p.sigma_m),
             ("dead_zone", p.dead_zone),
             ("leakage", p.leakage),
+            ("profile_smoothing", p.profile_smoothing),
             ("lqr_q_vy", p.lqr_q_vy),
             ("lqr_q_r", p.lqr_q_r),
             ("k_yaw", p.k_yaw),
@@ -399,6 +474,46 @@ impl ControllerParams {
             )?;
         }
         Ok(())
+    }
+
+    /// The LMI design model for controller `kind` (Sect. 3.2): controller 1 (and any other kind)
+    /// uses the full box m ∈ [m_min, m_max], Iz ∈ [Iz_min, Iz_max]; controller 2 (the paper's
+    /// comparison, Sect. 4) only the cornering-stiffness uncertainty, with m = m_nom and
+    /// Iz = Iz_nom fixed.
+    pub fn design_model(&self, kind: ControllerKind) -> DesignModel {
+        let (m_min, m_max, iz_min, iz_max) = match kind {
+            ControllerKind::Comparison => (self.m_nom, self.m_nom, self.iz_nom, self.iz_nom),
+            _ => (self.m_min, self.m_max, self.iz_min, self.iz_max),
+        };
+        DesignModel {
+            m_min,
+            m_max,
+            iz_min,
+            iz_max,
+            lf: self.lf,
+            lr: self.lr,
+            cf0: self.cf0,
+            cr0: self.cr0,
+            c_unc: self.c_unc,
+            vx_min: self.vx_min,
+            vx_max: self.vx_max,
+        }
+    }
+
+    /// Synthesis options: the defaults of [`SynthesisOptions`] with `gamma_factor` from here.
+    pub fn synthesis_options(&self) -> SynthesisOptions {
+        SynthesisOptions {
+            gamma_factor: self.gamma_factor,
+            ..SynthesisOptions::default()
+        }
+    }
+
+    /// Run the LMI synthesis for this controller (controllers 1 and 2; `None` for 3 and 4, which
+    /// need no LMI gains). The result is verified by [`crate::lmi::synthesize`].
+    pub fn synthesize(&self) -> Option<Result<SynthesisResult, SynthesisError>> {
+        let kind = self.kind()?;
+        kind.needs_lmi_gains()
+            .then(|| synthesize(&self.design_model(kind), &self.synthesis_options()))
     }
 
     /// Wheelbase L = lf + lr [m].
@@ -436,6 +551,7 @@ impl ControllerParams {
             sf_ax: self.sf_ax,
             drive_share: self.drive_share,
             ax_max: self.ax_max,
+            smoothing: self.profile_smoothing,
         }
     }
 
@@ -541,6 +657,37 @@ mod tests {
             .validate()
             .unwrap_err();
         assert_eq!(e.name, "Fx_min");
+    }
+
+    #[test]
+    fn design_models_per_controller() {
+        let d = ControllerParams::default();
+        let m1 = d.design_model(ControllerKind::Integrated);
+        assert_eq!(
+            (m1.m_min, m1.m_max, m1.iz_min, m1.iz_max),
+            (1200.0, 1600.0, 1081.0, 1900.0)
+        );
+        let m2 = d.design_model(ControllerKind::Comparison);
+        assert_eq!(
+            (m2.m_min, m2.m_max, m2.iz_min, m2.iz_max),
+            (1200.0, 1200.0, 1081.0, 1081.0)
+        );
+        assert_eq!((m2.c_unc, m2.cf0, m2.vx_min), (0.3, 160_000.0, 5.0));
+        assert!(
+            ControllerParams { controller: 4, ..d }
+                .synthesize()
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn set_by_fmu_name() {
+        let mut p = ControllerParams::default();
+        assert!(p.set("Cf0", 1.0e5) && p.cf0 == 1.0e5);
+        assert!(p.set("controller", 3.0) && p.controller == 3);
+        assert!(p.set("smc2_literal", 1.0) && p.smc2_literal);
+        assert!(p.set("Iz_nom", 1500.0) && p.iz_nom == 1500.0);
+        assert!(!p.set("no_such_parameter", 1.0));
     }
 
     #[test]

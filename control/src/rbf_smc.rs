@@ -167,7 +167,7 @@ mod tests {
             k_s: 1.5,
             phi: 0.05,
             sigma_w: 5.0,
-            sigma_m: 3e-6,
+            sigma_m: 1e-6,
             center_step: [0.5, 0.5],
             width: 1.0,
             dead_zone: 0.005,
@@ -198,7 +198,7 @@ mod tests {
         assert!((tau - p.tau0).abs() < 1e-18);
     }
 
-    /// Reference: cruise 10 s, accelerate 5 s at 1 m/s², cruise 10 s, brake 5 s at 1.5 m/s², cruise;
+    /// Reference: cruise 10 s, accelerate 5 s at 2 m/s², cruise 10 s, brake 5 s at 2 m/s², cruise;
     /// point mass of unknown mass with quadratic drag and rolling resistance.
     struct Run {
         v_end: f64,
@@ -229,13 +229,13 @@ mod tests {
             let (vr, ar) = if t < 10.0 {
                 (15.0, 0.0)
             } else if t < 15.0 {
-                (15.0 + (t - 10.0), 1.0)
+                (15.0 + 2.0 * (t - 10.0), 2.0)
             } else if t < 25.0 {
-                (20.0, 0.0)
+                (25.0, 0.0)
             } else if t < 30.0 {
-                (20.0 - 1.5 * (t - 25.0), -1.5)
+                (25.0 - 2.0 * (t - 25.0), -2.0)
             } else {
-                (12.5, 0.0)
+                (15.0, 0.0)
             };
             let o = p.step(
                 &mut st,
@@ -271,7 +271,7 @@ mod tests {
     #[test]
     fn drives_heavier_point_mass_and_mass_estimate_rises_when_accelerating_and_braking() {
         let r = run(1410.0);
-        assert!((r.v_end - 12.5).abs() < 0.02, "final speed {}", r.v_end);
+        assert!((r.v_end - 15.0).abs() < 0.02, "final speed {}", r.v_end);
         assert!(r.e_max < 0.3, "max speed error {}", r.e_max);
         assert!(
             r.m_after_acc > r.m_before_acc + 20.0,
@@ -295,7 +295,7 @@ mod tests {
     #[test]
     fn drives_lighter_point_mass_and_mass_estimate_falls_when_accelerating_and_braking() {
         let r = run(1100.0);
-        assert!((r.v_end - 12.5).abs() < 0.02, "final speed {}", r.v_end);
+        assert!((r.v_end - 15.0).abs() < 0.02, "final speed {}", r.v_end);
         assert!(r.e_max < 0.3, "max speed error {}", r.e_max);
         assert!(
             r.m_after_acc < r.m_before_acc - 10.0,

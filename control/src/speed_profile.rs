@@ -3,9 +3,17 @@
 //! The friction ellipse √(a_x² + a_y²) ≤ μ g (eq. 51) with a_y = vx² ρ (eq. 52) gives
 //! - the curvature limit v_max(s) = sf_v √(μ g/|ρ(s)|) (eq. 53–54), capped by the cruise speed;
 //! - the admissible longitudinal acceleration magnitude
-//!   a_max(v, ρ) = sf_ax √(max(0, (μ g)² − (v² ρ)²)) (eq. 55; errata 22: a bound on acceleration, with
-//!   max(0, ·) under the root). For traction (speeding up) it is scaled by the driven axle's static
-//!   load share `drive_share` (errata 23); braking uses all four wheels.
+//!   a_max(v, ρ) = sf_ax √(max(0, (μ_s g)² − (v² ρ)²)) (eq. 55; errata 22: a bound on acceleration,
+//!   with max(0, ·) under the root). For traction (speeding up) it is scaled by the driven axle's
+//!   static load share `drive_share` (errata 23); braking uses all four wheels.
+//!
+//! **Deviation from eq. (55):** the ellipse uses μ_s = sf_v²·μ instead of μ, i.e. the same share of
+//! the friction that the curvature limit itself uses (sf_v² = 90 % lateral at v_max). With the full
+//! μ g of eq. (55), braking continues into the clothoid at up to ≈ 97 % of μ g combined, and in
+//! closed loop with the two-track plant (load transfer, actuator lag) the most loaded tyre
+//! saturated (utilisation 1.1–1.5 on the `ramp` at μ = 0.35). With μ_s the combined demand never
+//! exceeds sf_v² μ g, and the deceleration is done before and early in the turn-in. The curvature
+//! limit of eq. (53) is unchanged (v_max ≈ 11.8 m/s on the `ramp` arc).
 //!
 //! Instead of evaluating eq. (56)–(57) only at the vehicle's position, the profile is computed once
 //! along s on the path's samples (issue 4):
@@ -18,6 +26,9 @@
 //! - **forward pass** (acceleration out of the turn and from the entry speed):
 //!   v_{i+1} = min(v_{i+1}, √(v_i² + 2 a_max,traction Δs)), started from the vehicle's entry speed at
 //!   its first projected s (the vehicle's speed at the first control step).
+//!
+//! - **smoothing** of corners of the profile (jerk), see [`SpeedProfile::set_entry`] (not in the
+//!   paper).
 //!
 //! a_max is evaluated at both ends of each interval with the larger |ρ| and the larger candidate
 //! speed, so the discrete profile stays inside the ellipse. Outputs at s: vx_ref(s) (linear
@@ -42,6 +53,8 @@ pub struct SpeedProfileParams {
     pub drive_share: f64,
     /// Comfort cap on |a_x| of the profile [m/s²] (in addition to the friction ellipse).
     pub ax_max: f64,
+    /// Width w of the smoothing window [m]; 0 disables smoothing (see [`SpeedProfile::set_entry`]).
+    pub smoothing: f64,
 }
 
 /// A speed profile on the path's samples.
@@ -54,8 +67,10 @@ pub struct SpeedProfile {
     kabs: Vec<f64>,
     /// Curvature- and cruise-limited speed after the backward pass [m/s].
     v_backward: Vec<f64>,
-    /// Final profile after the forward pass [m/s].
+    /// Final profile after the forward pass and smoothing [m/s].
     v: Vec<f64>,
+    /// Scratch buffer for the smoothing (no allocation in `set_entry`).
+    work: Vec<f64>,
 }
 
 impl SpeedProfileParams {
@@ -69,9 +84,10 @@ impl SpeedProfileParams {
         }
     }
 
-    /// Admissible |a_x| at speed v and curvature |ρ| (eq. 55, errata 22), times `share`.
+    /// Admissible |a_x| at speed v and curvature |ρ| (eq. 55 with μ_s = sf_v² μ, errata 22; see
+    /// the module doc), times `share`.
     pub fn a_limit(&self, v: f64, kappa_abs: f64, share: f64) -> f64 {
-        let mg = self.mu * G_ACC;
+        let mg = self.sf_v * self.sf_v * self.mu * G_ACC;
         let ay = v * v * kappa_abs;
         (self.sf_ax * share * (mg * mg - ay * ay).max(0.0).sqrt()).min(self.ax_max)
     }
@@ -99,6 +115,7 @@ impl SpeedProfile {
             s,
             kabs,
             v: vb.clone(),
+            work: vb.clone(),
             v_backward: vb,
         };
         p.set_entry(0.0, params.v_cruise);
@@ -110,8 +127,8 @@ impl SpeedProfile {
         &self.params
     }
 
-    /// Forward pass from the entry speed `v_entry` [m/s] at arc length `s_entry` [m] (no
-    /// allocation). Before s_entry the profile is the backward-pass profile.
+    /// Forward pass from the entry speed `v_entry` [m/s] at arc length `s_entry` [m], then the
+    /// smoothing below (no allocation). Before s_entry the profile is the backward-pass profile.
     pub fn set_entry(&mut self, s_entry: f64, v_entry: f64) {
         let n = self.s.len();
         self.v.copy_from_slice(&self.v_backward);
@@ -132,6 +149,50 @@ impl SpeedProfile {
             let a2 = self.params.a_limit(cand, k, self.params.drive_share);
             let reach = (self.v[i] * self.v[i] + 2.0 * a1.min(a2) * ds).sqrt();
             self.v[i + 1] = self.v[i + 1].min(reach);
+        }
+        self.smooth();
+    }
+
+    /// Jerk smoothing of the profile (a choice of pathfmu, not in the paper): the latest-braking
+    /// profile has corners in v(s) where the deceleration jumps (e.g. from 0 to −2.2 m/s² at the
+    /// braking point), which a vehicle with actuator lag cannot follow and which the τ̂ adaptation
+    /// then misreads as mass. With half-width h = w/2, v²(s) is replaced by the moving average
+    /// over [s − h, s + h] of the moving minimum over [t − h, t + h] of v². Every window of the
+    /// minimum contains s, so the result is ≤ the unsmoothed profile everywhere (all speed limits
+    /// hold), and v² is continuously differentiable across former corners (the acceleration
+    /// ramps over ≈ w instead of jumping).
+    fn smooth(&mut self) {
+        let h = 0.5 * self.params.smoothing;
+        if h <= 0.0 {
+            return;
+        }
+        let n = self.s.len();
+        let (mut lo, mut hi) = (0usize, 0usize);
+        for i in 0..n {
+            while self.s[i] - self.s[lo] > h {
+                lo += 1;
+            }
+            while hi + 1 < n && self.s[hi + 1] - self.s[i] <= h {
+                hi += 1;
+            }
+            let mut m = f64::INFINITY;
+            for vj in &self.v[lo..=hi] {
+                m = m.min(vj * vj);
+            }
+            self.work[i] = m;
+        }
+        let (mut lo, mut hi, mut sum) = (0usize, 0usize, self.work[0]);
+        for i in 0..n {
+            while hi + 1 < n && self.s[hi + 1] - self.s[i] <= h {
+                hi += 1;
+                sum += self.work[hi];
+            }
+            while self.s[i] - self.s[lo] > h {
+                sum -= self.work[lo];
+                lo += 1;
+            }
+            let mean = (sum / (hi - lo + 1) as f64).max(0.0);
+            self.v[i] = mean.sqrt().min(self.v[i]);
         }
     }
 
@@ -176,6 +237,7 @@ mod tests {
             sf_ax: 0.85,
             drive_share: 1.0,
             ax_max: 10.0,
+            smoothing: 10.0,
         }
     }
 
@@ -204,8 +266,9 @@ mod tests {
                 );
             }
         }
-        assert!(worst <= 1.0, "friction utilisation {worst}");
-        assert!(worst > 0.8, "the profile should use the ellipse: {worst}");
+        // Combined demand within sf_v² μ g (module doc), and the ellipse is actually used.
+        assert!(worst <= 0.95 * 0.95 + 1e-9, "friction utilisation {worst}");
+        assert!(worst > 0.85, "the profile should use the ellipse: {worst}");
         // On the arc the profile is the curvature limit.
         let mid_arc = 140.0 + RAMP_RADIUS * std::f64::consts::FRAC_PI_4;
         let (va, aa) = prof.reference(mid_arc);
@@ -229,13 +292,44 @@ mod tests {
             .find(|(_, v)| **v < 15.0 - 1e-9)
             .map(|(s, _)| *s)
             .unwrap();
-        let a = 0.85 * 0.35 * G_ACC;
+        let a = 0.85 * 0.95 * 0.95 * 0.35 * G_ACC;
         // Lower bound of the distance needed (straight-line braking, ignores the clothoid's
         // reduced deceleration): (15² − 11.8²)/(2a) before the arc start at s = 140 m.
         let vmax_arc = 0.95 * (0.35 * G_ACC * RAMP_RADIUS).sqrt();
         let d_min = (15.0f64.powi(2) - vmax_arc.powi(2)) / (2.0 * a);
         assert!(s_first < 140.0 - d_min, "braking starts at {s_first}");
         assert!(s_first > 60.0, "braking starts too early at {s_first}");
+    }
+
+    #[test]
+    fn smoothing_stays_below_unsmoothed_profile_and_limits_jerk() {
+        let path = ramp();
+        let raw = SpeedProfile::new(
+            &path,
+            SpeedProfileParams {
+                smoothing: 0.0,
+                ..params(0.35, 15.0)
+            },
+        );
+        let smooth = SpeedProfile::new(&path, params(0.35, 15.0));
+        let (vr, vs) = (raw.v_samples(), smooth.v_samples());
+        assert!(vr.iter().zip(vs).all(|(r, s)| *s <= *r + 1e-12));
+        // Largest change of a_x between neighbouring samples: a jump without smoothing.
+        let jump = |p: &SpeedProfile| {
+            let s = p.s_samples();
+            let a: Vec<f64> = (0..s.len() - 1)
+                .map(|i| p.reference(0.5 * (s[i] + s[i + 1])).1)
+                .collect();
+            a.windows(2)
+                .map(|w| (w[1] - w[0]).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!(jump(&raw) > 1.0, "raw profile jump {}", jump(&raw));
+        assert!(
+            jump(&smooth) < 0.2,
+            "smoothed profile jump {}",
+            jump(&smooth)
+        );
     }
 
     #[test]
