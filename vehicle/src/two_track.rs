@@ -9,7 +9,10 @@
 //!   (vxw, vyw); longitudinal slip velocity Vsx = vxw − ω R;
 //! - relaxation (Pacejka Sect. 7.2, first-order, in slip form): σκ κ̇' + |vxw| κ' = −Vsx,
 //!   σα ṫ' + |vxw| t' = −vyw. In steady state κ' = −Vsx/|vxw| and t' = −vyw/|vxw|; at
-//!   standstill these are tyre deflections (springs), so there is no 1/v singularity;
+//!   standstill these are tyre deflections (springs), so there is no 1/v singularity. The
+//!   relaxation lengths are σ = max(σ0·g, σ_min) with g the pure-slip secant ratio
+//!   F0(s)/(K s) ∈ (0, 1] of the MF curve (nonlinear relaxation: the carcass deflection σ·s
+//!   = F/C stays bounded when the tyre slides, so a stopped car does not spring back);
 //! - low-speed damping (below `v_low`, weight w = ½(1 + cos(π|vxw|/v_low))):
 //!   κ = κ' − w c_low Vsx / Kxκ, tan α = t' − w c_low vyw / Kyα;
 //! - forces (Fx, Fy) = MF 5.2 combined slip (κ, tan α, Fz, μ) ([`crate::tyre`]), rotated by δᵢ
@@ -23,6 +26,7 @@ use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_si
 use crate::drivetrain::wheel_torques;
 use crate::load_transfer::wheel_loads;
 use crate::params::PlantParams;
+use crate::tyre::SIGMA_MIN;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
@@ -42,17 +46,36 @@ pub const I_FX_LAG: usize = 18;
 /// Index of the lagged total tyre force along body y.
 pub const I_FY_LAG: usize = 19;
 
-/// Inputs held over one substep.
+/// Inputs held over one substep, with the input-only terms evaluated once.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Held {
-    /// Front road-wheel steering angle after the actuator [rad].
-    pub delta: f64,
+    /// sin of the front road-wheel angle after the actuator.
+    pub sin_delta: f64,
+    /// cos of the front road-wheel angle after the actuator.
+    pub cos_delta: f64,
     /// Longitudinal force command after the actuator [N] (+ drive, − brake).
     pub fx: f64,
     /// Road friction coefficient [-].
     pub mu: f64,
-    /// Road grade [rad].
-    pub grade: f64,
+    /// Normal force m g cos(grade) [N].
+    pub normal: f64,
+    /// Grade force −m g sin(grade) [N].
+    pub grade_force: f64,
+}
+
+impl Held {
+    /// Held inputs from the actuator outputs and road inputs.
+    pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
+        let (sin_delta, cos_delta) = delta.sin_cos();
+        Held {
+            sin_delta,
+            cos_delta,
+            fx,
+            mu,
+            normal: normal_force(p, grade),
+            grade_force: grade_force(p, grade),
+        }
+    }
 }
 
 /// Derivative and the per-wheel quantities the outputs need.
@@ -96,11 +119,11 @@ pub fn initial_state(p: &PlantParams) -> State {
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
-    let normal = normal_force(p, u.grade);
+    let normal = u.normal;
     let fz = wheel_loads(p, normal, x[I_FX_LAG], x[I_FY_LAG]);
     let torques = wheel_torques(p, u.fx, &fz);
     let pos = wheel_positions(p);
-    let (sd, cd) = u.delta.sin_cos();
+    let (sd, cd) = (u.sin_delta, u.cos_delta);
     let mut dx = State::zeros();
     let mut fxw = [0.0; 4];
     let mut fyw = [0.0; 4];
@@ -128,10 +151,16 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
         };
         let kappa_in = kap - w * p.c_low * vsx / lt.kx.max(1.0);
         let tan_in = tan_a - w * p.c_low * vyw / lt.ky.max(1.0);
-        let f = tyre.forces(&lt, kappa_in, tan_in, u.mu);
-        dx[I_KAPPA + i] = (-vsx - speed * kap) / lt.sigma_kappa;
-        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / lt.sigma_alpha;
-        let t_brake = torques.brake[i] * smooth_sign(omega, p.brake_omega_eps);
+        let (f, gx, gy) = tyre.forces_and_secants(&lt, kappa_in, tan_in, u.mu);
+        let sigma_k = (lt.sigma_kappa * gx).max(SIGMA_MIN);
+        let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);
+        dx[I_KAPPA + i] = (-vsx - speed * kap) / sigma_k;
+        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / sigma_a;
+        let t_brake = if torques.brake[i] > 0.0 {
+            torques.brake[i] * smooth_sign(omega, p.brake_omega_eps)
+        } else {
+            0.0
+        };
         let t_roll = p.f_roll * fz[i] * p.r_wheel * smooth_sign(omega * p.r_wheel, p.v_roll);
         dx[I_OMEGA + i] = (torques.drive[i] - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;
         fxw[i] = f.fx;
@@ -148,7 +177,7 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     dx[0] = xd;
     dx[1] = yd;
     dx[2] = r;
-    dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + grade_force(p, u.grade)) / p.m;
+    dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + u.grade_force) / p.m;
     dx[4] = -r * vx + sum_fy / p.m;
     dx[5] = sum_mz / p.iz;
     dx[I_FX_LAG] = (sum_fx - x[I_FX_LAG]) / p.tau_load;
