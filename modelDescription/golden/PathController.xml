@@ -1,0 +1,511 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{09aab66b-7a08-295f-eac3-a073442bf124}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/rad">
+      <BaseUnit kg="1" m="1" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings (always reported when enabled)"/>
+    <Category name="logStatusDiscard" description="Discarded steps and the reason"/>
+    <Category name="logStatusError" description="Errors: invalid calls, arguments and failed computations (always logged)"/>
+    <Category name="logStatusFatal" description="Fatal errors, e.g. an internal panic (always logged)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logEvents" description="Model events: initialization summary, parameter changes"/>
+    <Category name="logSynthesis" description="LMI synthesis summary: status, iterations, time, gamma, gains, verification margins"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="12" tolerance="1e-6" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="X" valueReference="0" description="Measured ground x position of the CG (plant output X)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="Y" valueReference="1" description="Measured ground y position of the CG (plant output Y)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="psi" valueReference="2" description="Measured yaw angle (plant output psi)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="vx" valueReference="3" description="Measured longitudinal velocity (plant output vx)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="vy" valueReference="4" description="Measured lateral velocity, + left (plant output vy)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="r" valueReference="5" description="Measured yaw rate (plant output r)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="delta_cmd" valueReference="6" description="Front road-wheel angle command after the limits (eq. 37-39), to the plant&apos;s delta_cmd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="Fx_cmd" valueReference="7" description="Total longitudinal force command (eq. 45 / 58), to the plant&apos;s Fx_cmd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="e_y" valueReference="8" description="Lateral error to the closest path point, + vehicle left of the path (eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="e_psi" valueReference="9" description="Heading error psi - psi_d wrapped to (-pi, pi] (eq. 10)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="s" valueReference="10" description="Arc length of the closest path point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="kappa" valueReference="11" description="Path curvature at s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="kappa_preview" valueReference="12" description="Mean curvature over the preview window used by the feedforward (eq. 8, errata 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="vx_ref" valueReference="13" description="Reference speed from the safe speed profile (eq. 51-57)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="ax_ref" valueReference="14" description="Reference acceleration from the safe speed profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="e_x" valueReference="15" description="Speed error vx_ref - vx (eq. 44)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="delta_ffw" valueReference="16" description="Feedforward steering angle (eq. 9, errata 1-3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="delta_fb" valueReference="17" description="Feedback steering angle (eq. 36, or the baseline&apos;s law)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="delta_limit" valueReference="18" description="Magnitude bound on the steering command (eq. 38-39, errata 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="m_hat" valueReference="19" description="Mass estimate 1/tau_hat (eq. 41; controller 2: m_nom)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="w5_hat" valueReference="20" description="Disturbance estimate w5_hat (eq. 41; controller 2: 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="S" valueReference="21" description="Sliding variable S = e_x + xi * int(e_x) (eq. 44)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="int_ex" valueReference="22" description="Integral of the speed error (anti-windup clamped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="path_end" valueReference="23" description="The vehicle has reached the end of the path (the next doStep returns fmi2Discard with fmi2Terminated = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="controller" valueReference="24" description="1 = the paper&apos;s integrated controller (robust LMI + RBF-SMC), 2 = the paper&apos;s controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="path" valueReference="25" description="Reference path: &apos;dlc&apos; (double lane change), &apos;ramp&apos; (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU&apos;s resources, then the working directory)" causality="parameter" variability="fixed" initial="exact">
+      <String start="dlc"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="formulation" valueReference="26" description="LMI formulation: 1 = exact vertex LMIs (errata 11), 2 = the paper&apos;s Theorem 1 as printed (eq. 28; infeasible for the paper&apos;s uncertainty set, errata 10)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="smc2_literal" valueReference="27" description="Controller 2 uses eq. 58 literally (eta, k_s in N) instead of the fair reading scaled by m_nom (errata 21)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="gamma_star" valueReference="28" description="Optimal H-infinity level gamma* of the LMI synthesis (0 for controllers 3, 4)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="gamma" valueReference="29" description="H-infinity level gamma = gamma_factor * gamma* certified by the gains" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="synthesis_time" valueReference="30" description="Wall-clock time of the synthesis including verification" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="synthesis_iterations" valueReference="31" description="Interior-point iterations of the synthesis" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="lmi_max_eig" valueReference="32" description="Largest eigenvalue over all rebuilt LMIs (a posteriori check, must be &lt; 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="closed_loop_max_re" valueReference="33" description="Largest closed-loop eigenvalue real part over the frozen parameter grid (must be &lt; 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="K1_ey" valueReference="34" description="Vertex gain K1 (vx_min, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="K1_epsi" valueReference="35" description="Vertex gain K1 (vx_min, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="K1_vy" valueReference="36" description="Vertex gain K1 (vx_min, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="K1_r" valueReference="37" description="Vertex gain K1 (vx_min, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="K2_ey" valueReference="38" description="Vertex gain K2 (vx_min, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="K2_epsi" valueReference="39" description="Vertex gain K2 (vx_min, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="K2_vy" valueReference="40" description="Vertex gain K2 (vx_min, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="K2_r" valueReference="41" description="Vertex gain K2 (vx_min, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="K3_ey" valueReference="42" description="Vertex gain K3 (vx_max, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="K3_epsi" valueReference="43" description="Vertex gain K3 (vx_max, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="K3_vy" valueReference="44" description="Vertex gain K3 (vx_max, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="K3_r" valueReference="45" description="Vertex gain K3 (vx_max, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="K4_ey" valueReference="46" description="Vertex gain K4 (vx_max, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="K4_epsi" valueReference="47" description="Vertex gain K4 (vx_max, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="K4_vy" valueReference="48" description="Vertex gain K4 (vx_max, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="K4_r" valueReference="49" description="Vertex gain K4 (vx_max, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="v_cruise" valueReference="50" description="Desired speed where curvature and friction allow (safe speed profile cap, eq. 53)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="60" start="25"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="mu_est" valueReference="51" description="Friction estimate for the feedforward yaw-rate limit (eq. 9) and the safe speed profile (eq. 51-57)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="1.5" start="0.75"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="m_nom" valueReference="52" description="Design mass: feedforward gradient G (eq. 6), initial mass estimate, controller 2&apos;s eq. 58" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="200" max="10000" start="1200"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="Iz_nom" valueReference="53" description="Design yaw inertia (controller 2 and LQR design model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="100" max="20000" start="1081"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="m_min" valueReference="54" description="Smallest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="200" max="10000" start="1200"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="m_max" valueReference="55" description="Largest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="200" max="10000" start="1600"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="Iz_min" valueReference="56" description="Smallest yaw inertia of the robust design box (eq. 16, errata 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="100" max="20000" start="1081"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="Iz_max" valueReference="57" description="Largest yaw inertia of the robust design box (eq. 16, errata 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="100" max="20000" start="1900"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="lf" valueReference="58" description="Design distance CG to front axle (eq. 4, 12)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.2" max="5" start="1.06"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="lr" valueReference="59" description="Design distance CG to rear axle (eq. 4, 12)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.2" max="5" start="1.85"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="Cf0" valueReference="60" description="Nominal front axle cornering stiffness (eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" min="1000" max="1000000" start="160000"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="Cr0" valueReference="61" description="Nominal rear axle cornering stiffness (eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" min="1000" max="1000000" start="103500"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="C_unc" valueReference="62" description="Relative cornering-stiffness uncertainty C~/C0 (eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.9" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="h_g" valueReference="63" description="CG height for the rollover steering limit (eq. 38, errata 16)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="3" start="0.54"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="track" valueReference="64" description="Track width b for the rollover steering limit (eq. 38, errata 16)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.5" max="3" start="1.675"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="vx_min" valueReference="65" description="Lower end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="80" start="5"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="vx_max" valueReference="66" description="Upper end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="80" start="30"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="gamma_factor" valueReference="67" description="gamma = gamma_factor * gamma* in the regularised synthesis (errata 12)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="100" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="t_preview" valueReference="68" description="Feedforward preview time (eq. 7-8, errata 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="5" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="S_delta" valueReference="69" description="Steering safety factor (eq. 39)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.9"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="sf_v" valueReference="70" description="Speed safety factor (eq. 53)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.95"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="sf_ax" valueReference="71" description="Acceleration safety factor (eq. 55)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.85"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="delta_max" valueReference="72" description="Steering-system limit (eq. 39)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.01" max="1.2" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="drive_share" valueReference="73" description="Load share of the driven axle for traction in the speed profile (errata 23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="1" start="0.64"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="ax_max" valueReference="74" description="Comfort cap on the speed profile&apos;s |ax|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.1" max="15" start="3"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="Fx_max" valueReference="75" description="Largest drive force command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="8000"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="Fx_min" valueReference="76" description="Most negative (braking) force command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="-100000" max="0" start="-15000"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="xi" valueReference="77" description="xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="eta" valueReference="78" description="Reaching term eta (eq. 45; eq. 58 per smc2_literal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="k_s" valueReference="79" description="Proportional reaching gain k_s (eq. 45)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="phi" valueReference="80" description="Boundary layer of sat(S/phi) replacing sgn (errata 20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="int_max" valueReference="81" description="Anti-windup clamp of |int(e_x)|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000" start="5"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="sigma_w" valueReference="82" description="w5 adaptation gain sigma_w (eq. 49), per m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="10000" start="5"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="sigma_m" valueReference="83" description="tau adaptation gain sigma_m (eq. 49 with Fx, errata 19), s2/(kg2.m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="rbf_step_e" valueReference="84" description="Spacing of the RBF node centres along e_x (eq. 42)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" max="100" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="rbf_step_i" valueReference="85" description="Spacing of the RBF node centres along int(e_x) (eq. 42)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="100" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="rbf_width" valueReference="86" description="Gaussian width b of the RBF nodes (eq. 42, errata 17)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.001" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="dead_zone" valueReference="87" description="No adaptation while |S| &lt;= dead_zone (errata 20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="10" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="leakage" valueReference="88" description="Leakage of the adaptive weights towards their initial values" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="w_max" valueReference="89" description="Projection bound of the w5 weights" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="3"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="lqr_q_ey" valueReference="90" description="LQR baseline weight on e_y^2 (controller 3), 1/m2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="lqr_q_epsi" valueReference="91" description="LQR baseline weight on e_psi^2 (controller 3), 1/rad2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000" start="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="lqr_q_vy" valueReference="92" description="LQR baseline weight on v_y^2 (controller 3), s2/m2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="lqr_q_r" valueReference="93" description="LQR baseline weight on r^2 (controller 3), s2/rad2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="lqr_r" valueReference="94" description="LQR baseline weight on delta_fb^2 (controller 3), 1/rad2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000" start="10"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="k_stanley" valueReference="95" description="Stanley baseline cross-track gain (controller 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="k_soft" valueReference="96" description="Stanley baseline softening speed (controller 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="k_yaw" valueReference="97" description="Stanley baseline yaw-rate damping (controller 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
