@@ -144,13 +144,15 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
         let lt = tyre.load_terms(fz[i]);
         let vsx = vxw - omega * p.r_wheel;
         let speed = vxw.abs();
-        let w = if speed < p.v_low {
-            0.5 * (1.0 + (PI * speed / p.v_low).cos())
+        let (kappa_in, tan_in) = if speed < p.v_low {
+            let w = 0.5 * (1.0 + (PI * speed / p.v_low).cos());
+            (
+                kap - w * p.c_low * vsx / lt.kx.max(1.0),
+                tan_a - w * p.c_low * vyw / lt.ky.max(1.0),
+            )
         } else {
-            0.0
+            (kap, tan_a)
         };
-        let kappa_in = kap - w * p.c_low * vsx / lt.kx.max(1.0);
-        let tan_in = tan_a - w * p.c_low * vyw / lt.ky.max(1.0);
         let (f, gx, gy) = tyre.forces_and_secants(&lt, kappa_in, tan_in, u.mu);
         let sigma_k = (lt.sigma_kappa * gx).max(SIGMA_MIN);
         let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);

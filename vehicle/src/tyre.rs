@@ -189,19 +189,20 @@ impl TyreParams {
     pub fn load_terms(&self, fz: f64) -> LoadTerms {
         let fz = fz.max(0.0);
         let fz0 = self.fz0();
-        let dfz = (fz - fz0) / fz0;
+        let fzn = fz / fz0;
+        let dfz = fzn - 1.0;
         // Pacejka eq. 4.E15: Kxκ = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz) λKx.
         let kx = fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx;
         // Eq. 4.E25 (γ = 0): Kyα = pKy1 Fz0' sin(2 atan(Fz / (pKy2 Fz0'))) λKy, with
         // sin(2 atan q) = 2q / (1 + q²).
-        let q = fz / (self.pky2 * fz0);
+        let q = fzn / self.pky2;
         let ky = (self.pky1 * fz0 * 2.0 * q / (1.0 + q * q) * self.lky).abs();
         // Relaxation lengths (MF 5.2 transient): σκ = Fz (pTx1 + pTx2 dfz) exp(−pTx3 dfz) R0/Fz0,
         // σα = pTy1 sin(2 atan(Fz / (pTy2 Fz0'))) R0.
-        let sigma_kappa = (fz * (self.ptx1 + self.ptx2 * dfz) * (-self.ptx3 * dfz).exp() * self.r0
-            / fz0)
-            .max(SIGMA_MIN);
-        let qa = fz / (self.pty2 * fz0);
+        let sigma_kappa =
+            (fzn * (self.ptx1 + self.ptx2 * dfz) * (-self.ptx3 * dfz).exp() * self.r0)
+                .max(SIGMA_MIN);
+        let qa = fzn / self.pty2;
         let sigma_alpha = (self.pty1 * 2.0 * qa / (1.0 + qa * qa) * self.r0).max(SIGMA_MIN);
         LoadTerms {
             fz,
