@@ -347,6 +347,25 @@ mod tests {
     }
 
     #[test]
+    fn pure_slip_peaks_equal_d() {
+        // With C > 1 the Magic Formula's sine reaches 1, so the curve's maximum is D = μ Fz.
+        let t = TyreParams::default();
+        for fz in [2000.0, 4850.0, 7000.0] {
+            let lt = t.load_terms(fz);
+            let max_fx = (0..4000)
+                .map(|i| t.fx_pure(&lt, i as f64 * 1e-4, 1.0))
+                .fold(0.0, f64::max);
+            let max_fy = (0..4000)
+                .map(|i| t.fy_pure(&lt, (i as f64 * 2e-4).tan(), 1.0))
+                .fold(0.0, f64::max);
+            assert!((max_fx / t.peak_fx(fz, 1.0) - 1.0).abs() < 1e-6, "{fz}");
+            assert!((max_fy / t.peak_fy(fz, 1.0) - 1.0).abs() < 1e-6, "{fz}");
+        }
+        // Load sensitivity: μ falls with load (PDX2, PDY2 < 0).
+        assert!(t.peak_fy(2000.0, 1.0) / 2000.0 > t.peak_fy(7000.0, 1.0) / 7000.0);
+    }
+
+    #[test]
     fn odd_in_alpha() {
         let t = TyreParams::default();
         let lt = t.load_terms(3500.0);
