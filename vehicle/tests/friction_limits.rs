@@ -12,14 +12,16 @@ mod common;
 use common::*;
 use vehicle::{G, ModelKind, Plant, PlantInputs, TyreParams};
 
-/// Largest 0.5 s mean of a_y during a steering ramp of `rate` deg/s over 30 s.
-fn max_lateral_acceleration(mu: f64, rate_deg: f64) -> f64 {
+/// Largest 0.5 s mean of a_y and largest tyre utilisation during a steering ramp of `rate`
+/// deg/s over 30 s.
+fn max_lateral_acceleration(mu: f64, rate_deg: f64) -> (f64, f64) {
     let v = 20.0;
     let p = params(ModelKind::TwoTrack, v);
     let mut plant = Plant::new(&p).unwrap();
     let mut hold = SpeedHold::new(v);
     let mut window = std::collections::VecDeque::new();
     let mut best: f64 = 0.0;
+    let mut util: f64 = 0.0;
     run(
         &mut plant,
         3000,
@@ -35,21 +37,23 @@ fn max_lateral_acceleration(mu: f64, rate_deg: f64) -> f64 {
                 window.pop_front();
             }
             best = best.max(window.iter().sum::<f64>() / window.len() as f64);
+            util = util.max(o.util_max);
         },
     );
-    best
+    (best, util)
 }
 
 #[test]
 fn maximum_lateral_acceleration_scales_with_mu() {
-    let a1 = max_lateral_acceleration(1.0, 0.5);
-    let a05 = max_lateral_acceleration(0.5, 0.3);
+    let (a1, u1) = max_lateral_acceleration(1.0, 0.5);
+    let (a05, u05) = max_lateral_acceleration(0.5, 0.3);
     println!(
         "max a_y: mu = 1: {a1:.3} m/s^2 = {:.3} g; mu = 0.5: {a05:.3} m/s^2 = {:.3} mu g; ratio {:.3}",
         a1 / G,
         a05 / (0.5 * G),
         a05 / a1
     );
+    println!("largest tyre utilisation during the ramps: {u1:.3} (mu = 1), {u05:.3} (mu = 0.5)");
     assert!((0.9..=1.05).contains(&(a1 / G)));
     assert!((0.9..=1.05).contains(&(a05 / (0.5 * G))));
     assert!((0.45..=0.55).contains(&(a05 / a1)));
