@@ -26,7 +26,7 @@ pub struct DelayLine {
 const GRID_TOL: f64 = 1e-6;
 
 impl DelayLine {
-    /// A delay of `delay` [s] sampled every `ts` [s]; all history is `initial`.
+    /// A delay of `delay` \[s\] sampled every `ts` \[s\]; all history is `initial`.
     pub fn new(delay: f64, ts: f64, initial: f64) -> DelayLine {
         let cap = (delay / ts - GRID_TOL).ceil().max(0.0) as usize + 2;
         DelayLine {
@@ -110,9 +110,9 @@ impl DelayLine {
 /// First-order lag with optional rate limit, discretised exactly per substep.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Lag {
-    /// Time constant τ [s]; 0 = no lag.
+    /// Time constant τ \[s\]; 0 = no lag.
     pub tau: f64,
-    /// Rate limit [unit/s]; `f64::INFINITY` = none.
+    /// Rate limit \[unit/s\]; `f64::INFINITY` = none.
     pub rate_max: f64,
     /// Current output y.
     pub y: f64,

@@ -10,20 +10,20 @@ pub fn pose_rates(psi: f64, vx: f64, vy: f64) -> (f64, f64) {
     (vx * c - vy * s, vx * s + vy * c)
 }
 
-/// Aerodynamic drag along body x [N]: −½ ρ CdA vx |vx| (drag acts at CG height: no pitch
+/// Aerodynamic drag along body x \[N\]: −½ ρ CdA vx |vx| (drag acts at CG height: no pitch
 /// moment; no lift, no side force).
 #[inline]
 pub fn aero_drag(p: &PlantParams, vx: f64) -> f64 {
     -0.5 * p.rho_air * p.cd_a * vx * vx.abs()
 }
 
-/// Grade force along body x [N]: −m g sin(grade) (grade > 0 uphill, pitch of the road).
+/// Grade force along body x \[N\]: −m g sin(grade) (grade > 0 uphill, pitch of the road).
 #[inline]
 pub fn grade_force(p: &PlantParams, grade: f64) -> f64 {
     -p.m * G * grade.sin()
 }
 
-/// Total normal force on the road [N]: m g cos(grade).
+/// Total normal force on the road \[N\]: m g cos(grade).
 #[inline]
 pub fn normal_force(p: &PlantParams, grade: f64) -> f64 {
     p.m * G * grade.cos()

@@ -8,16 +8,16 @@
 
 use crate::params::PlantParams;
 
-/// Per-wheel drive torques and brake torque magnitudes [N·m], order fl, fr, rl, rr.
+/// Per-wheel drive torques and brake torque magnitudes \[N·m\], order fl, fr, rl, rr.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelTorques {
-    /// Drive torque per wheel [N·m], + forward.
+    /// Drive torque per wheel \[N·m\], + forward.
     pub drive: [f64; 4],
-    /// Brake torque capacity per wheel [N·m], ≥ 0.
+    /// Brake torque capacity per wheel \[N·m\], ≥ 0.
     pub brake: [f64; 4],
 }
 
-/// Splits the actuator force `f_act` [N] into wheel torques given the wheel loads `fz`.
+/// Splits the actuator force `f_act` \[N\] into wheel torques given the wheel loads `fz`.
 #[inline]
 pub fn wheel_torques(p: &PlantParams, f_act: f64, fz: &[f64; 4]) -> WheelTorques {
     let r = p.r_wheel;

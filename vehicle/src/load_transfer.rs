@@ -9,10 +9,10 @@
 
 use crate::params::PlantParams;
 
-/// Wheel loads [N] in the order fl, fr, rl, rr.
+/// Wheel loads \[N\] in the order fl, fr, rl, rr.
 ///
-/// `normal`: total normal force m g cos(grade) [N]; `fx_lag`, `fy_lag`: lagged total tyre
-/// forces in body axes [N].
+/// `normal`: total normal force m g cos(grade) \[N\]; `fx_lag`, `fy_lag`: lagged total tyre
+/// forces in body axes \[N\].
 #[inline]
 pub fn wheel_loads(p: &PlantParams, normal: f64, fx_lag: f64, fy_lag: f64) -> [f64; 4] {
     let l = p.wheelbase();
@@ -29,7 +29,7 @@ pub fn wheel_loads(p: &PlantParams, normal: f64, fx_lag: f64, fy_lag: f64) -> [f
     ]
 }
 
-/// Static axle loads [N] (front, rear) for a total normal force `normal`.
+/// Static axle loads \[N\] (front, rear) for a total normal force `normal`.
 #[inline]
 pub fn static_axle_loads(p: &PlantParams, normal: f64) -> (f64, f64) {
     let l = p.wheelbase();

@@ -10,7 +10,7 @@
 use crate::tyre::TyreParams;
 use std::fmt;
 
-/// Standard gravity [m/s²].
+/// Standard gravity \[m/s²\].
 pub const G: f64 = 9.80665;
 
 /// Which vehicle model the plant integrates.
@@ -68,87 +68,87 @@ impl std::error::Error for ParamError {}
 pub struct PlantParams {
     /// `model`: 1 = single-track (paper eq. 1–4), 2 = two-track. Default 2.
     pub model: ModelKind,
-    /// `m`: total vehicle mass [kg]. Default 1412 (CarSim C-Class; the paper's run uses 1410).
+    /// `m`: total vehicle mass \[kg\]. Default 1412 (CarSim C-Class; the paper's run uses 1410).
     pub m: f64,
-    /// `Iz`: yaw moment of inertia of the whole vehicle [kg·m²]. Default 1964 (CarSim C-Class
+    /// `Iz`: yaw moment of inertia of the whole vehicle \[kg·m²\]. Default 1964 (CarSim C-Class
     /// sprung 1536.7 plus the unsprung corner masses at the wheel positions; the planar body
     /// carries the total mass, so it needs the total inertia).
     pub iz: f64,
-    /// `lf`: CG to front axle [m]. Default 1.06 (CarSim C-Class, range 1.015–1.06 cited).
+    /// `lf`: CG to front axle \[m\]. Default 1.06 (CarSim C-Class, range 1.015–1.06 cited).
     pub lf: f64,
-    /// `lr`: CG to rear axle [m]. Default 1.85 (CarSim C-Class, wheelbase 2.91 m).
+    /// `lr`: CG to rear axle \[m\]. Default 1.85 (CarSim C-Class, wheelbase 2.91 m).
     pub lr: f64,
-    /// `Cf`: front axle cornering stiffness for `model = 1` [N/rad]. Default 160000 (= 2 Kyα of
+    /// `Cf`: front axle cornering stiffness for `model = 1` \[N/rad\]. Default 160000 (= 2 Kyα of
     /// the default PAC2002 tyre at the static front wheel load, 159 988 rounded).
     pub cf: f64,
-    /// `Cr`: rear axle cornering stiffness for `model = 1` [N/rad]. Default 103500 (= 2 Kyα at
+    /// `Cr`: rear axle cornering stiffness for `model = 1` \[N/rad\]. Default 103500 (= 2 Kyα at
     /// the static rear wheel load, 103 539 rounded).
     pub cr: f64,
-    /// `X0`: initial ground x position of the CG [m]. Default 0.
+    /// `X0`: initial ground x position of the CG \[m\]. Default 0.
     pub x0: f64,
-    /// `Y0`: initial ground y position of the CG [m]. Default 0.
+    /// `Y0`: initial ground y position of the CG \[m\]. Default 0.
     pub y0: f64,
-    /// `psi0`: initial yaw angle [rad]. Default 0.
+    /// `psi0`: initial yaw angle \[rad\]. Default 0.
     pub psi0: f64,
-    /// `vx0`: initial longitudinal speed [m/s] (wheels rolling freely at vx0). Default 20.
+    /// `vx0`: initial longitudinal speed \[m/s\] (wheels rolling freely at vx0). Default 20.
     pub vx0: f64,
-    /// `dt_max`: largest RK4 substep [s]; also the sample period of the dead-time buffers.
+    /// `dt_max`: largest RK4 substep \[s\]; also the sample period of the dead-time buffers.
     /// Default 1e-3 (issue 3: ≤ 1 ms).
     pub dt_max: f64,
-    /// `track_f`: front track width [m]. Default 1.675 (CarSim C-Class).
+    /// `track_f`: front track width \[m\]. Default 1.675 (CarSim C-Class).
     pub track_f: f64,
-    /// `track_r`: rear track width [m]. Default 1.675 (CarSim C-Class).
+    /// `track_r`: rear track width \[m\]. Default 1.675 (CarSim C-Class).
     pub track_r: f64,
-    /// `h_cg`: CG height above ground [m]. Default 0.54 (CarSim C-Class).
+    /// `h_cg`: CG height above ground \[m\]. Default 0.54 (CarSim C-Class).
     pub h_cg: f64,
-    /// `r_wheel`: effective rolling radius, also the torque arm [m]. Default 0.325 (CarSim
+    /// `r_wheel`: effective rolling radius, also the torque arm \[m\]. Default 0.325 (CarSim
     /// C-Class).
     pub r_wheel: f64,
-    /// `Iw`: spin inertia of one wheel (wheel, tyre, brake disc) [kg·m²]. Default 0.9 (assumed,
+    /// `Iw`: spin inertia of one wheel (wheel, tyre, brake disc) \[kg·m²\]. Default 0.9 (assumed,
     /// typical for a 15" steel wheel with tyre; driveline inertia not included).
     pub iw: f64,
-    /// `rho_air`: air density [kg/m³]. Default 1.206 (ISO standard atmosphere at 20 °C).
+    /// `rho_air`: air density \[kg/m³\]. Default 1.206 (ISO standard atmosphere at 20 °C).
     pub rho_air: f64,
-    /// `CdA`: drag coefficient times frontal area [m²]. Default 0.66 (assumed: Cd 0.30,
+    /// `CdA`: drag coefficient times frontal area \[m²\]. Default 0.66 (assumed: Cd 0.30,
     /// A 2.2 m², typical C-segment hatchback).
     pub cd_a: f64,
-    /// `f_roll`: rolling resistance coefficient My/(Fz R) [-]. Default 0.01 (PAC2002 205/60R15
+    /// `f_roll`: rolling resistance coefficient My/(Fz R) \[-\]. Default 0.01 (PAC2002 205/60R15
     /// `QSY1`).
     pub f_roll: f64,
-    /// `v_roll`: speed scale of the smooth sign in the rolling resistance [m/s]: the moment is
+    /// `v_roll`: speed scale of the smooth sign in the rolling resistance \[m/s\]: the moment is
     /// f_roll Fz R tanh(v/v_roll). Default 0.1 (assumed; avoids a discontinuity at standstill).
     pub v_roll: f64,
     /// `tau_load`: first-order lag of the load transfer, standing in for pitch and roll
-    /// dynamics [s], ≥ `dt_max`. Default 0.1 (assumed; ≈ 1/(2π·1.5 Hz) body roll mode).
+    /// dynamics \[s\], ≥ `dt_max`. Default 0.1 (assumed; ≈ 1/(2π·1.5 Hz) body roll mode).
     pub tau_load: f64,
     /// `roll_share_f`: front share of the lateral load transfer (roll stiffness distribution)
-    /// [-]. Default 0.55 (assumed, typical front-biased FWD hatchback).
+    /// \[-\]. Default 0.55 (assumed, typical front-biased FWD hatchback).
     pub roll_share_f: f64,
-    /// `drive_share_f`: share of the drive torque on the front axle [-]. Default 1.0
+    /// `drive_share_f`: share of the drive torque on the front axle \[-\]. Default 1.0
     /// (front-wheel drive, as the C-Class hatchback). Open differentials: equal torque left/right.
     pub drive_share_f: f64,
-    /// `steer_delay`: steering dead time [s]. Default 0.05 (issue 3).
+    /// `steer_delay`: steering dead time \[s\]. Default 0.05 (issue 3).
     pub steer_delay: f64,
-    /// `steer_tau`: steering first-order lag [s]. Default 0.10 (issue 3).
+    /// `steer_tau`: steering first-order lag \[s\]. Default 0.10 (issue 3).
     pub steer_tau: f64,
-    /// `steer_rate_max`: road-wheel steering rate limit [rad/s]. Default 0.5236 (30 °/s, issue 3).
+    /// `steer_rate_max`: road-wheel steering rate limit \[rad/s\]. Default 0.5236 (30 °/s, issue 3).
     pub steer_rate_max: f64,
-    /// `steer_max`: road-wheel angle limit [rad]. Default 0.6 (≈ 34°, assumed typical lock).
+    /// `steer_max`: road-wheel angle limit \[rad\]. Default 0.6 (≈ 34°, assumed typical lock).
     pub steer_max: f64,
-    /// `fx_delay`: dead time of the longitudinal force command [s]. Default 0.05 (assumed, as
+    /// `fx_delay`: dead time of the longitudinal force command \[s\]. Default 0.05 (assumed, as
     /// the steering).
     pub fx_delay: f64,
-    /// `fx_tau`: first-order lag of the longitudinal force command [s]. Default 0.10 (assumed,
+    /// `fx_tau`: first-order lag of the longitudinal force command \[s\]. Default 0.10 (assumed,
     /// brake pressure build-up / engine torque response).
     pub fx_tau: f64,
-    /// `brake_omega_eps`: wheel speed scale of the smooth brake-torque sign [rad/s]; brake
+    /// `brake_omega_eps`: wheel speed scale of the smooth brake-torque sign \[rad/s\]; brake
     /// torque = Tb tanh(ω/ε). Default 2.0 (assumed; keeps the locked-wheel equation non-stiff
     /// for 1 ms RK4 steps, a locked wheel creeps at ω ≲ ε).
     pub brake_omega_eps: f64,
-    /// `v_low`: below this speed [m/s] the tyres get extra slip-velocity damping (two-track) and
+    /// `v_low`: below this speed \[m/s\] the tyres get extra slip-velocity damping (two-track) and
     /// the single-track slip angles blend to kinematic steering. Default 1.0 (assumed).
     pub v_low: f64,
-    /// `c_low`: tyre slip-velocity damping at standstill [N·s/m], faded out at `v_low`.
+    /// `c_low`: tyre slip-velocity damping at standstill \[N·s/m\], faded out at `v_low`.
     /// Default 3000 (assumed; ≈ critical damping of the wheel-spin/relaxation mode).
     pub c_low: f64,
     /// MF 5.2 tyre coefficients (all four tyres alike). Default PAC2002 205/60R15.
@@ -209,7 +209,7 @@ fn check(name: &'static str, v: f64, ok: bool, allowed: &'static str) -> Result<
 }
 
 impl PlantParams {
-    /// Wheelbase L = lf + lr [m].
+    /// Wheelbase L = lf + lr \[m\].
     pub fn wheelbase(&self) -> f64 {
         self.lf + self.lr
     }

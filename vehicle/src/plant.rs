@@ -9,13 +9,13 @@ use std::fmt;
 /// Inputs, held constant over one [`Plant::step`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlantInputs {
-    /// Commanded front road-wheel angle [rad], + left (ISO 8855).
+    /// Commanded front road-wheel angle \[rad\], + left (ISO 8855).
     pub delta_cmd: f64,
-    /// Commanded total longitudinal force [N], + drive, − brake.
+    /// Commanded total longitudinal force \[N\], + drive, − brake.
     pub fx_cmd: f64,
-    /// Road friction coefficient [-], > 0 (scales LMUX/LMUY; may change during a run).
+    /// Road friction coefficient \[-\], > 0 (scales LMUX/LMUY; may change during a run).
     pub mu: f64,
-    /// Road grade [rad], + uphill, |grade| < 1.
+    /// Road grade \[rad\], + uphill, |grade| < 1.
     pub grade: f64,
 }
 
@@ -33,42 +33,42 @@ impl Default for PlantInputs {
 /// Outputs at the current time. Wheel arrays are ordered fl, fr, rl, rr.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PlantOutputs {
-    /// Ground x position of the CG [m].
+    /// Ground x position of the CG \[m\].
     pub x: f64,
-    /// Ground y position of the CG [m].
+    /// Ground y position of the CG \[m\].
     pub y: f64,
-    /// Yaw angle [rad].
+    /// Yaw angle \[rad\].
     pub psi: f64,
-    /// Longitudinal velocity, body axes [m/s].
+    /// Longitudinal velocity, body axes \[m/s\].
     pub vx: f64,
-    /// Lateral velocity, body axes [m/s].
+    /// Lateral velocity, body axes \[m/s\].
     pub vy: f64,
-    /// Yaw rate [rad/s].
+    /// Yaw rate \[rad/s\].
     pub r: f64,
-    /// Longitudinal acceleration, body axes, v̇x − r vy [m/s²] (kinematic, no gravity).
+    /// Longitudinal acceleration, body axes, v̇x − r vy \[m/s²\] (kinematic, no gravity).
     pub ax: f64,
-    /// Lateral acceleration, body axes, v̇y + r vx [m/s²] (kinematic, no gravity).
+    /// Lateral acceleration, body axes, v̇y + r vx \[m/s²\] (kinematic, no gravity).
     pub ay: f64,
-    /// Actual front road-wheel angle after the actuator [rad].
+    /// Actual front road-wheel angle after the actuator \[rad\].
     pub delta: f64,
-    /// Body side-slip angle atan2(vy, vx) [rad] (0 at standstill).
+    /// Body side-slip angle atan2(vy, vx) \[rad\] (0 at standstill).
     pub beta: f64,
-    /// Wheel loads [N].
+    /// Wheel loads \[N\].
     pub fz: [f64; 4],
-    /// Longitudinal slip [-] (two-track: relaxed κ'; single-track: 0).
+    /// Longitudinal slip \[-\] (two-track: relaxed κ'; single-track: 0).
     pub kappa: [f64; 4],
-    /// Slip angle [rad], paper eq. (4) sign: + gives a leftward force (two-track: relaxed).
+    /// Slip angle \[rad\], paper eq. (4) sign: + gives a leftward force (two-track: relaxed).
     pub alpha: [f64; 4],
-    /// Tyre utilisation √(Fx² + Fy²)/(μ Fz) [-] (0 for an unloaded wheel).
+    /// Tyre utilisation √(Fx² + Fy²)/(μ Fz) \[-\] (0 for an unloaded wheel).
     pub util: [f64; 4],
     /// Largest of `util`.
     pub util_max: f64,
-    /// Wheel spin speeds [rad/s] (single-track: vx/R).
+    /// Wheel spin speeds \[rad/s\] (single-track: vx/R).
     pub omega: [f64; 4],
-    /// Total longitudinal tyre force [N]: two-track Σ of the wheel-axis Fx of the four tyres;
+    /// Total longitudinal tyre force \[N\]: two-track Σ of the wheel-axis Fx of the four tyres;
     /// single-track the applied Fx after actuator and friction clamp.
     pub fx_actual: f64,
-    /// Plant time [s].
+    /// Plant time \[s\].
     pub time: f64,
 }
 
@@ -95,7 +95,7 @@ pub enum StepError {
     BadStepSize(f64),
     /// The state became non-finite during the step.
     NonFiniteState {
-        /// Time of the failing substep [s].
+        /// Time of the failing substep \[s\].
         time: f64,
         /// Index of the first non-finite state.
         index: usize,
@@ -280,7 +280,7 @@ impl Plant {
         &self.p
     }
 
-    /// Plant time [s].
+    /// Plant time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -321,7 +321,7 @@ impl Plant {
         Ok(())
     }
 
-    /// Advances the plant by `h` [s] with the inputs `u` held: n = ceil(h/dt_max) equal RK4
+    /// Advances the plant by `h` \[s\] with the inputs `u` held: n = ceil(h/dt_max) equal RK4
     /// substeps. Allocation-free. On error the plant keeps its state from before the call.
     pub fn step(&mut self, u: &PlantInputs, h: f64) -> Result<(), StepError> {
         Self::check_inputs(u, h)?;

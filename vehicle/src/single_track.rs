@@ -1,6 +1,6 @@
 //! Single-track model (`model = 1`), paper eq. (1)–(4), with ground-frame pose.
 //!
-//! State x = [X, Y, ψ, vx, vy, r]:
+//! State x = \[X, Y, ψ, vx, vy, r\]:
 //! - m(v̇x − r vy) = Fx + F_roll + F_aero − m g sin θ        (eq. 1 plus resistances)
 //! - m(v̇y + r vx) = Fyf + Fyr                                 (eq. 2)
 //! - Iz ṙ = lf Fyf − lr Fyr                                    (eq. 3)
@@ -23,19 +23,19 @@ use nalgebra::SVector;
 
 /// Number of states.
 pub const N: usize = 6;
-/// State vector [X, Y, ψ, vx, vy, r].
+/// State vector \[X, Y, ψ, vx, vy, r\].
 pub type State = SVector<f64, N>;
 
 /// Inputs held over one substep.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Held {
-    /// Road-wheel steering angle after the actuator [rad].
+    /// Road-wheel steering angle after the actuator \[rad\].
     pub delta: f64,
-    /// Longitudinal force after the actuator [N].
+    /// Longitudinal force after the actuator \[N\].
     pub fx: f64,
-    /// Road friction coefficient [-].
+    /// Road friction coefficient \[-\].
     pub mu: f64,
-    /// Road grade [rad].
+    /// Road grade \[rad\].
     pub grade: f64,
 }
 
@@ -44,13 +44,13 @@ pub struct Held {
 pub struct Eval {
     /// ẋ.
     pub dx: State,
-    /// Front/rear slip angles [rad].
+    /// Front/rear slip angles \[rad\].
     pub alpha: [f64; 2],
-    /// Front/rear axle lateral forces [N].
+    /// Front/rear axle lateral forces \[N\].
     pub fy: [f64; 2],
-    /// Longitudinal force applied (after the friction clamp) [N].
+    /// Longitudinal force applied (after the friction clamp) \[N\].
     pub fx: f64,
-    /// Static axle loads front/rear [N].
+    /// Static axle loads front/rear \[N\].
     pub fz_axle: [f64; 2],
 }
 

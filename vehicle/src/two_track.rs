@@ -1,7 +1,7 @@
 //! Two-track model (`model = 2`): planar body, four wheel-spin states, relaxed MF 5.2 slips,
 //! lagged load transfer.
 //!
-//! State x (20): [X, Y, ψ, vx, vy, r, ω₁..₄, κ'₁..₄, t'₁..₄, ΣFx_lag, ΣFy_lag], wheel order
+//! State x (20): \[X, Y, ψ, vx, vy, r, ω₁..₄, κ'₁..₄, t'₁..₄, ΣFx_lag, ΣFy_lag\], wheel order
 //! fl, fr, rl, rr; t' = tan α' is the relaxed slip angle (paper eq. 4 sign).
 //!
 //! Per wheel i at (xᵢ, yᵢ) from the CG, steer δᵢ (δ front, parallel steer; 0 rear):
@@ -53,13 +53,13 @@ pub struct Held {
     pub sin_delta: f64,
     /// cos of the front road-wheel angle after the actuator.
     pub cos_delta: f64,
-    /// Longitudinal force command after the actuator [N] (+ drive, − brake).
+    /// Longitudinal force command after the actuator \[N\] (+ drive, − brake).
     pub fx: f64,
-    /// Road friction coefficient [-].
+    /// Road friction coefficient \[-\].
     pub mu: f64,
-    /// Normal force m g cos(grade) [N].
+    /// Normal force m g cos(grade) \[N\].
     pub normal: f64,
-    /// Grade force −m g sin(grade) [N].
+    /// Grade force −m g sin(grade) \[N\].
     pub grade_force: f64,
 }
 
@@ -83,19 +83,19 @@ impl Held {
 pub struct Eval {
     /// ẋ.
     pub dx: State,
-    /// Wheel loads [N].
+    /// Wheel loads \[N\].
     pub fz: [f64; 4],
-    /// Tyre longitudinal forces, wheel axes [N].
+    /// Tyre longitudinal forces, wheel axes \[N\].
     pub fx: [f64; 4],
-    /// Tyre lateral forces, wheel axes [N].
+    /// Tyre lateral forces, wheel axes \[N\].
     pub fy: [f64; 4],
-    /// Sum of the tyre forces along body x [N].
+    /// Sum of the tyre forces along body x \[N\].
     pub fx_body: f64,
-    /// Sum of the tyre forces along body y [N].
+    /// Sum of the tyre forces along body y \[N\].
     pub fy_body: f64,
 }
 
-/// Wheel positions (x, y) from the CG [m], order fl, fr, rl, rr.
+/// Wheel positions (x, y) from the CG \[m\], order fl, fr, rl, rr.
 #[inline]
 pub fn wheel_positions(p: &PlantParams) -> [(f64, f64); 4] {
     let (tf, tr) = (0.5 * p.track_f, 0.5 * p.track_r);

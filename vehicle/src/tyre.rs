@@ -19,85 +19,85 @@
 /// 0.344 m), as distributed with MF-Tyre/Adams examples; scale factors `L*` = 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TyreParams {
-    /// `FNOMIN` nominal wheel load Fz0 [N]. Default 4850.
+    /// `FNOMIN` nominal wheel load Fz0 \[N\]. Default 4850.
     pub fnomin: f64,
-    /// `UNLOADED_RADIUS` R0 [m], used to scale the relaxation lengths. Default 0.344.
+    /// `UNLOADED_RADIUS` R0 \[m\], used to scale the relaxation lengths. Default 0.344.
     pub r0: f64,
-    /// `LFZO` scale factor of the nominal load [-]. Default 1.
+    /// `LFZO` scale factor of the nominal load \[-\]. Default 1.
     pub lfzo: f64,
-    /// `LMUX` scale factor of the longitudinal peak friction [-]; the road friction input μ
+    /// `LMUX` scale factor of the longitudinal peak friction \[-\]; the road friction input μ
     /// multiplies it. Default 1.
     pub lmux: f64,
-    /// `LMUY` scale factor of the lateral peak friction [-]; the road friction input μ
+    /// `LMUY` scale factor of the lateral peak friction \[-\]; the road friction input μ
     /// multiplies it. Default 1.
     pub lmuy: f64,
-    /// `LKX` scale factor of the longitudinal slip stiffness [-]. Default 1.
+    /// `LKX` scale factor of the longitudinal slip stiffness \[-\]. Default 1.
     pub lkx: f64,
-    /// `LKY` scale factor of the cornering stiffness [-]. Default 1.
+    /// `LKY` scale factor of the cornering stiffness \[-\]. Default 1.
     pub lky: f64,
-    /// `PCX1` shape factor Cx [-]. Default 1.6411.
+    /// `PCX1` shape factor Cx \[-\]. Default 1.6411.
     pub pcx1: f64,
-    /// `PDX1` longitudinal friction μx at Fz0 [-]. Default 1.1739.
+    /// `PDX1` longitudinal friction μx at Fz0 \[-\]. Default 1.1739.
     pub pdx1: f64,
-    /// `PDX2` variation of μx with load [-]. Default −0.16395.
+    /// `PDX2` variation of μx with load \[-\]. Default −0.16395.
     pub pdx2: f64,
-    /// `PEX1` curvature Ex at Fz0 [-]. Default 0.46403.
+    /// `PEX1` curvature Ex at Fz0 \[-\]. Default 0.46403.
     pub pex1: f64,
-    /// `PEX2` variation of Ex with load [-]. Default 0.25022.
+    /// `PEX2` variation of Ex with load \[-\]. Default 0.25022.
     pub pex2: f64,
-    /// `PEX3` variation of Ex with load squared [-]. Default 0.067842.
+    /// `PEX3` variation of Ex with load squared \[-\]. Default 0.067842.
     pub pex3: f64,
-    /// `PEX4` drive/brake asymmetry of Ex [-]. Default −3.7604e-5.
+    /// `PEX4` drive/brake asymmetry of Ex \[-\]. Default −3.7604e-5.
     pub pex4: f64,
-    /// `PKX1` slip stiffness Kxκ/Fz at Fz0 [-]. Default 22.303.
+    /// `PKX1` slip stiffness Kxκ/Fz at Fz0 \[-\]. Default 22.303.
     pub pkx1: f64,
-    /// `PKX2` variation of Kxκ/Fz with load [-]. Default 0.48896.
+    /// `PKX2` variation of Kxκ/Fz with load \[-\]. Default 0.48896.
     pub pkx2: f64,
-    /// `PKX3` exponent of Kxκ/Fz with load [-]. Default 0.21253.
+    /// `PKX3` exponent of Kxκ/Fz with load \[-\]. Default 0.21253.
     pub pkx3: f64,
-    /// `RBX1` slope factor of the combined-slip Fx reduction [-]. Default 13.276.
+    /// `RBX1` slope factor of the combined-slip Fx reduction \[-\]. Default 13.276.
     pub rbx1: f64,
-    /// `RBX2` variation of that slope with κ [-]. Default −13.778.
+    /// `RBX2` variation of that slope with κ \[-\]. Default −13.778.
     pub rbx2: f64,
-    /// `RCX1` shape factor of the combined-slip Fx reduction [-]. Default 1.2568.
+    /// `RCX1` shape factor of the combined-slip Fx reduction \[-\]. Default 1.2568.
     pub rcx1: f64,
-    /// `REX1` curvature of the combined-slip Fx reduction [-]. Default 0.65225.
+    /// `REX1` curvature of the combined-slip Fx reduction \[-\]. Default 0.65225.
     pub rex1: f64,
-    /// `REX2` variation of that curvature with load [-]. Default −0.24948.
+    /// `REX2` variation of that curvature with load \[-\]. Default −0.24948.
     pub rex2: f64,
-    /// `PCY1` shape factor Cy [-]. Default 1.3507.
+    /// `PCY1` shape factor Cy \[-\]. Default 1.3507.
     pub pcy1: f64,
-    /// `PDY1` lateral friction μy at Fz0 [-]. Default 1.0489.
+    /// `PDY1` lateral friction μy at Fz0 \[-\]. Default 1.0489.
     pub pdy1: f64,
-    /// `PDY2` variation of μy with load [-]. Default −0.18033.
+    /// `PDY2` variation of μy with load \[-\]. Default −0.18033.
     pub pdy2: f64,
-    /// `PEY1` curvature Ey at Fz0 [-]. Default −0.0074722.
+    /// `PEY1` curvature Ey at Fz0 \[-\]. Default −0.0074722.
     pub pey1: f64,
-    /// `PEY2` variation of Ey with load [-]. Default −0.0063208.
+    /// `PEY2` variation of Ey with load \[-\]. Default −0.0063208.
     pub pey2: f64,
-    /// `PKY1` maximum of Kyα/Fz0 [-] (negative in the ISO convention). Default −21.92.
+    /// `PKY1` maximum of Kyα/Fz0 \[-\] (negative in the ISO convention). Default −21.92.
     pub pky1: f64,
-    /// `PKY2` load (÷ Fz0) at which Kyα peaks [-]. Default 2.0012.
+    /// `PKY2` load (÷ Fz0) at which Kyα peaks \[-\]. Default 2.0012.
     pub pky2: f64,
-    /// `RBY1` slope factor of the combined-slip Fy reduction [-]. Default 7.1433.
+    /// `RBY1` slope factor of the combined-slip Fy reduction \[-\]. Default 7.1433.
     pub rby1: f64,
-    /// `RBY2` variation of that slope with α [-]. Default 9.1916.
+    /// `RBY2` variation of that slope with α \[-\]. Default 9.1916.
     pub rby2: f64,
-    /// `RCY1` shape factor of the combined-slip Fy reduction [-]. Default 1.0719.
+    /// `RCY1` shape factor of the combined-slip Fy reduction \[-\]. Default 1.0719.
     pub rcy1: f64,
-    /// `REY1` curvature of the combined-slip Fy reduction [-]. Default −0.27572.
+    /// `REY1` curvature of the combined-slip Fy reduction \[-\]. Default −0.27572.
     pub rey1: f64,
-    /// `REY2` variation of that curvature with load [-]. Default 0.32802.
+    /// `REY2` variation of that curvature with load \[-\]. Default 0.32802.
     pub rey2: f64,
-    /// `PTX1` longitudinal relaxation length σκ/R0 at Fz0 [-]. Default 2.3657.
+    /// `PTX1` longitudinal relaxation length σκ/R0 at Fz0 \[-\]. Default 2.3657.
     pub ptx1: f64,
-    /// `PTX2` variation of σκ with load [-]. Default 1.4112.
+    /// `PTX2` variation of σκ with load \[-\]. Default 1.4112.
     pub ptx2: f64,
-    /// `PTX3` exponent of σκ with load [-]. Default 0.56626.
+    /// `PTX3` exponent of σκ with load \[-\]. Default 0.56626.
     pub ptx3: f64,
-    /// `PTY1` peak of the lateral relaxation length σα/R0 [-]. Default 2.1439.
+    /// `PTY1` peak of the lateral relaxation length σα/R0 \[-\]. Default 2.1439.
     pub pty1: f64,
-    /// `PTY2` load (÷ Fz0) at which σα peaks [-]. Default 1.9829.
+    /// `PTY2` load (÷ Fz0) at which σα peaks \[-\]. Default 1.9829.
     pub pty2: f64,
 }
 
@@ -147,36 +147,36 @@ impl Default for TyreParams {
     }
 }
 
-/// Smallest relaxation length used [m], so that an unloaded wheel (Fz → 0) keeps a finite
+/// Smallest relaxation length used \[m\], so that an unloaded wheel (Fz → 0) keeps a finite
 /// relaxation rate.
 pub const SIGMA_MIN: f64 = 0.05;
 
-/// Loads below this [N] produce no tyre force (wheel lifted off).
+/// Loads below this \[N\] produce no tyre force (wheel lifted off).
 pub const FZ_MIN: f64 = 1.0;
 
 /// Load-dependent tyre quantities, evaluated once per wheel and derivative evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LoadTerms {
-    /// Vertical load Fz [N] (≥ 0).
+    /// Vertical load Fz \[N\] (≥ 0).
     pub fz: f64,
-    /// Normalised load change dfz = (Fz − Fz0')/Fz0' [-] (Pacejka eq. 4.E2).
+    /// Normalised load change dfz = (Fz − Fz0')/Fz0' \[-\] (Pacejka eq. 4.E2).
     pub dfz: f64,
-    /// Longitudinal slip stiffness Kxκ [N] (eq. 4.E15), > 0.
+    /// Longitudinal slip stiffness Kxκ \[N\] (eq. 4.E15), > 0.
     pub kx: f64,
-    /// Cornering stiffness Kyα [N/rad] (eq. 4.E25), > 0 (magnitude; ISO sign dropped).
+    /// Cornering stiffness Kyα \[N/rad\] (eq. 4.E25), > 0 (magnitude; ISO sign dropped).
     pub ky: f64,
-    /// Longitudinal relaxation length σκ [m] (MF 5.2 transient terms, `PTX*`).
+    /// Longitudinal relaxation length σκ \[m\] (MF 5.2 transient terms, `PTX*`).
     pub sigma_kappa: f64,
-    /// Lateral relaxation length σα [m] (MF 5.2 transient terms, `PTY*`).
+    /// Lateral relaxation length σα \[m\] (MF 5.2 transient terms, `PTY*`).
     pub sigma_alpha: f64,
 }
 
 /// Tyre forces in the wheel frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TyreForces {
-    /// Longitudinal force Fx [N], + forward (drive).
+    /// Longitudinal force Fx \[N\], + forward (drive).
     pub fx: f64,
-    /// Lateral force Fy [N], + to the left (ISO 8855 wheel axes).
+    /// Lateral force Fy \[N\], + to the left (ISO 8855 wheel axes).
     pub fy: f64,
 }
 
@@ -185,7 +185,7 @@ impl TyreParams {
         self.fnomin * self.lfzo
     }
 
-    /// Load-dependent terms at vertical load `fz` [N] (clamped at ≥ 0).
+    /// Load-dependent terms at vertical load `fz` \[N\] (clamped at ≥ 0).
     pub fn load_terms(&self, fz: f64) -> LoadTerms {
         let fz = fz.max(0.0);
         let fz0 = self.fz0();
@@ -214,29 +214,29 @@ impl TyreParams {
         }
     }
 
-    /// Cornering stiffness Kyα at zero slip and load `fz` [N/rad] (positive).
+    /// Cornering stiffness Kyα at zero slip and load `fz` \[N/rad\] (positive).
     pub fn cornering_stiffness(&self, fz: f64) -> f64 {
         self.load_terms(fz).ky
     }
 
-    /// Longitudinal slip stiffness Kxκ at zero slip and load `fz` [N] (per unit slip).
+    /// Longitudinal slip stiffness Kxκ at zero slip and load `fz` \[N\] (per unit slip).
     pub fn slip_stiffness(&self, fz: f64) -> f64 {
         self.load_terms(fz).kx
     }
 
-    /// Pure-slip peak longitudinal force Dx = μx Fz at road friction `mu` [N] (eq. 4.E13).
+    /// Pure-slip peak longitudinal force Dx = μx Fz at road friction `mu` \[N\] (eq. 4.E13).
     pub fn peak_fx(&self, fz: f64, mu: f64) -> f64 {
         let lt = self.load_terms(fz);
         (self.pdx1 + self.pdx2 * lt.dfz) * self.lmux * mu * lt.fz
     }
 
-    /// Pure-slip peak lateral force Dy = μy Fz at road friction `mu` [N] (eq. 4.E23).
+    /// Pure-slip peak lateral force Dy = μy Fz at road friction `mu` \[N\] (eq. 4.E23).
     pub fn peak_fy(&self, fz: f64, mu: f64) -> f64 {
         let lt = self.load_terms(fz);
         (self.pdy1 + self.pdy2 * lt.dfz) * self.lmuy * mu * lt.fz
     }
 
-    /// Pure longitudinal force Fx0(κ) [N] (eqs. 4.E9–4.E18, no shifts).
+    /// Pure longitudinal force Fx0(κ) \[N\] (eqs. 4.E9–4.E18, no shifts).
     pub fn fx_pure(&self, lt: &LoadTerms, kappa: f64, mu: f64) -> f64 {
         if lt.fz < FZ_MIN {
             return 0.0;
@@ -250,7 +250,7 @@ impl TyreParams {
         magic(bx, cx, dx, ex, kappa)
     }
 
-    /// Pure lateral force Fy0 [N] for `tan_alpha` = tan α in the convention of paper eq. (4)
+    /// Pure lateral force Fy0 \[N\] for `tan_alpha` = tan α in the convention of paper eq. (4)
     /// (eqs. 4.E19–4.E30 with zero camber and no shifts). Positive α → positive (leftward) Fy.
     pub fn fy_pure(&self, lt: &LoadTerms, tan_alpha: f64, mu: f64) -> f64 {
         if lt.fz < FZ_MIN {
@@ -266,7 +266,7 @@ impl TyreParams {
 
     /// Combined-slip forces (eqs. 4.E50–4.E67, no shifts): Fx = Gxα Fx0, Fy = Gyκ Fy0.
     ///
-    /// `kappa`: longitudinal slip [-], `tan_alpha`: tan α (paper eq. 4 sign), `mu`: road
+    /// `kappa`: longitudinal slip \[-\], `tan_alpha`: tan α (paper eq. 4 sign), `mu`: road
     /// friction, applied as λμx = λμy = μ.
     pub fn forces(&self, lt: &LoadTerms, kappa: f64, tan_alpha: f64, mu: f64) -> TyreForces {
         self.forces_and_secants(lt, kappa, tan_alpha, mu).0
