@@ -1,8 +1,8 @@
 //! Synthesis time of the default design (issue 4, Performance: ≤ 20 ms, ≥ 10× faster than
 //! cvxpy + Clarabel on the same LMIs; compare with `python scripts/lmi_cvxpy.py --bench`).
 
-use control::lmi::{synthesize, DesignModel, SynthesisOptions};
-use criterion::{criterion_group, criterion_main, Criterion};
+use control::lmi::{DesignModel, SynthesisOptions, synthesize};
+use criterion::{Criterion, criterion_group, criterion_main};
 
 fn bench_synthesis(c: &mut Criterion) {
     let model = DesignModel::default();
@@ -10,7 +10,13 @@ fn bench_synthesis(c: &mut Criterion) {
     c.bench_function("synthesize_default_vertex_exact", |b| {
         b.iter(|| synthesize(std::hint::black_box(&model), &opts).expect("synthesis"))
     });
-    let c2 = DesignModel { m_min: 1400.0, m_max: 1400.0, iz_min: 1500.0, iz_max: 1500.0, ..model };
+    let c2 = DesignModel {
+        m_min: 1400.0,
+        m_max: 1400.0,
+        iz_min: 1500.0,
+        iz_max: 1500.0,
+        ..model
+    };
     c.bench_function("synthesize_controller2_vertex_exact", |b| {
         b.iter(|| synthesize(std::hint::black_box(&c2), &opts).expect("synthesis"))
     });

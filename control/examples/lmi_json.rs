@@ -4,23 +4,35 @@
 //! Usage: `cargo run -p control --example lmi_json -- '{"m_min": 1200, ...}' [--step1-only]`
 //! Keys (all optional, defaults of `DesignModel::default()` and `SynthesisOptions::default()`):
 //! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
-//! w_weights (5 numbers), z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1).
+//! w_weights (5 numbers), z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1),
+//! lmi_margin, verbose (0/1), repeat (time n syntheses; prints time_min_s and time_median_s).
 
-use control::lmi::{synthesize, DesignModel, Formulation, SynthesisOptions};
+use control::lmi::{DesignModel, Formulation, SynthesisOptions, synthesize};
 
 /// Minimal parser for a flat JSON object of numbers and arrays of numbers.
 fn parse(s: &str) -> Result<Vec<(String, Vec<f64>)>, String> {
-    let body = s.trim().strip_prefix('{').and_then(|b| b.strip_suffix('}')).ok_or("not a JSON object")?;
+    let body = s
+        .trim()
+        .strip_prefix('{')
+        .and_then(|b| b.strip_suffix('}'))
+        .ok_or("not a JSON object")?;
     let mut out = Vec::new();
     let mut rest = body.trim();
     while !rest.is_empty() {
-        let r = rest.strip_prefix('"').ok_or_else(|| format!("expected key at `{rest}`"))?;
+        let r = rest
+            .strip_prefix('"')
+            .ok_or_else(|| format!("expected key at `{rest}`"))?;
         let end = r.find('"').ok_or("unterminated key")?;
         let key = r[..end].to_string();
-        let r = r[end + 1..].trim_start().strip_prefix(':').ok_or("expected ':'")?.trim_start();
+        let r = r[end + 1..]
+            .trim_start()
+            .strip_prefix(':')
+            .ok_or("expected ':'")?
+            .trim_start();
         let (vals, r) = if let Some(a) = r.strip_prefix('[') {
             let e = a.find(']').ok_or("unterminated array")?;
-            let v: Result<Vec<f64>, _> = a[..e].split(',').map(|x| x.trim().parse::<f64>()).collect();
+            let v: Result<Vec<f64>, _> =
+                a[..e].split(',').map(|x| x.trim().parse::<f64>()).collect();
             (v.map_err(|e| format!("{key}: {e}"))?, &a[e + 1..])
         } else {
             let e = r.find(',').unwrap_or(r.len());
@@ -47,6 +59,7 @@ fn main() {
     });
     let mut m = DesignModel::default();
     let mut o = SynthesisOptions::default();
+    let mut repeat = 1usize;
     for (k, v) in &kv {
         let x = v[0];
         match k.as_str() {
@@ -63,8 +76,10 @@ fn main() {
             "vx_max" => m.vx_max = x,
             "gamma_factor" => o.gamma_factor = x,
             "u_weight" => o.u_weight = x,
+            "lmi_margin" => o.lmi_margin = x,
             "tie_stiffness" => o.tie_stiffness = x != 0.0,
             "verbose" => o.verbose = x != 0.0,
+            "repeat" if x >= 1.0 => repeat = x as usize,
             "theorem1" if x != 0.0 => o.formulation = Formulation::PaperTheorem1,
             "theorem1" => {}
             "w_weights" if v.len() == 5 => o.w_weights.copy_from_slice(v),
@@ -75,7 +90,24 @@ fn main() {
             }
         }
     }
-    match synthesize(&m, &o) {
+    // `repeat` > 1: time repeated syntheses (for scripts/lmi_cvxpy.py --bench).
+    let mut times = Vec::with_capacity(repeat);
+    let mut result = synthesize(&m, &o);
+    for _ in 1..repeat {
+        let t = std::time::Instant::now();
+        result = synthesize(&m, &o);
+        times.push(t.elapsed().as_secs_f64());
+    }
+    if let Ok(r) = &result {
+        times.push(r.solve_time_s);
+    }
+    times.sort_by(f64::total_cmp);
+    let (t_min, t_med) = if times.is_empty() {
+        (f64::NAN, f64::NAN)
+    } else {
+        (times[0], times[times.len() / 2])
+    };
+    match result {
         Ok(r) => {
             let k: Vec<String> = r
                 .gains
@@ -84,7 +116,7 @@ fn main() {
                 .map(|row| format!("[{}]", row.map(|v| format!("{v:.10e}")).join(", ")))
                 .collect();
             println!(
-                "{{\"ok\": true, \"gamma_star\": {:.10e}, \"gamma\": {:.10e}, \"status\": \"{}\", \"iterations\": {}, \"solve_time_s\": {:.6}, \"lmi_max_eig\": {:.6e}, \"closed_loop_max_re\": {:.6e}, \"actuator_max_re\": {:.6e}, \"K\": [{}]}}",
+                "{{\"ok\": true, \"time_min_s\": {t_min:.6}, \"time_median_s\": {t_med:.6}, \"gamma_star\": {:.10e}, \"gamma\": {:.10e}, \"status\": \"{}\", \"iterations\": {}, \"solve_time_s\": {:.6}, \"lmi_max_eig\": {:.6e}, \"closed_loop_max_re\": {:.6e}, \"actuator_max_re\": {:.6e}, \"K\": [{}]}}",
                 r.gamma_star,
                 r.gamma,
                 r.status,
@@ -97,7 +129,10 @@ fn main() {
             );
         }
         Err(e) => {
-            println!("{{\"ok\": false, \"error\": \"{}\"}}", e.to_string().replace('"', "'"));
+            println!(
+                "{{\"ok\": false, \"error\": \"{}\"}}",
+                e.to_string().replace('"', "'")
+            );
         }
     }
 }

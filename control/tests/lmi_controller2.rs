@@ -1,19 +1,34 @@
 //! Controller 2 of the paper: the same synthesis with m and Iz fixed at nominal values (only
 //! cornering-stiffness uncertainty): degenerate intervals must work.
 
-use control::lmi::{synthesize, DesignModel, SynthesisOptions};
+use control::lmi::{DesignModel, SynthesisOptions, synthesize};
 
 fn controller2() -> DesignModel {
-    DesignModel { m_min: 1200.0, m_max: 1200.0, iz_min: 1081.0, iz_max: 1081.0, ..Default::default() }
+    DesignModel {
+        m_min: 1200.0,
+        m_max: 1200.0,
+        iz_min: 1081.0,
+        iz_max: 1081.0,
+        ..Default::default()
+    }
 }
 
 #[test]
 fn degenerate_mass_and_inertia_intervals_synthesise() {
     let r = synthesize(&controller2(), &SynthesisOptions::default()).expect("controller 2");
-    assert_eq!(r.verification.lmi_count, 16, "4 speed vertices × 4 stiffness corners");
+    assert_eq!(
+        r.verification.lmi_count, 16,
+        "4 speed vertices × 4 stiffness corners"
+    );
     assert!(r.verification.lmi_max_eig < 0.0);
     assert!(r.verification.closed_loop_max_re < 0.0);
-    assert!(r.gains.k.iter().flatten().all(|k| k.is_finite() && k.abs() < 3.0));
+    assert!(
+        r.gains
+            .k
+            .iter()
+            .flatten()
+            .all(|k| k.is_finite() && k.abs() < 3.0)
+    );
 }
 
 #[test]
@@ -21,12 +36,20 @@ fn less_uncertainty_never_needs_a_larger_gamma() {
     // The controller-2 box is inside the default one, so its γ* cannot be larger.
     let full = synthesize(&DesignModel::default(), &SynthesisOptions::default()).unwrap();
     let c2 = synthesize(&controller2(), &SynthesisOptions::default()).unwrap();
-    assert!(c2.gamma_star <= full.gamma_star * (1.0 + 1e-4), "{} vs {}", c2.gamma_star, full.gamma_star);
+    assert!(
+        c2.gamma_star <= full.gamma_star * (1.0 + 1e-4),
+        "{} vs {}",
+        c2.gamma_star,
+        full.gamma_star
+    );
 }
 
 #[test]
 fn fully_certain_model_synthesises() {
-    let m = DesignModel { c_unc: 0.0, ..controller2() };
+    let m = DesignModel {
+        c_unc: 0.0,
+        ..controller2()
+    };
     let r = synthesize(&m, &SynthesisOptions::default()).expect("no uncertainty");
     assert_eq!(r.verification.lmi_count, 4);
 }

@@ -1,12 +1,15 @@
 //! Bad design parameters are rejected with `InvalidParameters` naming the parameter, before any
 //! solver runs.
 
-use control::lmi::{synthesize, DesignModel, SynthesisError, SynthesisOptions};
+use control::lmi::{DesignModel, SynthesisError, SynthesisOptions, synthesize};
 
 fn expect_invalid(model: DesignModel, opts: SynthesisOptions, needle: &str) {
     match synthesize(&model, &opts) {
         Err(SynthesisError::InvalidParameters(msg)) => {
-            assert!(msg.contains(needle), "message {msg:?} should mention {needle}")
+            assert!(
+                msg.contains(needle),
+                "message {msg:?} should mention {needle}"
+            )
         }
         other => panic!("expected InvalidParameters({needle}), got {other:?}"),
     }
@@ -15,31 +18,82 @@ fn expect_invalid(model: DesignModel, opts: SynthesisOptions, needle: &str) {
 #[test]
 fn inverted_intervals_are_rejected() {
     let d = DesignModel::default();
-    expect_invalid(DesignModel { m_min: 1700.0, ..d }, Default::default(), "m_min");
-    expect_invalid(DesignModel { iz_min: 2000.0, ..d }, Default::default(), "iz_min");
-    expect_invalid(DesignModel { vx_min: 40.0, ..d }, Default::default(), "vx_min");
+    expect_invalid(
+        DesignModel { m_min: 1700.0, ..d },
+        Default::default(),
+        "m_min",
+    );
+    expect_invalid(
+        DesignModel {
+            iz_min: 2000.0,
+            ..d
+        },
+        Default::default(),
+        "iz_min",
+    );
+    expect_invalid(
+        DesignModel { vx_min: 40.0, ..d },
+        Default::default(),
+        "vx_min",
+    );
 }
 
 #[test]
 fn non_positive_speed_is_rejected() {
     let d = DesignModel::default();
-    expect_invalid(DesignModel { vx_min: 0.0, ..d }, Default::default(), "vx_min");
-    expect_invalid(DesignModel { vx_min: -5.0, ..d }, Default::default(), "vx_min");
+    expect_invalid(
+        DesignModel { vx_min: 0.0, ..d },
+        Default::default(),
+        "vx_min",
+    );
+    expect_invalid(
+        DesignModel { vx_min: -5.0, ..d },
+        Default::default(),
+        "vx_min",
+    );
 }
 
 #[test]
 fn nan_and_infinite_values_are_rejected() {
     let d = DesignModel::default();
-    expect_invalid(DesignModel { cf0: f64::NAN, ..d }, Default::default(), "cf0");
-    expect_invalid(DesignModel { lr: f64::INFINITY, ..d }, Default::default(), "lr");
+    expect_invalid(
+        DesignModel { cf0: f64::NAN, ..d },
+        Default::default(),
+        "cf0",
+    );
+    expect_invalid(
+        DesignModel {
+            lr: f64::INFINITY,
+            ..d
+        },
+        Default::default(),
+        "lr",
+    );
     expect_invalid(DesignModel { c_unc: 1.0, ..d }, Default::default(), "c_unc");
 }
 
 #[test]
 fn bad_options_are_rejected() {
     let d = DesignModel::default();
-    expect_invalid(d, SynthesisOptions { gamma_factor: 1.0, ..Default::default() }, "gamma_factor");
-    expect_invalid(d, SynthesisOptions { tol: f64::NAN, ..Default::default() }, "tol");
-    let neg = SynthesisOptions { w_weights: [1.0, -1.0, 1.0, 1.0, 0.0], ..Default::default() };
+    expect_invalid(
+        d,
+        SynthesisOptions {
+            gamma_factor: 1.0,
+            ..Default::default()
+        },
+        "gamma_factor",
+    );
+    expect_invalid(
+        d,
+        SynthesisOptions {
+            tol: f64::NAN,
+            ..Default::default()
+        },
+        "tol",
+    );
+    let neg = SynthesisOptions {
+        w_weights: [1.0, -1.0, 1.0, 1.0, 0.0],
+        ..Default::default()
+    };
     expect_invalid(d, neg, "weights");
 }

@@ -8,7 +8,9 @@ use nalgebra::DMatrix;
 fn sym(n: usize, seed: u64) -> DMatrix<f64> {
     let mut s = seed;
     let mut next = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
     let mut a = DMatrix::zeros(n, n);
@@ -30,7 +32,10 @@ fn inner_product_identity_holds_for_all_sizes() {
             let b = sym(n, 2 * seed + 2);
             let tr = (&a * &b).trace();
             let dot: f64 = svec(&a).iter().zip(svec(&b)).map(|(x, y)| x * y).sum();
-            assert!((tr - dot).abs() <= 1e-12 * (1.0 + tr.abs()), "n = {n}: tr(AB) = {tr}, svec·svec = {dot}");
+            assert!(
+                (tr - dot).abs() <= 1e-12 * (1.0 + tr.abs()),
+                "n = {n}: tr(AB) = {tr}, svec·svec = {dot}"
+            );
         }
     }
 }

@@ -2,13 +2,16 @@
 //! closed loop stable on an independent frozen grid and with the plant's steering actuator.
 
 use control::lmi::{
-    actuator_margin, synthesize, ActuatorModel, DesignModel, Params, SynthesisError,
-    SynthesisOptions,
+    ActuatorModel, DesignModel, Params, SynthesisError, SynthesisOptions, actuator_margin,
+    synthesize,
 };
 use nalgebra::{DMatrix, SMatrix};
 
 fn max_re(m: DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues().iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+    m.complex_eigenvalues()
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 #[test]
@@ -16,10 +19,22 @@ fn default_design_is_verified_with_sane_gains() {
     let model = DesignModel::default();
     let r = synthesize(&model, &SynthesisOptions::default()).expect("default synthesis");
     // γ* of the re-weighted problem (cross-checked against cvxpy in tests/python).
-    assert!(r.gamma_star > 1.0 && r.gamma_star < 5.0, "γ* = {}", r.gamma_star);
+    assert!(
+        r.gamma_star > 1.0 && r.gamma_star < 5.0,
+        "γ* = {}",
+        r.gamma_star
+    );
     // The default f = 2.5 passes the actuator check without relaxation.
-    assert!((r.gamma / r.gamma_star - 2.5).abs() < 1e-12, "f = {}", r.gamma / r.gamma_star);
-    assert!(r.status == "Solved" || r.status == "AlmostSolved", "{}", r.status);
+    assert!(
+        (r.gamma / r.gamma_star - 2.5).abs() < 1e-12,
+        "f = {}",
+        r.gamma / r.gamma_star
+    );
+    assert!(
+        r.status == "Solved" || r.status == "AlmostSolved",
+        "{}",
+        r.status
+    );
     let v = &r.verification;
     assert_eq!(v.lmi_count, 64, "4 speed vertices × 16 corners");
     assert!(v.lmi_max_eig < 0.0, "{} at {}", v.lmi_max_eig, v.lmi_worst);
@@ -43,7 +58,9 @@ fn closed_loop_is_stable_on_an_independent_random_grid() {
     // Interior points not on the verification grid (deterministic LCG).
     let mut s: u64 = 12345;
     let mut u = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut worst = f64::NEG_INFINITY;
@@ -53,12 +70,24 @@ fn closed_loop_is_stable_on_an_independent_random_grid() {
         let iz = model.iz_min + (model.iz_max - model.iz_min) * u();
         let cf = model.cf0 * (1.0 + model.c_unc * (2.0 * u() - 1.0));
         let cr = model.cr0 * (1.0 + model.c_unc * (2.0 * u() - 1.0));
-        let p = model.plant(vx, 1.0 / vx, &Params { cf, cr, a: 1.0 / m, b: 1.0 / iz });
+        let p = model.plant(
+            vx,
+            1.0 / vx,
+            &Params {
+                cf,
+                cr,
+                a: 1.0 / m,
+                b: 1.0 / iz,
+            },
+        );
         let k = SMatrix::<f64, 1, 4>::from_row_slice(&r.gains.gain(vx));
         let acl = p.A + p.B1 * k;
         worst = worst.max(max_re(DMatrix::from_fn(4, 4, |i, j| acl[(i, j)])));
     }
-    assert!(worst < -0.05, "max Re λ over random frozen points = {worst}");
+    assert!(
+        worst < -0.05,
+        "max Re λ over random frozen points = {worst}"
+    );
 }
 
 /// Time-domain check of errata 14: the linear design model with the plant's actuator
@@ -70,11 +99,20 @@ fn sampled_loop_with_steering_lag_and_dead_time_converges() {
     let r = synthesize(&model, &SynthesisOptions::default()).unwrap();
     let (dt, ts, delay_steps, tau): (f64, f64, usize, f64) = (1e-3, 0.01, 5, 0.1);
     for &vx in &[5.0, 12.0, 20.0, 30.0] {
-        for &(cs, m, iz) in &[(0.7, 1600.0, 1900.0), (1.3, 1200.0, 1081.0), (1.0, 1400.0, 1500.0)] {
+        for &(cs, m, iz) in &[
+            (0.7, 1600.0, 1900.0),
+            (1.3, 1200.0, 1081.0),
+            (1.0, 1400.0, 1500.0),
+        ] {
             let p = model.plant(
                 vx,
                 1.0 / vx,
-                &Params { cf: model.cf0 * cs, cr: model.cr0 * cs, a: 1.0 / m, b: 1.0 / iz },
+                &Params {
+                    cf: model.cf0 * cs,
+                    cr: model.cr0 * cs,
+                    a: 1.0 / m,
+                    b: 1.0 / iz,
+                },
             );
             let k = r.gains.gain(vx);
             let mut x = SMatrix::<f64, 4, 1>::new(1.0, 0.0, 0.0, 0.0);
@@ -94,9 +132,15 @@ fn sampled_loop_with_steering_lag_and_dead_time_converges() {
                 if n as f64 * dt > 12.0 {
                     peak_late = peak_late.max(x[0].abs());
                 }
-                assert!(x.iter().all(|v| v.is_finite() && v.abs() < 1e3), "diverged at vx {vx}");
+                assert!(
+                    x.iter().all(|v| v.is_finite() && v.abs() < 1e3),
+                    "diverged at vx {vx}"
+                );
             }
-            assert!(peak_late < 0.2, "vx = {vx}, stiffness ×{cs}, m = {m}: |e_y| after 12 s = {peak_late}");
+            assert!(
+                peak_late < 0.2,
+                "vx = {vx}, stiffness ×{cs}, m = {m}: |e_y| after 12 s = {peak_late}"
+            );
         }
     }
 }
@@ -106,13 +150,21 @@ fn sampled_loop_with_steering_lag_and_dead_time_converges() {
 #[test]
 fn low_gamma_factor_is_destabilised_by_the_actuator_and_rejected() {
     let model = DesignModel::default();
-    let loose = SynthesisOptions { gamma_factor: 1.3, actuator: None, ..Default::default() };
+    let loose = SynthesisOptions {
+        gamma_factor: 1.3,
+        actuator: None,
+        ..Default::default()
+    };
     let r = synthesize(&model, &loose).expect("synthesis without actuator check");
     assert!(r.verification.closed_loop_max_re < 0.0);
     let m = actuator_margin(&model, &r.gains, &ActuatorModel::default());
     assert!(m > 0.0, "expected instability with lag, max Re λ = {m}");
 
-    let strict = SynthesisOptions { gamma_factor: 1.3, relax_for_actuator: false, ..Default::default() };
+    let strict = SynthesisOptions {
+        gamma_factor: 1.3,
+        relax_for_actuator: false,
+        ..Default::default()
+    };
     match synthesize(&model, &strict) {
         Err(SynthesisError::VerificationFailed { which, by }) => {
             assert!(which.contains("actuator"), "{which}");
@@ -122,8 +174,15 @@ fn low_gamma_factor_is_destabilised_by_the_actuator_and_rejected() {
     }
 
     // With relaxation (default) γ is raised until the actuator check passes.
-    let relaxed = SynthesisOptions { gamma_factor: 1.3, ..Default::default() };
+    let relaxed = SynthesisOptions {
+        gamma_factor: 1.3,
+        ..Default::default()
+    };
     let r = synthesize(&model, &relaxed).expect("relaxed synthesis");
-    assert!(r.gamma / r.gamma_star > 1.3 * 1.2, "f = {}", r.gamma / r.gamma_star);
+    assert!(
+        r.gamma / r.gamma_star > 1.3 * 1.2,
+        "f = {}",
+        r.gamma / r.gamma_star
+    );
     assert!(r.verification.actuator_max_re.unwrap() < 0.0);
 }

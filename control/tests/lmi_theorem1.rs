@@ -1,11 +1,14 @@
 //! The paper's Theorem 1 (eq. 28) as printed is infeasible for its own uncertainty set
 //! (errata 10): the synthesis reports `Infeasible` with a message, never gains or a panic.
 
-use control::lmi::{synthesize, DesignModel, Formulation, SynthesisError, SynthesisOptions};
+use control::lmi::{DesignModel, Formulation, SynthesisError, SynthesisOptions, synthesize};
 
 #[test]
 fn printed_theorem1_reports_infeasible() {
-    let opts = SynthesisOptions { formulation: Formulation::PaperTheorem1, ..Default::default() };
+    let opts = SynthesisOptions {
+        formulation: Formulation::PaperTheorem1,
+        ..Default::default()
+    };
     match synthesize(&DesignModel::default(), &opts) {
         Err(e @ SynthesisError::Infeasible { .. }) => {
             let msg = e.to_string();

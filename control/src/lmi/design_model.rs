@@ -105,7 +105,9 @@ impl DesignModel {
         ];
         for (name, v) in named {
             if !v.is_finite() {
-                return Err(SynthesisError::InvalidParameters(format!("{name} = {v} is not finite")));
+                return Err(SynthesisError::InvalidParameters(format!(
+                    "{name} = {v} is not finite"
+                )));
             }
         }
         for (name, v) in named {
@@ -129,7 +131,9 @@ impl DesignModel {
             ("vx_min", "vx_max", self.vx_min, self.vx_max),
         ] {
             if a > b {
-                return Err(SynthesisError::InvalidParameters(format!("{lo} = {a} > {hi} = {b}")));
+                return Err(SynthesisError::InvalidParameters(format!(
+                    "{lo} = {a} > {hi} = {b}"
+                )));
             }
         }
         Ok(())
@@ -145,7 +149,10 @@ impl DesignModel {
     /// Midpoint and (positive) half-range of 1/Iz (errata 5).
     pub fn inv_inertia_mid_half(&self) -> (f64, f64) {
         let p = 2.0 * self.iz_min * self.iz_max;
-        ((self.iz_min + self.iz_max) / p, (self.iz_max - self.iz_min) / p)
+        (
+            (self.iz_min + self.iz_max) / p,
+            (self.iz_max - self.iz_min) / p,
+        )
     }
 
     /// The nominal parameter point (C0, 1/m midpoint, 1/Iz midpoint).
@@ -182,7 +189,12 @@ impl DesignModel {
     /// The (vx, 1/vx) vertices in the order of eq. (19) (see [`crate::gains`]).
     pub fn speed_vertices(&self) -> [(f64, f64); 4] {
         let (v0, v1) = (self.vx_min, self.vx_max);
-        [(v0, 1.0 / v0), (v0, 1.0 / v1), (v1, 1.0 / v0), (v1, 1.0 / v1)]
+        [
+            (v0, 1.0 / v0),
+            (v0, 1.0 / v1),
+            (v1, 1.0 / v0),
+            (v1, 1.0 / v1),
+        ]
     }
 
     /// The matrices of eq. (13) at speed coordinates (vx, 1/vx) = (`vx`, `w`) and parameters `p`.
@@ -225,7 +237,13 @@ mod tests {
     fn corners_cover_the_box_and_collapse_when_degenerate() {
         let m = DesignModel::default();
         assert_eq!(m.corners().len(), 16);
-        let c2 = DesignModel { m_min: 1400.0, m_max: 1400.0, iz_min: 1500.0, iz_max: 1500.0, ..m };
+        let c2 = DesignModel {
+            m_min: 1400.0,
+            m_max: 1400.0,
+            iz_min: 1500.0,
+            iz_max: 1500.0,
+            ..m
+        };
         assert_eq!(c2.corners().len(), 4);
         let (a0, ah) = m.inv_mass_mid_half();
         assert!((a0 + ah - 1.0 / 1200.0).abs() < 1e-15 && (a0 - ah - 1.0 / 1600.0).abs() < 1e-15);

@@ -44,7 +44,7 @@ pub use verify::{Verification, actuator_margin};
 
 use crate::gains::ScheduledGains;
 use solve::{Sdp, SolveSettings};
-use vertex::{Performance, Scaling, Stage, S0};
+use vertex::{Performance, S0, Scaling, Stage};
 
 /// Which LMI formulation to solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -69,7 +69,10 @@ pub struct ActuatorModel {
 impl Default for ActuatorModel {
     /// The plant's steering actuator: 0.1 s lag, 0.05 s dead time.
     fn default() -> Self {
-        Self { lag_s: 0.1, delay_s: 0.05 }
+        Self {
+            lag_s: 0.1,
+            delay_s: 0.05,
+        }
     }
 }
 
@@ -185,14 +188,20 @@ impl fmt::Display for SynthesisError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::InvalidParameters(m) => write!(f, "invalid LMI design parameters: {m}"),
-            Self::Infeasible { formulation, detail } => {
+            Self::Infeasible {
+                formulation,
+                detail,
+            } => {
                 write!(f, "LMI synthesis ({formulation}) is infeasible: {detail}")
             }
             Self::SolverFailed { stage, status } => {
                 write!(f, "LMI solver failed in {stage}: {status}")
             }
             Self::VerificationFailed { which, by } => {
-                write!(f, "LMI synthesis verification failed: {which}; value {by:.3e}")
+                write!(
+                    f,
+                    "LMI synthesis verification failed: {which}; value {by:.3e}"
+                )
             }
         }
     }
@@ -218,7 +227,11 @@ impl SynthesisOptions {
         if self.max_iter == 0 {
             return bad("max_iter = 0".into());
         }
-        let ws = self.z_weights.iter().chain(self.w_weights.iter()).chain([&self.u_weight]);
+        let ws = self
+            .z_weights
+            .iter()
+            .chain(self.w_weights.iter())
+            .chain([&self.u_weight]);
         if ws.clone().any(|w| !w.is_finite() || *w < 0.0) {
             return bad(format!(
                 "weights must be finite and ≥ 0: z {:?}, u {}, w {:?}",
@@ -235,15 +248,23 @@ impl SynthesisOptions {
             return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
         }
         if let Some(a) = &self.actuator {
-            if !(a.lag_s.is_finite() && a.lag_s >= 0.0 && a.delay_s.is_finite() && a.delay_s >= 0.0) {
-                return bad(format!("actuator lag {} s / dead time {} s must be ≥ 0", a.lag_s, a.delay_s));
+            if !(a.lag_s.is_finite() && a.lag_s >= 0.0 && a.delay_s.is_finite() && a.delay_s >= 0.0)
+            {
+                return bad(format!(
+                    "actuator lag {} s / dead time {} s must be ≥ 0",
+                    a.lag_s, a.delay_s
+                ));
             }
         }
         Ok(())
     }
 
     pub(crate) fn settings(&self) -> SolveSettings {
-        SolveSettings { max_iter: self.max_iter, tol: self.tol, verbose: self.verbose }
+        SolveSettings {
+            max_iter: self.max_iter,
+            tol: self.tol,
+            verbose: self.verbose,
+        }
     }
 }
 
@@ -256,7 +277,10 @@ pub(crate) fn usable(s: SolverStatus) -> bool {
 }
 
 pub(crate) fn infeasible(s: SolverStatus) -> bool {
-    matches!(s, SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible)
+    matches!(
+        s,
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
+    )
 }
 
 /// Synthesises and verifies the scheduled gains for `model` (see the module docs).
@@ -278,7 +302,12 @@ fn synthesize_vertex(
     opts: &SynthesisOptions,
     t0: Instant,
 ) -> Result<SynthesisResult, SynthesisError> {
-    let perf = Performance::new(opts.z_weights, opts.u_weight, opts.w_weights, opts.decay_rate);
+    let perf = Performance::new(
+        opts.z_weights,
+        opts.u_weight,
+        opts.w_weights,
+        opts.decay_rate,
+    );
     let points = vertex::vertex_points(model, opts.tie_stiffness);
     let sc = Scaling::for_model(model);
     let settings = opts.settings();
@@ -288,7 +317,10 @@ fn synthesize_vertex(
         vertex::build_lmis(model, &points, &perf, &sc, Stage::MinGamma, opts.lmi_margin);
     let s1 = Sdp { n_var, c, lmis }
         .solve(&settings)
-        .map_err(|e| SynthesisError::SolverFailed { stage: "step 1: min γ²".into(), status: e })?;
+        .map_err(|e| SynthesisError::SolverFailed {
+            stage: "step 1: min γ²".into(),
+            status: e,
+        })?;
     if infeasible(s1.status) {
         return Err(SynthesisError::Infeasible {
             formulation: "VertexExact".into(),
@@ -318,8 +350,7 @@ fn synthesize_vertex(
     let mut iterations = s1.iterations;
     loop {
         let gamma = factor * gamma_star;
-        let (gains, q, status, it, verified) =
-            gain_step(model, opts, &points, &perf, &sc, gamma)?;
+        let (gains, q, status, it, verified) = gain_step(model, opts, &points, &perf, &sc, gamma)?;
         iterations += it;
         let actuator_failed = matches!(
             &verified,
@@ -353,7 +384,13 @@ fn gain_step(
     sc: &Scaling,
     gamma: f64,
 ) -> Result<
-    (ScheduledGains, [[f64; NX]; NX], String, u32, Result<Verification, SynthesisError>),
+    (
+        ScheduledGains,
+        [[f64; NX]; NX],
+        String,
+        u32,
+        Result<Verification, SynthesisError>,
+    ),
     SynthesisError,
 > {
     let (n_var, c, lmis) = vertex::build_lmis(
@@ -364,9 +401,12 @@ fn gain_step(
         Stage::MinGain { g2: gamma * gamma },
         opts.lmi_margin,
     );
-    let s2 = Sdp { n_var, c, lmis }.solve(&opts.settings()).map_err(|e| {
-        SynthesisError::SolverFailed { stage: "step 2: min gain energy".into(), status: e }
-    })?;
+    let s2 = Sdp { n_var, c, lmis }
+        .solve(&opts.settings())
+        .map_err(|e| SynthesisError::SolverFailed {
+            stage: "step 2: min gain energy".into(),
+            status: e,
+        })?;
     if !usable(s2.status) {
         return Err(SynthesisError::SolverFailed {
             stage: format!("step 2: min gain energy at γ = {gamma:.4}"),
@@ -375,10 +415,12 @@ fn gain_step(
     }
     let Q = sc.unscale_q(&vertex::q_of(&s2.x));
     let H: [_; 4] = std::array::from_fn(|i| sc.unscale_h(&vertex::h_of(&s2.x, i)));
-    let Qinv = Q.try_inverse().ok_or_else(|| SynthesisError::VerificationFailed {
-        which: "Q ≻ 0 (Lyapunov matrix is singular)".into(),
-        by: 0.0,
-    })?;
+    let Qinv = Q
+        .try_inverse()
+        .ok_or_else(|| SynthesisError::VerificationFailed {
+            which: "Q ≻ 0 (Lyapunov matrix is singular)".into(),
+            by: 0.0,
+        })?;
     let mut k = [[0.0; NX]; 4];
     for (ki, hi) in k.iter_mut().zip(H.iter()) {
         let kr = hi * Qinv;
@@ -392,7 +434,11 @@ fn gain_step(
             by: f64::NAN,
         });
     }
-    let gains = ScheduledGains { vx_min: model.vx_min, vx_max: model.vx_max, k };
+    let gains = ScheduledGains {
+        vx_min: model.vx_min,
+        vx_max: model.vx_max,
+        k,
+    };
     let verified = verify::verify(
         model,
         points,

@@ -31,11 +31,7 @@ pub(crate) struct AffineLmi {
 
 impl AffineLmi {
     /// Reads the coefficients of an affine matrix function `eval` of `n_var` variables.
-    pub fn from_affine(
-        name: String,
-        n_var: usize,
-        eval: impl Fn(&[f64]) -> DMatrix<f64>,
-    ) -> Self {
+    pub fn from_affine(name: String, n_var: usize, eval: impl Fn(&[f64]) -> DMatrix<f64>) -> Self {
         let mut x = vec![0.0; n_var];
         let m0 = eval(&x);
         let dim = m0.nrows();

@@ -24,13 +24,22 @@ pub const fn svec_index(i: usize, j: usize) -> usize {
 /// `a` must be square; its symmetric part (A + Aᵀ)/2 is used, so a slightly asymmetric
 /// floating-point result of a matrix product is accepted.
 pub fn svec(a: &DMatrix<f64>) -> Vec<f64> {
-    assert!(a.is_square(), "svec: matrix is {}×{}, not square", a.nrows(), a.ncols());
+    assert!(
+        a.is_square(),
+        "svec: matrix is {}×{}, not square",
+        a.nrows(),
+        a.ncols()
+    );
     let n = a.nrows();
     let mut v = vec![0.0; svec_len(n)];
     for j in 0..n {
         for i in 0..=j {
             let s = 0.5 * (a[(i, j)] + a[(j, i)]);
-            v[svec_index(i, j)] = if i == j { s } else { s * std::f64::consts::SQRT_2 };
+            v[svec_index(i, j)] = if i == j {
+                s
+            } else {
+                s * std::f64::consts::SQRT_2
+            };
         }
     }
     v
@@ -41,12 +50,21 @@ pub fn svec(a: &DMatrix<f64>) -> Vec<f64> {
 /// Panics if `v.len()` is not a triangular number n(n+1)/2.
 pub fn smat(v: &[f64]) -> DMatrix<f64> {
     let n = ((((8 * v.len() + 1) as f64).sqrt() - 1.0) / 2.0).round() as usize;
-    assert_eq!(svec_len(n), v.len(), "smat: length {} is not n(n+1)/2", v.len());
+    assert_eq!(
+        svec_len(n),
+        v.len(),
+        "smat: length {} is not n(n+1)/2",
+        v.len()
+    );
     let mut a = DMatrix::zeros(n, n);
     for j in 0..n {
         for i in 0..=j {
             let x = v[svec_index(i, j)];
-            let x = if i == j { x } else { x / std::f64::consts::SQRT_2 };
+            let x = if i == j {
+                x
+            } else {
+                x / std::f64::consts::SQRT_2
+            };
             a[(i, j)] = x;
             a[(j, i)] = x;
         }
@@ -60,7 +78,8 @@ mod tests {
 
     #[test]
     fn index_order_is_column_stacked_upper_triangle() {
-        let order: Vec<(usize, usize)> = (0..3).flat_map(|j| (0..=j).map(move |i| (i, j))).collect();
+        let order: Vec<(usize, usize)> =
+            (0..3).flat_map(|j| (0..=j).map(move |i| (i, j))).collect();
         for (k, &(i, j)) in order.iter().enumerate() {
             assert_eq!(svec_index(i, j), k);
             assert_eq!(svec_index(j, i), k);

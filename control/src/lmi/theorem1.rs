@@ -17,13 +17,13 @@ use std::time::Instant;
 
 use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
 
-use super::design_model::{dense, DesignModel, NW, NX};
+use super::design_model::{DesignModel, NW, NX, dense};
 use super::solve::{AffineLmi, Sdp};
 use super::verify::max_eig;
-use super::vertex::{h_of, q_of, S0};
+use super::vertex::{S0, h_of, q_of};
 use super::{
-    infeasible, status_name, usable, SynthesisError, SynthesisOptions, SynthesisResult,
-    Verification,
+    SynthesisError, SynthesisOptions, SynthesisResult, Verification, infeasible, status_name,
+    usable,
 };
 use crate::gains::ScheduledGains;
 
@@ -61,8 +61,10 @@ fn eq17(m: &DesignModel, vx: f64, w: f64) -> Eq17 {
     At[(2, 3)] = -((cft * lf - crt * lr) * a0 + (cf0 * lf - cr0 * lr) * at) * w;
     At[(3, 2)] = ((crt * lr - cft * lf) * b0 + (cr0 * lr - cf0 * lf) * bt) * w;
     At[(3, 3)] = -((cft * lf * lf + crt * lr * lr) * b0 + (cf0 * lf * lf + cr0 * lr * lr) * bt) * w;
-    let B10 = SMatrix::<f64, NX, 1>::new(0.0, 0.0, cf0 * a0 + cft * at, cf0 * lf * b0 + cft * lf * bt);
-    let B1t = SMatrix::<f64, NX, 1>::new(0.0, 0.0, cft * a0 + cf0 * at, cft * lf * b0 + cf0 * lf * bt);
+    let B10 =
+        SMatrix::<f64, NX, 1>::new(0.0, 0.0, cf0 * a0 + cft * at, cf0 * lf * b0 + cft * lf * bt);
+    let B1t =
+        SMatrix::<f64, NX, 1>::new(0.0, 0.0, cft * a0 + cf0 * at, cft * lf * b0 + cf0 * lf * bt);
     let mut B20 = SMatrix::<f64, NX, NW>::zeros();
     B20[(0, 0)] = 1.0;
     B20[(1, 1)] = -vx;
@@ -73,7 +75,14 @@ fn eq17(m: &DesignModel, vx: f64, w: f64) -> Eq17 {
     let mut B2t = SMatrix::<f64, NX, NW>::zeros();
     B2t[(2, 4)] = B1t[2];
     B2t[(3, 4)] = B1t[3];
-    Eq17 { A0, At, B10, B1t, B20, B2t }
+    Eq17 {
+        A0,
+        At,
+        B10,
+        B1t,
+        B20,
+        B2t,
+    }
 }
 
 fn offsets() -> [usize; 10] {
@@ -93,9 +102,11 @@ fn lhs28(e: &Eq17, x: &[f64], i: usize) -> DMatrix<f64> {
     let n = o[9];
     let mut M = DMatrix::zeros(n, n);
     let mut put = |r: usize, c: usize, b: &DMatrix<f64>| {
-        M.view_mut((o[r], o[c]), (b.nrows(), b.ncols())).copy_from(b);
+        M.view_mut((o[r], o[c]), (b.nrows(), b.ncols()))
+            .copy_from(b);
         if r != c {
-            M.view_mut((o[c], o[r]), (b.ncols(), b.nrows())).copy_from(&b.transpose());
+            M.view_mut((o[c], o[r]), (b.ncols(), b.nrows()))
+                .copy_from(&b.transpose());
         }
     };
     let bh = e.B10 * H;
@@ -110,7 +121,16 @@ fn lhs28(e: &Eq17, x: &[f64], i: usize) -> DMatrix<f64> {
     put(0, 6, &dense(&H.transpose()));
     put(0, 7, &(dense(&e.B2t) * e3));
     put(1, 8, &DMatrix::identity(NW, NW));
-    let diag = [(1, -g2), (2, -1.0), (3, -e1), (4, -e1), (5, -e2), (6, -e2), (7, -e3), (8, -e3)];
+    let diag = [
+        (1, -g2),
+        (2, -1.0),
+        (3, -e1),
+        (4, -e1),
+        (5, -e2),
+        (6, -e2),
+        (7, -e3),
+        (8, -e3),
+    ];
     for (blk, v) in diag {
         for k in 0..BLOCKS[blk] {
             M[(o[blk] + k, o[blk] + k)] = v;
@@ -125,16 +145,24 @@ fn lhs28(e: &Eq17, x: &[f64], i: usize) -> DMatrix<f64> {
 fn homogeneous_block(e: &Eq17, x: &[f64], i: usize) -> DMatrix<f64> {
     let full = lhs28(e, x, i);
     let o = offsets();
-    let idx: Vec<usize> = [0usize, 3, 4, 5, 6, 7].iter().flat_map(|&b| o[b]..o[b + 1]).collect();
+    let idx: Vec<usize> = [0usize, 3, 4, 5, 6, 7]
+        .iter()
+        .flat_map(|&b| o[b]..o[b + 1])
+        .collect();
     DMatrix::from_fn(idx.len(), idx.len(), |r, c| full[(idx[r], idx[c])])
 }
 
 /// Max-margin test of errata 10: s* = min s subject to homogeneous_block_i ≼ sI (all i),
 /// tr Q ≥ 1, Q ⪰ 0, ε ≥ 0. By homogeneity, s* > 0 certifies that eq. (28) is infeasible for every
 /// γ; `None` if the solver found no finite minimum (the homogeneous part can be made ≺ 0).
-fn homogeneous_margin(verts: &[Eq17], opts: &SynthesisOptions) -> Result<Option<(f64, u32)>, SynthesisError> {
+fn homogeneous_margin(
+    verts: &[Eq17],
+    opts: &SynthesisOptions,
+) -> Result<Option<(f64, u32)>, SynthesisError> {
     let mut lmis = Vec::new();
-    lmis.push(AffineLmi::from_affine("Q ⪰ 0".into(), N_VAR, |x| dense(&q_of(x))));
+    lmis.push(AffineLmi::from_affine("Q ⪰ 0".into(), N_VAR, |x| {
+        dense(&q_of(x))
+    }));
     lmis.push(AffineLmi::from_affine("tr Q ≥ 1".into(), N_VAR, |x| {
         DMatrix::from_element(1, 1, q_of(x).trace() - 1.0)
     }));
@@ -144,19 +172,30 @@ fn homogeneous_margin(verts: &[Eq17], opts: &SynthesisOptions) -> Result<Option<
         }));
     }
     for (i, e) in verts.iter().enumerate() {
-        lmis.push(AffineLmi::from_affine(format!("homogeneous eq. (28), vertex {}", i + 1), N_VAR, |x| {
-            let mut y = x.to_vec();
-            let s = y[S0];
-            y[S0] = 0.0; // γ² does not enter the sub-block
-            let B = homogeneous_block(e, &y, i);
-            let n = B.nrows();
-            DMatrix::identity(n, n) * s - B
-        }));
+        lmis.push(AffineLmi::from_affine(
+            format!("homogeneous eq. (28), vertex {}", i + 1),
+            N_VAR,
+            |x| {
+                let mut y = x.to_vec();
+                let s = y[S0];
+                y[S0] = 0.0; // γ² does not enter the sub-block
+                let B = homogeneous_block(e, &y, i);
+                let n = B.nrows();
+                DMatrix::identity(n, n) * s - B
+            },
+        ));
     }
     let mut c = vec![0.0; N_VAR];
     c[S0] = 1.0;
-    let sol = Sdp { n_var: N_VAR, c, lmis }.solve(&opts.settings()).map_err(|e| {
-        SynthesisError::SolverFailed { stage: "Theorem 1 max-margin test".into(), status: e }
+    let sol = Sdp {
+        n_var: N_VAR,
+        c,
+        lmis,
+    }
+    .solve(&opts.settings())
+    .map_err(|e| SynthesisError::SolverFailed {
+        stage: "Theorem 1 max-margin test".into(),
+        status: e,
     })?;
     if usable(sol.status) && sol.x[S0].is_finite() {
         Ok(Some((sol.x[S0], sol.iterations)))
@@ -172,7 +211,11 @@ pub(crate) fn solve_theorem1(
 ) -> Result<SynthesisResult, SynthesisError> {
     let t0 = Instant::now();
     let eps = opts.lmi_margin;
-    let verts: Vec<Eq17> = model.speed_vertices().iter().map(|&(v, w)| eq17(model, v, w)).collect();
+    let verts: Vec<Eq17> = model
+        .speed_vertices()
+        .iter()
+        .map(|&(v, w)| eq17(model, v, w))
+        .collect();
     if let Some((s, it)) = homogeneous_margin(&verts, opts)? {
         if s > opts.verify_tol.max(1e-9) {
             return Err(SynthesisError::Infeasible {
@@ -198,16 +241,27 @@ pub(crate) fn solve_theorem1(
         }));
     }
     for (i, e) in verts.iter().enumerate() {
-        lmis.push(AffineLmi::from_affine(format!("eq. (28) at vertex {}", i + 1), N_VAR, |x| {
-            let M = lhs28(e, x, i);
-            let n = M.nrows();
-            -M - DMatrix::identity(n, n) * eps
-        }));
+        lmis.push(AffineLmi::from_affine(
+            format!("eq. (28) at vertex {}", i + 1),
+            N_VAR,
+            |x| {
+                let M = lhs28(e, x, i);
+                let n = M.nrows();
+                -M - DMatrix::identity(n, n) * eps
+            },
+        ));
     }
     let mut c = vec![0.0; N_VAR];
     c[S0] = 1.0;
-    let sol = Sdp { n_var: N_VAR, c, lmis }.solve(&opts.settings()).map_err(|e| {
-        SynthesisError::SolverFailed { stage: "Theorem 1 (eq. 28)".into(), status: e }
+    let sol = Sdp {
+        n_var: N_VAR,
+        c,
+        lmis,
+    }
+    .solve(&opts.settings())
+    .map_err(|e| SynthesisError::SolverFailed {
+        stage: "Theorem 1 (eq. 28)".into(),
+        status: e,
     })?;
     if infeasible(sol.status) {
         return Err(SynthesisError::Infeasible {
@@ -243,20 +297,29 @@ pub(crate) fn solve_theorem1(
             worst_name = format!("eq. (28) at vertex {}", i + 1);
         }
         if m.is_nan() || m >= -opts.verify_tol {
-            return Err(SynthesisError::VerificationFailed { which: worst_name, by: m });
+            return Err(SynthesisError::VerificationFailed {
+                which: worst_name,
+                by: m,
+            });
         }
     }
     let Q = q_of(x);
     let q_min_eig = SymmetricEigen::new(Q).eigenvalues.min();
-    let Qinv = Q.try_inverse().ok_or_else(|| SynthesisError::VerificationFailed {
-        which: "Q ≻ 0 (singular)".into(),
-        by: q_min_eig,
-    })?;
+    let Qinv = Q
+        .try_inverse()
+        .ok_or_else(|| SynthesisError::VerificationFailed {
+            which: "Q ≻ 0 (singular)".into(),
+            by: q_min_eig,
+        })?;
     let k: [[f64; NX]; 4] = std::array::from_fn(|i| {
         let r = h_of(x, i) * Qinv;
         std::array::from_fn(|j| r[(0, j)])
     });
-    let gains = ScheduledGains { vx_min: model.vx_min, vx_max: model.vx_max, k };
+    let gains = ScheduledGains {
+        vx_min: model.vx_min,
+        vx_max: model.vx_max,
+        k,
+    };
     let (cl, cl_worst) = super::verify::frozen_closed_loop(model, &gains);
     if cl.is_nan() || cl >= -opts.verify_tol {
         return Err(SynthesisError::VerificationFailed {

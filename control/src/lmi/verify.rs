@@ -12,8 +12,8 @@
 
 use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
 
-use super::design_model::{dense, DesignModel, Params, NX};
-use super::vertex::{brl_matrix, point_name, Performance, VertexPoint};
+use super::design_model::{DesignModel, NX, Params, dense};
+use super::vertex::{Performance, VertexPoint, brl_matrix, point_name};
 use super::{ActuatorModel, SynthesisError};
 use crate::gains::ScheduledGains;
 
@@ -50,13 +50,21 @@ pub(crate) fn max_eig(M: &DMatrix<f64>) -> f64 {
 
 fn max_re<const N: usize>(M: SMatrix<f64, N, N>) -> f64 {
     let d = DMatrix::from_fn(N, N, |i, j| M[(i, j)]);
-    d.complex_eigenvalues().iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+    d.complex_eigenvalues()
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// Closed loop of the design model with the actuator: u_cmd = K x, Padé dead time
 /// p' = (2/d)(u_cmd − p), y = 2p − u_cmd, first-order lag δ' = (y − δ)/τ, ẋ = A x + B1 δ.
 /// State [x (4), δ, p]. With d = 0 the Padé state is dropped (δ' = (K x − δ)/τ).
-fn actuator_loop_max_re(A: &SMatrix<f64, NX, NX>, B1: &SMatrix<f64, NX, 1>, K: &[f64; NX], act: &ActuatorModel) -> f64 {
+fn actuator_loop_max_re(
+    A: &SMatrix<f64, NX, NX>,
+    B1: &SMatrix<f64, NX, 1>,
+    K: &[f64; NX],
+    act: &ActuatorModel,
+) -> f64 {
     let mut M = SMatrix::<f64, 6, 6>::zeros();
     M.fixed_view_mut::<NX, NX>(0, 0).copy_from(A);
     for i in 0..NX {
@@ -85,9 +93,21 @@ fn actuator_loop_max_re(A: &SMatrix<f64, NX, NX>, B1: &SMatrix<f64, NX, 1>, K: &
 /// Frozen grid: 7 speeds in [vx_min, vx_max] × {min, mid, max} of each of Cf, Cr, m, Iz (3⁴),
 /// with degenerate intervals collapsed.
 fn frozen_grid(model: &DesignModel) -> Vec<(f64, Params)> {
-    let three = |lo: f64, hi: f64| if lo == hi { vec![lo] } else { vec![lo, 0.5 * (lo + hi), hi] };
-    let cf = three(model.cf0 * (1.0 - model.c_unc), model.cf0 * (1.0 + model.c_unc));
-    let cr = three(model.cr0 * (1.0 - model.c_unc), model.cr0 * (1.0 + model.c_unc));
+    let three = |lo: f64, hi: f64| {
+        if lo == hi {
+            vec![lo]
+        } else {
+            vec![lo, 0.5 * (lo + hi), hi]
+        }
+    };
+    let cf = three(
+        model.cf0 * (1.0 - model.c_unc),
+        model.cf0 * (1.0 + model.c_unc),
+    );
+    let cr = three(
+        model.cr0 * (1.0 - model.c_unc),
+        model.cr0 * (1.0 + model.c_unc),
+    );
     let m = three(model.m_min, model.m_max);
     let iz = three(model.iz_min, model.iz_max);
     let nv = if model.vx_min == model.vx_max { 1 } else { 7 };
@@ -102,7 +122,15 @@ fn frozen_grid(model: &DesignModel) -> Vec<(f64, Params)> {
             for &cr in &cr {
                 for &m in &m {
                     for &iz in &iz {
-                        out.push((vx, Params { cf, cr, a: 1.0 / m, b: 1.0 / iz }));
+                        out.push((
+                            vx,
+                            Params {
+                                cf,
+                                cr,
+                                a: 1.0 / m,
+                                b: 1.0 / iz,
+                            },
+                        ));
                     }
                 }
             }
@@ -237,7 +265,16 @@ pub(crate) fn frozen_closed_loop(model: &DesignModel, gains: &ScheduledGains) ->
         let K = SMatrix::<f64, 1, NX>::from_row_slice(&gains.gain(vx));
         let re = max_re(plant.A + plant.B1 * K);
         if re.is_nan() || re > worst.0 {
-            worst = (re, format!("vx = {vx:.2} m/s, Cf = {:.0}, Cr = {:.0}, m = {:.1}, Iz = {:.1}", p.cf, p.cr, 1.0 / p.a, 1.0 / p.b));
+            worst = (
+                re,
+                format!(
+                    "vx = {vx:.2} m/s, Cf = {:.0}, Cr = {:.0}, m = {:.1}, Iz = {:.1}",
+                    p.cf,
+                    p.cr,
+                    1.0 / p.a,
+                    1.0 / p.b
+                ),
+            );
         }
     }
     worst
@@ -250,7 +287,11 @@ pub(crate) fn grid_len(model: &DesignModel) -> usize {
 
 /// Largest closed-loop real part over the frozen grid for given gains and actuator model,
 /// for tests and studies (errata 14).
-pub fn actuator_margin(model: &DesignModel, gains: &ScheduledGains, actuator: &ActuatorModel) -> f64 {
+pub fn actuator_margin(
+    model: &DesignModel,
+    gains: &ScheduledGains,
+    actuator: &ActuatorModel,
+) -> f64 {
     frozen_grid(model)
         .iter()
         .map(|(vx, p)| {

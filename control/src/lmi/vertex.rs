@@ -28,7 +28,7 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
-use super::design_model::{dense, DesignModel, Params, Plant, NW, NX};
+use super::design_model::{DesignModel, NW, NX, Params, Plant, dense};
 use super::solve::AffineLmi;
 
 /// Number of entries of the symmetric 4×4 Q.
@@ -114,15 +114,27 @@ pub(crate) struct Scaling {
 impl Scaling {
     /// Identity scaling (used to rebuild the LMIs in physical units).
     pub fn identity() -> Self {
-        Self { t: [1.0; NX], su: 1.0 }
+        Self {
+            t: [1.0; NX],
+            su: 1.0,
+        }
     }
 
-    /// Heuristic scaling: ũ such that the largest nominal |B1| entry is 1, and states measured
-    /// in typical magnitudes (1 m, 0.1 rad, 1 m/s, 0.3 rad/s).
+    /// Input scaling only: ũ such that the largest nominal |B1| entry (C_f/m, C_f l_f/I_z ≈ 10²)
+    /// is 1; states stay in physical units (T = I).
+    ///
+    /// Measured: this removes clarabel's numerical trouble of the raw problem (errata 13) and
+    /// gives the same γ* as the unscaled problem (to 1e-4). A state scaling (e.g. T = diag(1,
+    /// 0.1, 1, 0.3)) made things worse: the H∞ optimum is approached with Q tending to singular,
+    /// so the strictness margin εI acts on the solution, and in scaled units it is a different,
+    /// larger margin in physical units (γ* of controller 2 rose by 0.5 %).
     pub fn for_model(model: &DesignModel) -> Self {
         let p = model.plant(model.vx_max, 1.0 / model.vx_max, &model.nominal());
         let b1 = p.B1.amax();
-        Self { t: [1.0, 0.1, 1.0, 0.3], su: if b1 > 0.0 { 1.0 / b1 } else { 1.0 } }
+        Self {
+            t: [1.0; NX],
+            su: if b1 > 0.0 { 1.0 / b1 } else { 1.0 },
+        }
     }
 
     /// The scaled (A, B1, B2·W_w) of a plant.
@@ -340,7 +352,9 @@ pub(crate) fn build_lmis(
             let q = dense(&q_of(x));
             let h = dense(&h_of(x, i));
             let M = match stage {
-                Stage::MinGamma => brl_matrix_gamma_on_z(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, x[S0]),
+                Stage::MinGamma => {
+                    brl_matrix_gamma_on_z(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, x[S0])
+                }
                 Stage::MinGain { g2 } => {
                     brl_matrix_fixed_gamma(&A, &B1, &B2, &Cs, &Ds, perf.alpha, &q, &h, g2)
                 }
