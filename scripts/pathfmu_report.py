@@ -39,7 +39,8 @@ COLORS = {1: "C0", 2: "C1", 3: "C2", 4: "C3"}
 CONTROLLER_KEYS = {
     "design model": ("m_nom", "Iz_nom", "lf", "lr", "Cf0", "Cr0", "C_unc", "m_min", "m_max",
                      "Iz_min", "Iz_max", "vx_min", "vx_max"),
-    "synthesis": ("gamma_factor", "gamma_star", "gamma", "synthesis", "lmi_formulation", "theorem"),
+    "synthesis": ("formulation", "gamma_factor", "gamma_star", "gamma", "synthesis_time",
+                  "synthesis_iterations", "lmi_max_eig", "closed_loop_max_re"),
     "feedforward and limits": ("t_preview", "S_delta", "delta_max", "h_g", "track"),
     "speed profile": ("v_cruise", "mu_est", "sf_v", "sf_ax", "ax_max", "drive_share"),
     "longitudinal SMC / RBF": ("xi", "eta", "k_s", "phi", "int_max", "sigma_w", "sigma_m",
@@ -50,6 +51,7 @@ CONTROLLER_KEYS = {
 PLANT_KEYS = {
     "vehicle": ("model", "m", "Iz", "lf", "lr", "h_cg", "track_f", "track_r", "Cf", "Cr"),
     "actuators": ("steer_delay", "steer_tau", "steer_rate_max", "steer_max", "fx_delay", "fx_tau"),
+    "tyres (MF 5.2 scale factors)": ("tyre_lky", "tyre_lkx", "tyre_lmuy", "tyre_lmux"),
     "integration and resistances": ("dt_max", "tau_load", "roll_share_f", "drive_share_f", "CdA", "f_roll"),
 }
 
@@ -319,7 +321,20 @@ def design_choices(runs_by_scenario: dict[str, dict[int, Run]]) -> list[str]:
             rows = _param_rows(cp, keys)
             if rows:
                 lines += [f"PathController — {group}:", ""] + _md_table(["parameter", "value"], rows) + [""]
-        calc = [k for k in cp if k not in {k2 for ks in CONTROLLER_KEYS.values() for k2 in ks}]
+        gain_keys = [f"K{i}_{x}" for i in range(1, 5) for x in ("ey", "epsi", "vy", "r")]
+        if all(k in cp for k in gain_keys) and 1 in runs:
+            lines += ["Vertex gains of the lateral feedback (δ_fb = Σ h_i K_i [e_y, e_psi, v_y, r]ᵀ, "
+                      "per controller as synthesised at initialization):", ""]
+            rows = []
+            for c in sorted(runs):
+                cpc = runs[c].summary["controller_parameters"]
+                for i in range(1, 5):
+                    rows.append([f"{c}", f"K{i}", *[fmt(cpc[f"K{i}_{x}"], 5) for x in ("ey", "epsi", "vy", "r")],
+                                 fmt(cpc.get("gamma_star"), 5), fmt(cpc.get("gamma"), 5)])
+            lines += _md_table(["ctrl", "vertex", "e_y [rad/m]", "e_psi [rad/rad]", "v_y [rad·s/m]", "r [rad·s/rad]",
+                                "γ*", "γ"], rows) + [""]
+        listed = {k2 for ks in CONTROLLER_KEYS.values() for k2 in ks} | set(gain_keys)
+        calc = [k for k in cp if k not in listed]
         if calc:
             lines += ["PathController — other parameters and calculated parameters (as reported after "
                       "initialization):", ""] + _md_table(["parameter", "value"], _param_rows(cp, calc)) + [""]
@@ -352,7 +367,8 @@ def mismatch_section(runs_by_scenario: dict[str, dict[int, Run]], stiffness: lis
                      "cornering-stiffness uncertainty at m_nom, Iz_nom.")
         lines.append("")
     if stiffness:
-        lines += ["Cornering stiffness of the plant (`model` = 2, MF 5.2 tyres) measured by steady "
+        lines += ["Cornering stiffness of the plant (`model` = 2, MF 5.2 tyres, with the scenario's "
+                  f"`tyre_lky` = {fmt(pp.get('tyre_lky'))}) measured by steady "
                   "turns of VehiclePlant alone at 25 m/s, μ = 1 (axle force from the steady-state balance "
                   "F_yf = m·a_y·lr/L, F_yr = m·a_y·lf/L, divided by the mean slip angle of the axle's two "
                   "wheels), compared with the controller's nominal:", ""]
@@ -368,8 +384,8 @@ def measure_cornering_stiffness(plant_fmu: Path, plant_params: dict[str, Any],
                                 deltas_deg: Sequence[float] = (0.25, 1.0, 2.0)) -> list[dict[str, float]]:
     """Effective axle cornering stiffness of the plant in steady turns at 25 m/s (see report)."""
     info = pf.load_info(plant_fmu)
-    keys = ("model", "m", "Iz", "lf", "lr")
-    start = {k: plant_params[k] for k in keys if k in plant_params}
+    settable = set(info.names("parameter")) - {"X0", "Y0", "psi0", "vx0"}
+    start = {k: v for k, v in plant_params.items() if k in settable}
     start["vx0"] = 25.0
     out = []
     names = ["vx", "ay", "alpha_fl", "alpha_fr", "alpha_rl", "alpha_rr", "r"]

@@ -26,7 +26,7 @@ from pathfmu_metrics import Metrics, compute_metrics
 from pathfmu_scenario import Scenario, ScenarioError, named_scenarios, resolve_scenario
 
 DEFAULT_OUT = pf.REPO_ROOT / "results"
-PATH_END_OUTPUT = "path_end_reached"
+PATH_END_OUTPUT = "path_end"
 """PathController output that tells the vehicle has reached the end of its path."""
 
 COUPLING_HELP = """\

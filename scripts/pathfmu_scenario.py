@@ -10,7 +10,7 @@ A scenario file has four parts (see ``docs/scenarios.md`` for the full reference
     controller = 1             # PathController `controller` option
     coupling = "gauss-seidel"  # or "jacobi"
     corridor = 1.0             # m, half-width of the pass/fail corridor around the path
-    stop_at_path_end = false   # end the run early when the controller reports the path's end
+    stop_at_path_end = true    # end the run when the controller reports the path's end (default)
 
     [road]                     # VehiclePlant inputs that the scenario (not the controller) drives
     mu = 0.75                  # constant, or [[t0, mu0], [t1, mu1], ...] held piecewise constant
@@ -99,7 +99,7 @@ class Scenario:
     controller: int = 1
     coupling: str = "gauss-seidel"
     corridor: float = 1.0
-    stop_at_path_end: bool = False
+    stop_at_path_end: bool = True
     description: str = ""
     mu: Schedule = ((0.0, 1.0),)
     grade: Schedule = ((0.0, 0.0),)
@@ -202,7 +202,7 @@ def scenario_from_dict(data: Mapping[str, Any], base: Path | None = None, source
             controller=sc.get("controller", 1),
             coupling=str(sc.get("coupling", "gauss-seidel")),
             corridor=float(sc.get("corridor", 1.0)),
-            stop_at_path_end=_bool("stop_at_path_end", sc.get("stop_at_path_end", False)),
+            stop_at_path_end=_bool("stop_at_path_end", sc.get("stop_at_path_end", True)),
             mu=_schedule("mu", road.get("mu", 1.0)),
             grade=_schedule("grade", road.get("grade", 0.0)),
             plant=dict(data.get("plant", {})),

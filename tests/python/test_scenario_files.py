@@ -31,6 +31,8 @@ def test_dlc_matches_paper_section_4_1() -> None:
     assert sc.controller_params["m_nom"] == 1200.0 and sc.controller_params["Iz_nom"] == 1081.0
     assert sc.controller_params["path"] == "dlc"
     assert sc.step == 0.01 and sc.coupling == "gauss-seidel" and sc.corridor == 1.0
+    assert sc.stop_at_path_end
+    assert sc.plant["tyre_lky"] == 0.8  # the documented cornering-stiffness mismatch
 
 
 def test_ramp_matches_paper_section_4_2() -> None:
