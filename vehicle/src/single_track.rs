@@ -12,6 +12,9 @@
 //!   (r = vx δ / L) with no 1/vx singularity;
 //! - friction: each axle's lateral force is clamped to ±μ Fz,axle (static axle loads), the total
 //!   longitudinal force to ±μ m g cos θ;
+//! - braking: a negative Fx acts as Fx·tanh(vx/(ε R)) (ε = `brake_omega_eps`, R = `r_wheel`,
+//!   the same scale as the two-track brakes), so braking stops the car instead of reversing it;
+//!   the factor is > 0.995 above 2 m/s with the defaults and exactly 1 above 20 ε R;
 //! - grade θ: −m g sin θ along x, normal force m g cos θ;
 //! - rolling resistance −f_roll m g cos θ tanh(vx/v_roll) and drag −½ ρ CdA vx|vx| (set
 //!   `f_roll = CdA = 0` for eq. 1 literally).
@@ -71,6 +74,12 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let fyf = (p.cf * alpha_f).clamp(-u.mu * fzf, u.mu * fzf);
     let fyr = (p.cr * alpha_r).clamp(-u.mu * fzr, u.mu * fzr);
     let fx = u.fx.clamp(-u.mu * normal, u.mu * normal);
+    // A negative command is a brake: it opposes the motion and cannot reverse the car.
+    let fx = if fx < 0.0 {
+        fx * smooth_sign(vx, p.brake_omega_eps * p.r_wheel)
+    } else {
+        fx
+    };
     let f_roll = -p.f_roll * normal * smooth_sign(vx, p.v_roll);
     let fx_total = fx + f_roll + aero_drag(p, vx) + grade_force(p, u.grade);
     let (xd, yd) = pose_rates(psi, vx, vy);
