@@ -7,7 +7,7 @@
 //! Per wheel i at (xᵢ, yᵢ) from the CG, steer δᵢ (δ front, parallel steer; 0 rear):
 //! - contact velocity in body axes (vx − r yᵢ, vy + r xᵢ), rotated by −δᵢ into wheel axes
 //!   (vxw, vyw); longitudinal slip velocity Vsx = vxw − ω R;
-//! - relaxation (Pacejka Sect. 7.2, first-order, in slip form): σκ κ̇' + |vxw| κ' = −Vsx,
+//! - relaxation (Pacejka Ch. 7, single-contact-point transient model, first order, in slip form): σκ κ̇' + |vxw| κ' = −Vsx,
 //!   σα ṫ' + |vxw| t' = −vyw. In steady state κ' = −Vsx/|vxw| and t' = −vyw/|vxw|; at
 //!   standstill these are tyre deflections (springs), so there is no 1/v singularity. The
 //!   relaxation lengths are σ = max(σ0·g, σ_min) with g the pure-slip secant ratio

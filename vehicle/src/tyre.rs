@@ -1,7 +1,8 @@
 //! Magic Formula 5.2 (PAC2002) tyre: pure and combined slip with load sensitivity.
 //!
-//! Equations after H. B. Pacejka, *Tire and Vehicle Dynamics*, 2nd/3rd ed., Sect. 4.3.2
-//! ("MF 5.2" pure and combined slip, eqs. 4.E1–4.E67), for zero camber. Coefficients are kept
+//! Equations after H. B. Pacejka, *Tire and Vehicle Dynamics*, 2nd/3rd ed., Ch. 4 (the full
+//! set of Magic Formula equations, MF 5.2 pure and combined slip), for zero camber. Equation
+//! references below are to the quantities of that set, not to equation numbers. Coefficients are kept
 //! in the TNO/ISO sign convention of the `.tir` files (so `PKY1 < 0`: a positive ISO slip angle
 //! gives a negative side force). The functions of this module take the slip angle in the
 //! convention of paper eq. (4) instead (`alpha = delta - atan(v_y / v_x)` at the wheel, so a
@@ -159,11 +160,11 @@ pub const FZ_MIN: f64 = 1.0;
 pub struct LoadTerms {
     /// Vertical load Fz \[N\] (≥ 0).
     pub fz: f64,
-    /// Normalised load change dfz = (Fz − Fz0')/Fz0' \[-\] (Pacejka eq. 4.E2).
+    /// Normalised load change dfz = (Fz − Fz0')/Fz0' \[-\].
     pub dfz: f64,
-    /// Longitudinal slip stiffness Kxκ \[N\] (eq. 4.E15), > 0.
+    /// Longitudinal slip stiffness Kxκ \[N\], > 0.
     pub kx: f64,
-    /// Cornering stiffness Kyα \[N/rad\] (eq. 4.E25), > 0 (magnitude; ISO sign dropped).
+    /// Cornering stiffness Kyα \[N/rad\], > 0 (magnitude; ISO sign dropped).
     pub ky: f64,
     /// Longitudinal relaxation length σκ \[m\] (MF 5.2 transient terms, `PTX*`).
     pub sigma_kappa: f64,
@@ -191,9 +192,9 @@ impl TyreParams {
         let fz0 = self.fz0();
         let fzn = fz / fz0;
         let dfz = fzn - 1.0;
-        // Pacejka eq. 4.E15: Kxκ = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz) λKx.
+        // Kxκ = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz) λKx.
         let kx = fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx;
-        // Eq. 4.E25 (γ = 0): Kyα = pKy1 Fz0' sin(2 atan(Fz / (pKy2 Fz0'))) λKy, with
+        // γ = 0: Kyα = pKy1 Fz0' sin(2 atan(Fz / (pKy2 Fz0'))) λKy, with
         // sin(2 atan q) = 2q / (1 + q²).
         let q = fzn / self.pky2;
         let ky = (self.pky1 * fz0 * 2.0 * q / (1.0 + q * q) * self.lky).abs();
@@ -224,19 +225,19 @@ impl TyreParams {
         self.load_terms(fz).kx
     }
 
-    /// Pure-slip peak longitudinal force Dx = μx Fz at road friction `mu` \[N\] (eq. 4.E13).
+    /// Pure-slip peak longitudinal force Dx = μx Fz at road friction `mu` \[N\].
     pub fn peak_fx(&self, fz: f64, mu: f64) -> f64 {
         let lt = self.load_terms(fz);
         (self.pdx1 + self.pdx2 * lt.dfz) * self.lmux * mu * lt.fz
     }
 
-    /// Pure-slip peak lateral force Dy = μy Fz at road friction `mu` \[N\] (eq. 4.E23).
+    /// Pure-slip peak lateral force Dy = μy Fz at road friction `mu` \[N\].
     pub fn peak_fy(&self, fz: f64, mu: f64) -> f64 {
         let lt = self.load_terms(fz);
         (self.pdy1 + self.pdy2 * lt.dfz) * self.lmuy * mu * lt.fz
     }
 
-    /// Pure longitudinal force Fx0(κ) \[N\] (eqs. 4.E9–4.E18, no shifts).
+    /// Pure longitudinal force Fx0(κ) \[N\] (no shifts).
     pub fn fx_pure(&self, lt: &LoadTerms, kappa: f64, mu: f64) -> f64 {
         if lt.fz < FZ_MIN {
             return 0.0;
@@ -251,7 +252,7 @@ impl TyreParams {
     }
 
     /// Pure lateral force Fy0 \[N\] for `tan_alpha` = tan α in the convention of paper eq. (4)
-    /// (eqs. 4.E19–4.E30 with zero camber and no shifts). Positive α → positive (leftward) Fy.
+    /// (zero camber, no shifts). Positive α → positive (leftward) Fy.
     pub fn fy_pure(&self, lt: &LoadTerms, tan_alpha: f64, mu: f64) -> f64 {
         if lt.fz < FZ_MIN {
             return 0.0;
@@ -264,7 +265,7 @@ impl TyreParams {
         magic(by, cy, dy, ey, tan_alpha)
     }
 
-    /// Combined-slip forces (eqs. 4.E50–4.E67, no shifts): Fx = Gxα Fx0, Fy = Gyκ Fy0.
+    /// Combined-slip forces (no shifts): Fx = Gxα Fx0, Fy = Gyκ Fy0.
     ///
     /// `kappa`: longitudinal slip \[-\], `tan_alpha`: tan α (paper eq. 4 sign), `mu`: road
     /// friction, applied as λμx = λμy = μ.
@@ -274,7 +275,7 @@ impl TyreParams {
 
     /// [`TyreParams::forces`] plus the pure-slip secant ratios gx = Fx0/(Kxκ κ) and
     /// gy = Fy0/(Kyα tan α), each in (0, 1] (1 at zero slip). They scale the relaxation lengths
-    /// (σ = σ0·g, Pacejka Sect. 7.2: the carcass deflection σ·slip equals F/C_carcass and so
+    /// (σ = σ0·g, Pacejka Ch. 7, single-contact-point transient model: the carcass deflection σ·slip equals F/C_carcass and so
     /// stays bounded when the tyre slides).
     pub fn forces_and_secants(
         &self,
@@ -316,7 +317,7 @@ impl TyreParams {
     }
 }
 
-/// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))) (Pacejka eq. 4.49).
+/// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))) (Pacejka Ch. 4).
 #[inline]
 fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
@@ -324,7 +325,7 @@ fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
 }
 
 /// Combined-slip weighting function G = cos(C atan(B x − E (B x − atan(B x)))) with zero shift
-/// (eqs. 4.E54, 4.E62), kept ≥ 0 (as required by the book for these functions).
+/// (Gxα, Gyκ), kept ≥ 0.
 #[inline]
 fn weight(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
