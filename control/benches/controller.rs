@@ -6,6 +6,7 @@
 #![allow(missing_docs)]
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use control::gains::ScheduledGains;
 use control::path::dlc;
@@ -40,15 +41,24 @@ fn bench(c: &mut Criterion) {
                 }
             })
             .collect();
-        let mut i = 0;
+        // Time only the steps: the reset at the end of each pass along the path (and the first
+        // step's global projection and speed-profile forward pass) are outside the timing.
         c.bench_function(&format!("controller_{kind}_step"), |b| {
-            b.iter(|| {
-                let m = &meas[i % meas.len()];
-                i += 1;
-                if i % meas.len() == 0 {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                let mut done = 0;
+                while done < iters {
                     ctrl.reset();
+                    ctrl.step(&meas[0], 0.01).unwrap();
+                    let n = (iters - done).min(meas.len() as u64 - 1) as usize;
+                    let t0 = Instant::now();
+                    for m in &meas[1..=n] {
+                        black_box(ctrl.step(black_box(m), 0.01).unwrap());
+                    }
+                    total += t0.elapsed();
+                    done += n as u64;
                 }
-                black_box(ctrl.step(black_box(m), 0.01).unwrap())
+                total
             })
         });
     }

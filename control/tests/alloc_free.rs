@@ -1,0 +1,90 @@
+//! `PathController::step` allocates nothing (issue 4: allocation-free step), checked with a
+//! counting global allocator. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
+//! forwards to the system allocator); the library itself is `#![deny(unsafe_code)]`.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use control::gains::ScheduledGains;
+use control::path::dlc;
+use control::{ControllerParams, Measurement, PathController};
+
+struct Counting;
+
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards every call unchanged to `System`, only counting allocations.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn step_save_restore_do_not_allocate() {
+    // The counter works.
+    let n0 = ALLOCS.load(Ordering::SeqCst);
+    std::hint::black_box(Vec::<u64>::with_capacity(8));
+    assert!(ALLOCS.load(Ordering::SeqCst) > n0);
+    let gains = ScheduledGains {
+        vx_min: 5.0,
+        vx_max: 30.0,
+        k: [[-0.05, -0.6, -0.01, -0.05]; 4],
+    };
+    for kind in 1..=4 {
+        let p = ControllerParams {
+            controller: kind,
+            ..ControllerParams::default()
+        };
+        let mut c = PathController::new(p, dlc(), Some(gains)).unwrap();
+        let path = c.path().clone();
+        let meas: Vec<Measurement> = (0..400)
+            .map(|i| {
+                let s = 50.0 + 0.25 * i as f64;
+                let (x, y) = path.point_at(s);
+                Measurement {
+                    x,
+                    y: y + 0.2,
+                    psi: path.heading_at(s),
+                    vx: 24.0,
+                    vy: 0.1,
+                    r: 0.02,
+                }
+            })
+            .collect();
+        let mut saved = Vec::with_capacity(64);
+        let before = ALLOCS.load(Ordering::SeqCst);
+        // The first step (global projection, forward pass of the speed profile) included.
+        for m in &meas {
+            std::hint::black_box(c.step(m, 0.01).unwrap());
+        }
+        saved.clear();
+        c.save(&mut saved);
+        c.restore(&saved).unwrap();
+        let _ = c.step(
+            &Measurement {
+                x: f64::NAN,
+                ..meas[0]
+            },
+            0.01,
+        );
+        let after = ALLOCS.load(Ordering::SeqCst);
+        assert_eq!(
+            after - before,
+            0,
+            "controller {kind}: {} allocations",
+            after - before
+        );
+    }
+}
