@@ -3,7 +3,7 @@
 //! forwards to the system allocator); the library itself is `#![deny(unsafe_code)]`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use control::gains::ScheduledGains;
 use control::path::dlc;
@@ -11,19 +11,30 @@ use control::{ControllerParams, Measurement, PathController};
 
 struct Counting;
 
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Per thread: the test harness's other threads may allocate while the test runs.
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocs() -> usize {
+    ALLOCS.with(Cell::get)
+}
+
+fn count() {
+    ALLOCS.with(|c| c.set(c.get() + 1));
+}
 
 // SAFETY: forwards every call unchanged to `System`, only counting allocations.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -34,9 +45,9 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn step_save_restore_do_not_allocate() {
     // The counter works.
-    let n0 = ALLOCS.load(Ordering::SeqCst);
+    let n0 = allocs();
     std::hint::black_box(Vec::<u64>::with_capacity(8));
-    assert!(ALLOCS.load(Ordering::SeqCst) > n0);
+    assert!(allocs() > n0);
     let gains = ScheduledGains {
         vx_min: 5.0,
         vx_max: 30.0,
@@ -64,7 +75,7 @@ fn step_save_restore_do_not_allocate() {
             })
             .collect();
         let mut saved = Vec::with_capacity(64);
-        let before = ALLOCS.load(Ordering::SeqCst);
+        let before = allocs();
         // The first step (global projection, forward pass of the speed profile) included.
         for m in &meas {
             std::hint::black_box(c.step(m, 0.01).unwrap());
@@ -79,7 +90,7 @@ fn step_save_restore_do_not_allocate() {
             },
             0.01,
         );
-        let after = ALLOCS.load(Ordering::SeqCst);
+        let after = allocs();
         assert_eq!(
             after - before,
             0,
