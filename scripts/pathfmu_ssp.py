@@ -1,0 +1,431 @@
+"""pathfmu's SSP: build the archive and run it with two SSP masters (fmpy.ssp, libcosim).
+
+The system structure lives in ``scenarios/ssp/<name>/SystemStructure.ssd`` (reviewed, in git);
+:func:`build_ssp` zips it with the packaged FMUs into ``target/ssp/<name>.ssp`` (a build
+product, like the FMUs). The two runners return trajectories in the convention of the scenario
+runner (``scripts/pathfmu_cosim.py``) so that they can be compared row by row with it:
+
+    row j has time t_j = t0 + j·h, the plant outputs y(t_j) and the controller outputs that
+    drive the plant on [t_j, t_j + h).
+
+Both SSP masters are Jacobi-type: every communication step, all components step from t_k with
+the inputs they received after the previous step, then the outputs are transferred. The
+controller output that drives the plant on [t_k, t_k + h) was therefore computed from
+y(t_{k-1}), as in the runner's ``coupling = "jacobi"``. They differ in initialization and time:
+
+* **libcosim** (``fixed_step_algorithm``) applies the parameter bindings before
+  fmi2EnterInitializationMode, iterates output → input transfers inside initialization mode,
+  leaves initialization and transfers once more: the controller leaves initialization having
+  seen y(t0) and the plant's first step uses the controller's post-initialization outputs, as in
+  the runner. Time is integer nanoseconds; fmi2DoStep gets t_k = k·10⁷ ns / 10⁹ and
+  h_k = t_{k+1} − t_k (a difference of doubles, not exactly 0.01), hence round-off differences.
+* **fmpy.ssp** ``simulate_ssp`` (0.3.32) applies the parameter set passed to it between
+  fmi2SetupExperiment and fmi2EnterInitializationMode, transfers nothing during or after
+  initialization and starts every connector at 0.0: in the first step the controller sees
+  X = Y = psi = vx = vy = r = 0 and the plant gets zero commands. For this closed loop that is
+  fatal (the controller's speed reference starts from the first measured speed, 0 m/s, and the
+  car brakes out of the manoeuvre), so :func:`run_fmpy_ssp` by default runs fmpy.ssp's own
+  pieces with one transfer of the outputs after initialization (see there); the unchanged
+  ``simulate_ssp`` stays available (``initial_transfer=False``) to show the effect. It sets no
+  String variables: :func:`fmpy_parameter_set` turns the SSD's bindings into its parameter set
+  and checks that the String bindings it has to leave out equal the FMU's start values.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+from lxml import etree
+
+import pathfmu_fmu as pf
+
+SSP_SOURCE_DIR = pf.REPO_ROOT / "scenarios" / "ssp"
+"""Directory of the reviewed system structures: ``<name>/SystemStructure.ssd``."""
+
+SSP_OUT_DIR = pf.REPO_ROOT / "target" / "ssp"
+"""Where :func:`build_ssp` writes ``<name>.ssp`` by default."""
+
+SSD_NAME = "SystemStructure.ssd"
+
+NS = {
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
+
+PLANT = "plant"
+CONTROLLER = "controller"
+"""Component names in pathfmu's SSDs."""
+
+
+class SspError(RuntimeError):
+    """The SSP cannot be built or run; the message says what and which value was seen."""
+
+
+# --- the system structure -------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Binding:
+    """One parameter binding value: component, variable name, SSV type and value."""
+
+    component: str
+    name: str
+    type: str
+    value: Any
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """The SSD's DefaultExperiment (start, stop) and the OSP fixed step size."""
+
+    start: float
+    stop: float
+    step: float
+
+    @property
+    def n_steps(self) -> int:
+        """Communication steps from start to stop: round((stop - start) / step)."""
+        return int(round((self.stop - self.start) / self.step))
+
+
+def ssd_path(name: str = "dlc") -> Path:
+    """The reviewed ``SystemStructure.ssd`` of the SSP ``name``."""
+    return SSP_SOURCE_DIR / name / SSD_NAME
+
+
+def _ssd_root(source: Path) -> etree._Element:
+    """The SSD's root element, from an ``.ssd`` file or from the ``.ssp`` archive."""
+    source = Path(source)
+    if source.suffix == ".ssp":
+        with zipfile.ZipFile(source) as zf:
+            return etree.fromstring(zf.read(SSD_NAME))
+    return etree.parse(str(source)).getroot()
+
+
+def _convert(kind: str, text: str) -> Any:
+    if kind == "Real":
+        return float(text)
+    if kind == "Integer":
+        return int(text)
+    if kind == "Boolean":
+        if text not in ("true", "false", "1", "0"):
+            raise SspError(f"Boolean parameter value must be true/false/1/0, got {text!r}")
+        return text in ("true", "1")
+    return text
+
+
+def bindings(source: Path) -> list[Binding]:
+    """Every inline parameter binding of the SSD (``.ssd`` or ``.ssp``), in document order."""
+    out = []
+    root = _ssd_root(source)
+    for comp in root.iterfind(".//ssd:Component", NS):
+        for par in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/"
+                                 "ssv:ParameterSet/ssv:Parameters/ssv:Parameter", NS):
+            (typed,) = list(par)
+            kind = etree.QName(typed).localname
+            out.append(Binding(comp.get("name"), par.get("name"), kind, _convert(kind, typed.get("value"))))
+    return out
+
+
+def component_sources(source: Path) -> dict[str, str]:
+    """Component name → ``source`` attribute (path of the FMU inside the SSP)."""
+    return {c.get("name"): c.get("source") for c in _ssd_root(source).iterfind(".//ssd:Component", NS)}
+
+
+def connections(source: Path) -> list[tuple[str, str, str, str]]:
+    """(startElement, startConnector, endElement, endConnector) of every connection."""
+    return [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+            for c in _ssd_root(source).iterfind("ssd:System/ssd:Connections/ssd:Connection", NS)]
+
+
+def connectors(source: Path, component: str, kind: str | None = None) -> list[str]:
+    """Connector names of one component (of one kind if given), in document order."""
+    root = _ssd_root(source)
+    comp = root.find(f".//ssd:Component[@name='{component}']", NS)
+    if comp is None:
+        raise SspError(f"no component {component!r} in the SSD")
+    return [c.get("name") for c in comp.iterfind("ssd:Connectors/ssd:Connector", NS)
+            if kind is None or c.get("kind") == kind]
+
+
+def experiment(source: Path) -> Experiment:
+    """DefaultExperiment start/stop and the ``osp:FixedStepAlgorithm`` baseStepSize."""
+    root = _ssd_root(source)
+    de = root.find("ssd:DefaultExperiment", NS)
+    algo = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+    if de is None or de.get("stopTime") is None or algo is None:
+        raise SspError("the SSD needs a DefaultExperiment with stopTime and an osp:FixedStepAlgorithm baseStepSize")
+    return Experiment(float(de.get("startTime", "0")), float(de.get("stopTime")), float(algo.get("baseStepSize")))
+
+
+# --- building the archive -------------------------------------------------------------------
+
+def build_ssp(name: str = "dlc", fmu_dir: Path | None = None, out_dir: Path | None = None) -> Path:
+    """Zip ``scenarios/ssp/<name>/SystemStructure.ssd`` and the FMUs it names into ``<out_dir>/<name>.ssp``.
+
+    Each component source ``resources/<id>.fmu`` is taken from ``fmu_dir`` (default
+    :func:`pathfmu_fmu.fmu_dir`). Returns the path of the archive.
+    """
+    ssd = ssd_path(name)
+    if not ssd.is_file():
+        raise SspError(f"{ssd} does not exist")
+    out = (out_dir or SSP_OUT_DIR) / f"{name}.ssp"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    files = {}
+    for comp, src in component_sources(ssd).items():
+        if not (src.startswith("resources/") and src.endswith(".fmu")):
+            raise SspError(f"component {comp!r}: source must be resources/<id>.fmu, got {src!r}")
+        files[src] = pf.require_fmu(Path(src).stem, fmu_dir)
+    tmp = out.with_suffix(".ssp.tmp")
+    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        zf.write(ssd, SSD_NAME)
+        for arc, path in files.items():
+            zf.write(path, arc)
+    tmp.replace(out)
+    return out
+
+
+# --- fmpy.ssp -------------------------------------------------------------------------------
+
+def fmpy_parameter_set(ssp: Path) -> Any:
+    """The SSD's bindings as the ``fmpy.ssp.ssd.ParameterSet`` that ``simulate_ssp`` applies.
+
+    fmpy.ssp names parameters ``<component>.<variable>`` and can set Real, Integer and Boolean
+    variables only. A String binding is left out if it equals the FMU's declared start value
+    (then leaving it out changes nothing); otherwise :class:`SspError`.
+    """
+    from fmpy import read_model_description
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    sources = component_sources(ssp)
+    starts: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp) as zf:
+        for comp, src in sources.items():
+            fmu = Path(zf.extract(src, tmp))
+            starts[comp] = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
+    pset = ParameterSet(name="bindings")
+    for b in bindings(ssp):
+        if b.type == "String":
+            declared = starts[b.component].get(b.name)
+            if declared != b.value:
+                raise SspError(f"fmpy.ssp cannot set String {b.component}.{b.name} = {b.value!r} "
+                               f"(the FMU's start value is {declared!r})")
+            continue
+        value = {"Boolean": 1.0 if b.value else 0.0}.get(b.type, b.value)
+        pset.parameters.append(Parameter(name=f"{b.component}.{b.name}", type=b.type, value=value))
+    return pset
+
+
+def _relabel(rows: Mapping[str, np.ndarray], t0: float, h: float) -> np.ndarray:
+    """A structured array with ``time`` = t0 + (k+1)·h first, then the given columns."""
+    n = len(next(iter(rows.values())))
+    cols = [("time", np.float64)] + [(name, np.float64) for name in rows]
+    data = np.zeros(n, dtype=cols)
+    data["time"] = t0 + (np.arange(n) + 1) * h
+    for name, values in rows.items():
+        data[name] = np.asarray(values, dtype=np.float64)
+    return data
+
+
+def _columns(ssp: Path) -> list[tuple[str, str]]:
+    """(component, connector) of every output connector: the recorded variables."""
+    return [(comp, c) for comp in (PLANT, CONTROLLER) for c in connectors(ssp, comp, "output")]
+
+
+def _column_name(comp: str, name: str, plant_outputs: Sequence[str]) -> str:
+    """Column names as in the runner's CSV (a controller output shadowing a plant one gets ``ctrl.``)."""
+    return f"ctrl.{name}" if comp == CONTROLLER and name in plant_outputs else name
+
+
+def run_fmpy_ssp(ssp: Path, stop_time: float | None = None, initial_transfer: bool = True) -> np.ndarray:
+    """Run the SSP with fmpy.ssp; rows in the runner's convention (see the module docstring).
+
+    ``initial_transfer=False`` calls ``fmpy.ssp.simulation.simulate_ssp`` unchanged: every
+    connector starts at 0.0, so the first step runs the controller on X = ... = r = 0 and the
+    plant on zero commands. ``initial_transfer=True`` (default) runs the same fmpy.ssp pieces —
+    ``read_ssd``, ``get_connections``, ``instantiate_fmu`` (parameter set applied before
+    fmi2EnterInitializationMode), ``do_step``, ``free_fmu`` — in a loop that differs from
+    ``simulate_ssp`` in two points only: after initialization every output connector takes its
+    component's output and the connections are applied once (what libcosim and the runner do),
+    and t_k = t0 + k·h is computed, not accumulated. Both are Jacobi: every component steps from
+    t_k with the connector values of the previous transfer.
+
+    fmpy.ssp's row k holds the connector values *after* the step t_k → t_k + h, i.e. y(t_{k+1})
+    and the controller outputs that drive the plant on [t_{k+1}, t_{k+2}): it is labelled
+    t0 + (k+1)·h here. Stop time and step come from the SSD (:func:`experiment`).
+    """
+    exp = experiment(ssp)
+    stop = exp.stop if stop_time is None else stop_time
+    n = int(round((stop - exp.start) / exp.step))
+    pset = fmpy_parameter_set(ssp)
+    plant_out = connectors(ssp, PLANT, "output")
+    if initial_transfer:
+        raw = _fmpy_ssp_loop(ssp, exp.start, exp.step, n, pset)
+    else:
+        from fmpy.ssp.simulation import simulate_ssp
+
+        # simulate_ssp accumulates time and loops while time < stop: stopping half a step early
+        # makes it take exactly n steps.
+        raw = simulate_ssp(str(ssp), start_time=exp.start, stop_time=exp.start + (n - 0.5) * exp.step,
+                           step_size=exp.step, parameter_set=pset)
+    rows = {_column_name(comp, c, plant_out): raw[f"{comp}.{c}"] for comp, c in _columns(ssp)}
+    return _relabel(rows, exp.start, exp.step)
+
+
+def _fmpy_ssp_loop(ssp: Path, t0: float, h: float, n: int, pset: Any) -> dict[str, np.ndarray]:
+    """fmpy.ssp's components and connections, with outputs transferred after initialization."""
+    from fmpy import extract
+    from fmpy.ssp.simulation import add_path, do_step, free_fmu, get_value, instantiate_fmu
+    from fmpy.ssp.ssd import find_components, find_connectors, get_connections, read_ssd
+
+    ssd = read_ssd(str(ssp))
+    add_path(ssd.system)
+    components = find_components(ssd.system)
+    all_connectors = find_connectors(ssd.system)
+    links = get_connections(ssd.system)  # a flat system: no connector chains through sub-systems
+    unzipdir = extract(str(ssp))
+    try:
+        for connector in all_connectors:
+            connector.value = 0.0
+        for comp in components:
+            instantiate_fmu(comp, unzipdir, t0, t0 + n * h, pset)
+        for comp in components:
+            for connector in comp.connectors:
+                if connector.kind == "output":
+                    connector.value = get_value(comp, connector.name)
+        for start, end in links:
+            end.value = start.value
+        rows = np.zeros((n, len(all_connectors)))
+        try:
+            for k in range(n):
+                t = t0 + k * h
+                for comp in components:
+                    do_step(comp, t, h)
+                for start, end in links:
+                    end.value = start.value
+                rows[k] = [float(c.value) for c in all_connectors]
+        finally:
+            for comp in components:
+                free_fmu(comp)
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+    return {c.path: rows[:, j] for j, c in enumerate(all_connectors)}
+
+
+# --- libcosim -------------------------------------------------------------------------------
+
+def libcosim_available() -> str | None:
+    """None when libcosimpy imports and its libcosimc loads, else the reason it does not."""
+    try:
+        from libcosimpy import CosimExecution  # noqa: F401
+        from libcosimpy._internal import libcosimc
+
+        libcosimc()
+    except Exception as exc:  # noqa: BLE001 - any import/load failure is the reason to report
+        return f"{type(exc).__name__}: {exc}"
+    return None
+
+
+@dataclass
+class LibcosimRun:
+    """A libcosim run: trajectories (runner convention) and the parameter values it reported."""
+
+    data: np.ndarray
+    parameters: dict[str, float | int]
+    completed_steps: int
+
+
+def run_libcosim(ssp: Path, stop_time: float | None = None,
+                 report_parameters: Sequence[tuple[str, str]] = ()) -> LibcosimRun:
+    """Run the SSP with libcosim (``CosimExecution.from_ssp_file``), one step at a time.
+
+    libcosim reads the SSD itself (components, connections, parameter bindings, and the step
+    size from the ``osp:FixedStepAlgorithm`` annotation). After each step a last-value observer
+    gives y(t_{k+1}) and the controller outputs that drive the next step: row k is labelled
+    t0 + (k+1)·h. ``report_parameters`` lists (component, variable) values (Real or Integer) to read back
+    after the run, e.g. to check that the bindings were applied (libcosim only logs a warning
+    when a binding does not match a variable).
+    """
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    exp = experiment(ssp)
+    stop = exp.stop if stop_time is None else stop_time
+    n = int(round((stop - exp.start) / exp.step))
+    execution = CosimExecution.from_ssp_file(str(ssp))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    index = {c: execution.slave_index_from_instance_name(c) for c in (PLANT, CONTROLLER)}
+    refs: dict[str, dict[str, tuple[int, int]]] = {}
+    for comp, i in index.items():
+        refs[comp] = {v.name.decode(): (v.reference, v.type) for v in execution.slave_variables(i)}
+    plant_out = connectors(ssp, PLANT, "output")
+    columns = _columns(ssp)
+    real_type = CosimVariableType.REAL.value
+    per_comp: dict[str, tuple[list[str], list[int], list[str], list[int]]] = {}
+    for comp in (PLANT, CONTROLLER):
+        names = [c for cc, c in columns if cc == comp]
+        reals = [c for c in names if refs[comp][c][1] == real_type]
+        bools = [c for c in names if refs[comp][c][1] != real_type]
+        per_comp[comp] = (reals, [refs[comp][c][0] for c in reals], bools, [refs[comp][c][0] for c in bools])
+    rows: dict[str, list[float]] = {_column_name(comp, c, plant_out): [] for comp, c in columns}
+    done = 0
+    for _ in range(n):
+        if not execution.step():
+            break
+        done += 1
+        for comp, (reals, rvr, bools, bvr) in per_comp.items():
+            for c, v in zip(reals, observer.last_real_values(index[comp], rvr)):
+                rows[_column_name(comp, c, plant_out)].append(v)
+            if bools:
+                for c, v in zip(bools, observer.last_boolean_values(index[comp], bvr)):
+                    rows[_column_name(comp, c, plant_out)].append(float(v))
+    if done == 0:
+        raise SspError("libcosim failed in its first step (initialization or fmi2DoStep)")
+    params = {}
+    for comp, name in report_parameters:
+        ref, kind = refs[comp][name]
+        read = observer.last_real_values if kind == real_type else observer.last_integer_values
+        params[f"{comp}.{name}"] = read(index[comp], [ref])[0]
+    execution.stop()
+    return LibcosimRun(data=_relabel(rows, exp.start, exp.step), parameters=params, completed_steps=done)
+
+
+# --- comparing masters ----------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Difference:
+    """Differences of one run from a reference run over the rows both have (same t_k)."""
+
+    rows: int
+    max_abs: dict[str, float]
+    rms_ey_a: float
+    rms_ey_b: float
+
+    @property
+    def rms_ey_diff(self) -> float:
+        """|RMS e_y(a) − RMS e_y(b)| [m]."""
+        return abs(self.rms_ey_a - self.rms_ey_b)
+
+
+def compare(a: np.ndarray, b: np.ndarray, names: Sequence[str], h: float) -> Difference:
+    """Max |a − b| per column over the common communication points, and both RMS e_y there."""
+    ka = np.rint(a["time"] / h).astype(int)
+    kb = np.rint(b["time"] / h).astype(int)
+    common, ia, ib = np.intersect1d(ka, kb, return_indices=True)
+    if common.size == 0:
+        raise SspError("the two runs have no communication point in common")
+    diffs = {n: float(np.max(np.abs(np.asarray(a[n], float)[ia] - np.asarray(b[n], float)[ib]))) for n in names}
+    rms = lambda x: float(math.sqrt(np.mean(np.square(np.asarray(x, float)))))  # noqa: E731
+    return Difference(rows=int(common.size), max_abs=diffs, rms_ey_a=rms(a["e_y"][ia]), rms_ey_b=rms(b["e_y"][ib]))
