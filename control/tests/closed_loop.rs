@@ -91,6 +91,11 @@ fn gains(controller: i32) -> Option<ScheduledGains> {
             r.gains.k[0],
             r.gains.k[3]
         );
+        // Sign convention: e_y > 0 (left of the path) must steer right (δ < 0) at every vertex,
+        // and so must a heading error to the left.
+        for (i, k) in r.gains.k.iter().enumerate() {
+            assert!(k[0] < 0.0 && k[1] < 0.0, "controller {controller} K{}: {k:?}", i + 1);
+        }
         r.gains
     }))
 }

@@ -264,3 +264,15 @@ fn feedforward_and_limits_enter_command() {
     assert!((cmd.delta_cmd - cmd.delta_ffw - cmd.delta_fb).abs() < 1e-12);
     assert!(cmd.delta_limit > 0.0 && cmd.delta_limit <= 0.9 * 0.6 + 1e-12);
 }
+
+#[test]
+fn heading_error_is_wrapped() {
+    let mut c = controller(4);
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let cmd = c.step(&meas(50.0, 0.0, two_pi + 0.02, 20.0), 0.01).unwrap();
+    assert!((cmd.e_psi - 0.02).abs() < 1e-12, "{}", cmd.e_psi);
+    let cmd = c
+        .step(&meas(50.2, 0.0, -two_pi - 0.03, 20.0), 0.01)
+        .unwrap();
+    assert!((cmd.e_psi + 0.03).abs() < 1e-12, "{}", cmd.e_psi);
+}
