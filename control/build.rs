@@ -83,10 +83,8 @@ fn main() {
 
     println!("cargo:rustc-link-search=native={}", blas_dir.display());
     println!("cargo:rustc-link-search=native={}", gfortran_dir.display());
-    if let Some(q) = &quadmath_dir {
-        if q != &gfortran_dir {
-            println!("cargo:rustc-link-search=native={}", q.display());
-        }
+    if let Some(q) = quadmath_dir.as_ref().filter(|q| *q != &gfortran_dir) {
+        println!("cargo:rustc-link-search=native={}", q.display());
     }
     println!("cargo:rustc-link-lib=static=openblas");
     println!("cargo:rustc-link-lib=static=gfortran");

@@ -12,19 +12,33 @@
 //! * Every result is verified a posteriori ([`Verification`]).
 //!
 //! ## Weighting choice (errata 12), defaults of [`SynthesisOptions`]
-//! With the paper's w and z = [e_y, Δψ, v_y], min γ is degenerate (γ bounded below by the
-//! kinematic side slip, approached only as K → ∞) and γ* is O(10²), which makes the SDP badly
-//! conditioned. The defaults therefore
+//! With the paper's w and z = [e_y, Δψ, v_y], γ* is O(10²) (the ρ → Δψ, v_y DC gain is the
+//! kinematic side slip, independent of K) and clarabel fails numerically on it (measured: also via
+//! cvxpy). The defaults therefore
 //! * keep all five disturbance columns in the model but weight ρ and δ_ffw by 0
 //!   (`w_weights = [1, 0, 1, 1, 0]`): ρ is measured and δ_ffw is computed from it by the
 //!   feedforward (Sect. 3.1), and together they largely cancel; treating them as independent
 //!   unknown disturbances only makes γ* large and the gains large;
-//! * weight v_y lightly (`z_weights = [1, 1, 0.1]`) and add a control-effort output
-//!   1·δ_fb (`u_weight = 1`), which makes the H∞ problem non-degenerate (finite γ*);
-//! * use `gamma_factor = 2.5` for step 2: with 1.3 the minimum-energy gains have |K_Δψ| ≈ 3 and
-//!   the loop with the plant's 0.1 s steering lag + 0.05 s dead time is unstable (errata 14);
-//!   with 2.5 it is stable over the whole frozen grid (checked by the verification when
-//!   `actuator` is set, which it is by default).
+//! * weight v_y lightly (`z_weights = [1, 1, 0.1]`) and add a control-effort output 1·δ_fb
+//!   (`u_weight = 1`). γ* ≈ 2.39 for the default design. Like any H∞ state-feedback optimum it
+//!   is approached with Q tending to singular, so the step-1 gains are huge (10³–10⁴) and unused;
+//! * step 2 (γ = f·γ*, minimum gain energy) with `gamma_factor = 2.5`. With f = 1.3 the gains
+//!   have |K_Δψ| ≈ 3.5 rad/rad and the loop with the plant's 0.1 s steering lag + 0.05 s dead time
+//!   is unstable (errata 14; test `lmi_synthesis`); with 2.5 the default design is stable with the
+//!   actuator over the whole frozen grid. For other designs (e.g. controller 2, whose γ* is
+//!   smaller) `relax_for_actuator` raises f by ×1.25 steps until the actuator check passes
+//!   (controller 2 ends at f ≈ 4.9), and the result reports the γ actually certified.
+//!
+//! ## Numerics (errata 13)
+//! * Step 1 is solved in the equivalent form with γ² on the output block and step 2 with the
+//!   disturbance block eliminated (Schur complements, see `vertex.rs`): 8×8 LMIs instead of
+//!   13×13; zero-weight disturbance columns are dropped. The verification rebuilds the full
+//!   13×13 matrices of eq. (25) in physical units.
+//! * Only the input is scaled (ũ = δ·max|B1|); a state scaling was measured to be harmful here.
+//! * Clarabel settings: tolerance 1e-7, chordal decomposition off (it slowed the solve), one
+//!   thread. Synthesis time of the default design ≈ 0.15–0.3 s (two solves of ~35 iterations,
+//!   each ~3–4 ms for 64 PSD cones of size 8 with clarabel's direct KKT solver); see
+//!   `benches/synthesis.rs`.
 
 mod design_model;
 mod solve;
@@ -119,7 +133,7 @@ impl Default for SynthesisOptions {
             formulation: Formulation::VertexExact,
             gamma_factor: 2.5,
             max_iter: 200,
-            tol: 1e-8,
+            tol: 1e-7,
             lmi_margin: 1e-7,
             verify_tol: 1e-10,
             z_weights: [1.0, 1.0, 0.1],
@@ -238,7 +252,9 @@ impl SynthesisOptions {
                 self.z_weights, self.u_weight, self.w_weights
             ));
         }
-        if self.relax_for_actuator && !(self.max_gamma_factor >= self.gamma_factor) {
+        if self.relax_for_actuator
+            && (self.max_gamma_factor.is_nan() || self.max_gamma_factor < self.gamma_factor)
+        {
             return bad(format!(
                 "max_gamma_factor = {} must be ≥ gamma_factor = {}",
                 self.max_gamma_factor, self.gamma_factor
@@ -247,14 +263,15 @@ impl SynthesisOptions {
         if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
             return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
         }
-        if let Some(a) = &self.actuator {
-            if !(a.lag_s.is_finite() && a.lag_s >= 0.0 && a.delay_s.is_finite() && a.delay_s >= 0.0)
-            {
-                return bad(format!(
-                    "actuator lag {} s / dead time {} s must be ≥ 0",
-                    a.lag_s, a.delay_s
-                ));
-            }
+        let nonneg = |x: f64| x.is_finite() && x >= 0.0;
+        if let Some(a) = self
+            .actuator
+            .filter(|a| !(nonneg(a.lag_s) && nonneg(a.delay_s)))
+        {
+            return bad(format!(
+                "actuator lag {} s / dead time {} s must be ≥ 0",
+                a.lag_s, a.delay_s
+            ));
         }
         Ok(())
     }
@@ -375,7 +392,7 @@ fn synthesize_vertex(
 }
 
 /// Step 2 at fixed γ (min gain energy), unscaling, K_i = H_i Q⁻¹ and verification.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, non_snake_case)]
 fn gain_step(
     model: &DesignModel,
     opts: &SynthesisOptions,

@@ -7,8 +7,6 @@
 //! the problem is used again by the a-posteriori verification.
 #![allow(non_snake_case)]
 
-use std::time::Instant;
-
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
@@ -19,8 +17,6 @@ use super::svec::{svec, svec_len};
 
 /// One LMI F(x) ⪰ 0 in coefficient form.
 pub(crate) struct AffineLmi {
-    /// Human-readable name used in error messages (e.g. "BRL vertex 3, corner 7").
-    pub name: String,
     /// Matrix size n.
     pub dim: usize,
     /// svec(F₀).
@@ -31,7 +27,7 @@ pub(crate) struct AffineLmi {
 
 impl AffineLmi {
     /// Reads the coefficients of an affine matrix function `eval` of `n_var` variables.
-    pub fn from_affine(name: String, n_var: usize, eval: impl Fn(&[f64]) -> DMatrix<f64>) -> Self {
+    pub fn from_affine(n_var: usize, eval: impl Fn(&[f64]) -> DMatrix<f64>) -> Self {
         let mut x = vec![0.0; n_var];
         let m0 = eval(&x);
         let dim = m0.nrows();
@@ -46,7 +42,7 @@ impl AffineLmi {
                 fk.push((k, d));
             }
         }
-        Self { name, dim, f0, fk }
+        Self { dim, f0, fk }
     }
 }
 
@@ -65,8 +61,6 @@ pub(crate) struct SdpSolution {
     pub x: Vec<f64>,
     pub status: SolverStatus,
     pub iterations: u32,
-    pub solve_time_s: f64,
-    pub obj: f64,
 }
 
 /// Solver settings used by the synthesis.
@@ -80,7 +74,6 @@ pub(crate) struct SolveSettings {
 impl Sdp {
     /// Assembles the conic problem and solves it with clarabel.
     pub fn solve(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
-        let t0 = Instant::now();
         let m: usize = self.lmis.iter().map(|l| svec_len(l.dim)).sum();
         let (mut I, mut J, mut V) = (Vec::new(), Vec::new(), Vec::new());
         let mut b = Vec::with_capacity(m);
@@ -108,7 +101,10 @@ impl Sdp {
             .tol_feas(s.tol)
             .tol_gap_abs(s.tol)
             .tol_gap_rel(s.tol)
+            // Measured: clarabel's chordal decomposition splits each 8×8 block into 2 smaller
+            // cones plus ~640 extra variables, which made the solve slower, not faster.
             .chordal_decomposition_enable(false)
+            .max_threads(1)
             .build()
             .map_err(|e| format!("clarabel settings: {e:?}"))?;
         let mut solver = DefaultSolver::new(&P, &self.c, &A, &b, &cones, settings)
@@ -119,8 +115,6 @@ impl Sdp {
             x: sol.x.clone(),
             status: sol.status,
             iterations: sol.iterations,
-            solve_time_s: t0.elapsed().as_secs_f64(),
-            obj: sol.obj_val,
         })
     }
 }

@@ -160,30 +160,24 @@ fn homogeneous_margin(
     opts: &SynthesisOptions,
 ) -> Result<Option<(f64, u32)>, SynthesisError> {
     let mut lmis = Vec::new();
-    lmis.push(AffineLmi::from_affine("Q ⪰ 0".into(), N_VAR, |x| {
-        dense(&q_of(x))
-    }));
-    lmis.push(AffineLmi::from_affine("tr Q ≥ 1".into(), N_VAR, |x| {
+    lmis.push(AffineLmi::from_affine(N_VAR, |x| dense(&q_of(x))));
+    lmis.push(AffineLmi::from_affine(N_VAR, |x| {
         DMatrix::from_element(1, 1, q_of(x).trace() - 1.0)
     }));
     for k in 1..=3 {
-        lmis.push(AffineLmi::from_affine(format!("ε{k} ≥ 0"), N_VAR, |x| {
+        lmis.push(AffineLmi::from_affine(N_VAR, |x| {
             DMatrix::from_element(1, 1, x[S0 + k])
         }));
     }
     for (i, e) in verts.iter().enumerate() {
-        lmis.push(AffineLmi::from_affine(
-            format!("homogeneous eq. (28), vertex {}", i + 1),
-            N_VAR,
-            |x| {
-                let mut y = x.to_vec();
-                let s = y[S0];
-                y[S0] = 0.0; // γ² does not enter the sub-block
-                let B = homogeneous_block(e, &y, i);
-                let n = B.nrows();
-                DMatrix::identity(n, n) * s - B
-            },
-        ));
+        lmis.push(AffineLmi::from_affine(N_VAR, |x| {
+            let mut y = x.to_vec();
+            let s = y[S0];
+            y[S0] = 0.0; // γ² does not enter the sub-block
+            let B = homogeneous_block(e, &y, i);
+            let n = B.nrows();
+            DMatrix::identity(n, n) * s - B
+        }));
     }
     let mut c = vec![0.0; N_VAR];
     c[S0] = 1.0;
@@ -216,40 +210,36 @@ pub(crate) fn solve_theorem1(
         .iter()
         .map(|&(v, w)| eq17(model, v, w))
         .collect();
-    if let Some((s, it)) = homogeneous_margin(&verts, opts)? {
-        if s > opts.verify_tol.max(1e-9) {
-            return Err(SynthesisError::Infeasible {
-                formulation: "PaperTheorem1 (eq. 28 as printed)".into(),
-                detail: format!(
-                    "the γ-independent principal block of eq. (28) (rows Θ_i, ε1Ã_i, Q, ε2B̃1, \
-                     H_iᵀ, ε3B̃2) cannot be made negative definite: min over Q ≻ 0 (tr Q = 1), \
-                     H_i, ε > 0 of its largest eigenvalue is s* = {s:.4e} > 0 ({it} iterations), \
-                     so eq. (28) has no solution for any γ. The bound of Lemma 2 with Υ = I lets \
-                     the scalar uncertainty act as a full block (errata 10); use \
-                     Formulation::VertexExact (errata 11)"
-                ),
-            });
-        }
+    let certified =
+        homogeneous_margin(&verts, opts)?.filter(|(s, _)| *s > opts.verify_tol.max(1e-9));
+    if let Some((s, it)) = certified {
+        return Err(SynthesisError::Infeasible {
+            formulation: "PaperTheorem1 (eq. 28 as printed)".into(),
+            detail: format!(
+                "the γ-independent principal block of eq. (28) (rows Θ_i, ε1Ã_i, Q, ε2B̃1, \
+                 H_iᵀ, ε3B̃2) cannot be made negative definite: min over Q ≻ 0 (tr Q = 1), \
+                 H_i, ε > 0 of its largest eigenvalue is s* = {s:.4e} > 0 ({it} iterations), \
+                 so eq. (28) has no solution for any γ. The bound of Lemma 2 with Υ = I lets \
+                 the scalar uncertainty act as a full block (errata 10); use \
+                 Formulation::VertexExact (errata 11)"
+            ),
+        });
     }
     let mut lmis = Vec::new();
-    lmis.push(AffineLmi::from_affine("Q ≻ 0".into(), N_VAR, |x| {
+    lmis.push(AffineLmi::from_affine(N_VAR, |x| {
         dense(&q_of(x)) - DMatrix::identity(NX, NX) * eps
     }));
     for k in 1..=3 {
-        lmis.push(AffineLmi::from_affine(format!("ε{k} > 0"), N_VAR, |x| {
+        lmis.push(AffineLmi::from_affine(N_VAR, |x| {
             DMatrix::from_element(1, 1, x[S0 + k] - eps)
         }));
     }
     for (i, e) in verts.iter().enumerate() {
-        lmis.push(AffineLmi::from_affine(
-            format!("eq. (28) at vertex {}", i + 1),
-            N_VAR,
-            |x| {
-                let M = lhs28(e, x, i);
-                let n = M.nrows();
-                -M - DMatrix::identity(n, n) * eps
-            },
-        ));
+        lmis.push(AffineLmi::from_affine(N_VAR, |x| {
+            let M = lhs28(e, x, i);
+            let n = M.nrows();
+            -M - DMatrix::identity(n, n) * eps
+        }));
     }
     let mut c = vec![0.0; N_VAR];
     c[S0] = 1.0;

@@ -231,16 +231,15 @@ pub(crate) fn verify(
             by: closed_loop_max_re,
         });
     }
-    if let (Some(act), Some(r)) = (actuator, actuator_max_re) {
-        if r.is_nan() || r >= -tol {
-            return Err(SynthesisError::VerificationFailed {
-                which: format!(
-                    "closed-loop stability with the actuator model (lag {} s, dead time {} s) at {actuator_worst} (max Re λ must be < 0; errata 14: increase gamma_factor)",
-                    act.lag_s, act.delay_s
-                ),
-                by: r,
-            });
-        }
+    let unstable = actuator_max_re.filter(|r| r.is_nan() || *r >= -tol);
+    if let (Some(act), Some(r)) = (actuator, unstable) {
+        return Err(SynthesisError::VerificationFailed {
+            which: format!(
+                "closed-loop stability with the actuator model (lag {} s, dead time {} s) at {actuator_worst} (max Re λ must be < 0; errata 14: increase gamma_factor)",
+                act.lag_s, act.delay_s
+            ),
+            by: r,
+        });
     }
     let gain_max_abs = gains.k.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
     Ok(Verification {

@@ -52,17 +52,6 @@ pub(crate) fn q_of(x: &[f64]) -> SMatrix<f64, NX, NX> {
     q
 }
 
-/// The inverse of [`q_of`].
-pub(crate) fn q_to(q: &SMatrix<f64, NX, NX>, x: &mut [f64]) {
-    let mut k = 0;
-    for j in 0..NX {
-        for i in 0..=j {
-            x[k] = q[(i, j)];
-            k += 1;
-        }
-    }
-}
-
 /// H_i (1×4) from the decision vector.
 pub(crate) fn h_of(x: &[f64], i: usize) -> SMatrix<f64, 1, NX> {
     SMatrix::<f64, 1, NX>::from_row_slice(&x[H0 + NX * i..H0 + NX * (i + 1)])
@@ -112,14 +101,6 @@ pub(crate) struct Scaling {
 }
 
 impl Scaling {
-    /// Identity scaling (used to rebuild the LMIs in physical units).
-    pub fn identity() -> Self {
-        Self {
-            t: [1.0; NX],
-            su: 1.0,
-        }
-    }
-
     /// Input scaling only: ũ such that the largest nominal |B1| entry (C_f/m, C_f l_f/I_z ≈ 10²)
     /// is 1; states stay in physical units (T = I).
     ///
@@ -340,7 +321,7 @@ pub(crate) fn build_lmis(
     let (Cs, Ds) = sc.perf(perf);
     let mut lmis = Vec::with_capacity(points.len() + 5);
     // Q ⪰ margin·I.
-    lmis.push(AffineLmi::from_affine("Q ≻ 0".into(), n_var, |x| {
+    lmis.push(AffineLmi::from_affine(n_var, |x| {
         let q = dense(&q_of(x));
         q - DMatrix::identity(NX, NX) * margin
     }));
@@ -348,7 +329,7 @@ pub(crate) fn build_lmis(
         let plant = model.plant(v.vw.0, v.vw.1, &v.p);
         let (A, B1, B2) = sc.plant(&plant, &perf.w);
         let i = v.i;
-        let lmi = AffineLmi::from_affine(point_name(v), n_var, |x| {
+        let lmi = AffineLmi::from_affine(n_var, |x| {
             let q = dense(&q_of(x));
             let h = dense(&h_of(x, i));
             let M = match stage {
@@ -366,21 +347,17 @@ pub(crate) fn build_lmis(
     }
     if let Stage::MinGain { .. } = stage {
         for i in 0..4 {
-            lmis.push(AffineLmi::from_affine(
-                format!("gain energy K_{} Q K_{}ᵀ ≤ t", i + 1, i + 1),
-                n_var,
-                |x| {
-                    let mut S = DMatrix::zeros(NX + 1, NX + 1);
-                    S[(0, 0)] = x[S0];
-                    let h = h_of(x, i);
-                    for j in 0..NX {
-                        S[(0, j + 1)] = h[(0, j)];
-                        S[(j + 1, 0)] = h[(0, j)];
-                    }
-                    S.view_mut((1, 1), (NX, NX)).copy_from(&dense(&q_of(x)));
-                    S
-                },
-            ));
+            lmis.push(AffineLmi::from_affine(n_var, |x| {
+                let mut S = DMatrix::zeros(NX + 1, NX + 1);
+                S[(0, 0)] = x[S0];
+                let h = h_of(x, i);
+                for j in 0..NX {
+                    S[(0, j + 1)] = h[(0, j)];
+                    S[(j + 1, 0)] = h[(0, j)];
+                }
+                S.view_mut((1, 1), (NX, NX)).copy_from(&dense(&q_of(x)));
+                S
+            }));
         }
     }
     (n_var, c, lmis)
