@@ -1,8 +1,8 @@
 //! Run one closed-loop scenario (`PathController` ↔ `vehicle::Plant`, no FMI) and print a CSV
 //! trace to stdout and the RMS errors to stderr.
 //!
-//! `cargo run -p control --example closed_loop -- <dlc|ramp> <controller 1..4> [every_n_samples]
-//! [name=value ...]` (controller parameters by their FMU names)
+//! `cargo run -p control --example closed_loop -- <dlc|ramp> <controller 1..4> \[every_n_samples\]
+//! \[name=value ...\]` (controller parameters by their FMU names)
 //!
 //! Same coupling and scenario set-up as `tests/closed_loop.rs`: 10 ms sample, controller first,
 //! plant mass 1410 kg, other plant parameters at their defaults.

@@ -2,13 +2,13 @@
 //!
 //! Steady-state cornering of the single-track model gives r = vx ρ (eq. 5) and
 //! r = vx δ / (L + G vx²) (eq. 6), so δ = (L + G vx²) ρ with L = lf + lr the wheelbase and
-//! G = m (Cr lr − Cf lf)/(Cf Cr L) the understeer gradient [rad·s²/m] (errata 1: the printed
+//! G = m (Cr lr − Cf lf)/(Cf Cr L) the understeer gradient \[rad·s²/m\] (errata 1: the printed
 //! `C l` is Cf lf, and the result is the steady-state steering angle).
 //!
-//! Eq. (8) as printed integrates [ρ(s + L) − ρ(s)]/Δt without dt and uses L both for the preview
+//! Eq. (8) as printed integrates \[ρ(s + L) − ρ(s)\]/Δt without dt and uses L both for the preview
 //! distance and the wheelbase. At constant vx that integral equals the mean curvature over the
-//! preview window [s, s + Lp], Lp = vx·t_preview (errata 2). We use the closed form
-//! δ_ffw = (L + G vx²) · mean ρ over [s, s + Lp], computed from the path's unwrapped heading
+//! preview window \[s, s + Lp\], Lp = vx·t_preview (errata 2). We use the closed form
+//! δ_ffw = (L + G vx²) · mean ρ over \[s, s + Lp\], computed from the path's unwrapped heading
 //! (ψ_d(s + Lp) − ψ_d(s))/Lp: no integrator state, no drift, an effective lead of ≈ t_preview/2.
 //!
 //! Eq. (9): the steady-state yaw-rate limit r_max = μ g / vx bounds the feedforward to
@@ -17,24 +17,24 @@
 
 use crate::path::Path;
 
-/// Gravitational acceleration [m/s²].
+/// Gravitational acceleration \[m/s²\].
 pub const G_ACC: f64 = 9.81;
 
-/// Lowest speed used in the 1/vx² of the yaw-rate limit [m/s] (avoids division by zero at rest).
+/// Lowest speed used in the 1/vx² of the yaw-rate limit \[m/s\] (avoids division by zero at rest).
 pub const VX_FLOOR: f64 = 0.5;
 
 /// Single-track design parameters the feedforward needs (from the controller's design model).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Feedforward {
-    /// Wheelbase L = lf + lr [m].
+    /// Wheelbase L = lf + lr \[m\].
     pub wheelbase: f64,
-    /// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr L) [rad·s²/m] (eq. 6, errata 1).
+    /// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr L) \[rad·s²/m\] (eq. 6, errata 1).
     pub understeer_gradient: f64,
-    /// Preview time t_preview (Δt of eq. 7) [s]; the preview distance is Lp = vx·t_preview.
+    /// Preview time t_preview (Δt of eq. 7) \[s\]; the preview distance is Lp = vx·t_preview.
     pub t_preview: f64,
 }
 
-/// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr (lf + lr)) [rad·s²/m] (eq. 6, errata 1).
+/// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr (lf + lr)) \[rad·s²/m\] (eq. 6, errata 1).
 pub fn understeer_gradient(m: f64, lf: f64, lr: f64, cf: f64, cr: f64) -> f64 {
     m * (cr * lr - cf * lf) / (cf * cr * (lf + lr))
 }
@@ -42,23 +42,23 @@ pub fn understeer_gradient(m: f64, lf: f64, lr: f64, cf: f64, cr: f64) -> f64 {
 /// Result of one feedforward evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FeedforwardOutput {
-    /// Mean preview curvature over [s, s + vx·t_preview] [1/m].
+    /// Mean preview curvature over \[s, s + vx·t_preview\] \[1/m\].
     pub kappa_preview: f64,
-    /// Unlimited steady-state angle (L + G vx²)·ρ̄ [rad].
+    /// Unlimited steady-state angle (L + G vx²)·ρ̄ \[rad\].
     pub delta_unlimited: f64,
-    /// Yaw-rate limit μ g (L + G vx²)/vx² [rad] (eq. 9, errata 3).
+    /// Yaw-rate limit μ g (L + G vx²)/vx² \[rad\] (eq. 9, errata 3).
     pub delta_limit: f64,
-    /// δ_ffw after magnitude limitation [rad].
+    /// δ_ffw after magnitude limitation \[rad\].
     pub delta_ffw: f64,
 }
 
 impl Feedforward {
-    /// Steady-state steering factor L + G vx² [m] (eq. 6).
+    /// Steady-state steering factor L + G vx² \[m\] (eq. 6).
     pub fn steer_factor(&self, vx: f64) -> f64 {
         self.wheelbase + self.understeer_gradient * vx * vx
     }
 
-    /// δ_ffw at arc length `s` [m] and speed `vx` [m/s] with friction estimate `mu` (eq. 5–9,
+    /// δ_ffw at arc length `s` \[m\] and speed `vx` \[m/s\] with friction estimate `mu` (eq. 5–9,
     /// errata 1–3). Uses |vx| for the preview distance; the limit uses max(|vx|, [`VX_FLOOR`]).
     pub fn evaluate(&self, path: &Path, s: f64, vx: f64, mu: f64) -> FeedforwardOutput {
         let v = vx.abs();

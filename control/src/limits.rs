@@ -13,25 +13,25 @@ use crate::feedforward::{G_ACC, VX_FLOOR};
 /// Steering limit parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteeringLimits {
-    /// Steering-system limit of the front wheel angle δ_flim [rad].
+    /// Steering-system limit of the front wheel angle δ_flim \[rad\].
     pub delta_max: f64,
     /// Safety factor S_δ ∈ (0, 1] (paper: 0.9).
     pub s_delta: f64,
-    /// Track width b [m].
+    /// Track width b \[m\].
     pub track: f64,
-    /// Height of the centre of mass h_g [m].
+    /// Height of the centre of mass h_g \[m\].
     pub h_g: f64,
 }
 
 impl SteeringLimits {
-    /// Rollover-prevention angle δ_frp = g b (L + G vx²)/(2 h_g vx²) [rad] (eq. 38, errata 16);
+    /// Rollover-prevention angle δ_frp = g b (L + G vx²)/(2 h_g vx²) \[rad\] (eq. 38, errata 16);
     /// `steer_factor` = L + G vx² from the feedforward's design model. Uses max(|vx|, 0.5 m/s).
     pub fn rollover_limit(&self, vx: f64, steer_factor: f64) -> f64 {
         let v = vx.abs().max(VX_FLOOR);
         (G_ACC * self.track * steer_factor / (2.0 * self.h_g * v * v)).abs()
     }
 
-    /// The magnitude bound min(S_δ δ_flim, S_δ δ_frp) [rad] (eq. 39, errata 16).
+    /// The magnitude bound min(S_δ δ_flim, S_δ δ_frp) \[rad\] (eq. 39, errata 16).
     pub fn bound(&self, vx: f64, steer_factor: f64) -> f64 {
         self.s_delta * self.delta_max.min(self.rollover_limit(vx, steer_factor))
     }

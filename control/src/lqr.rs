@@ -1,12 +1,12 @@
 //! Baseline `controller = 3`: LQR on the paper's error model (eq. 12–13) with nominal parameters,
 //! scheduled over speed, plus the same curvature feedforward (issue 5 item 5, "Apollo-style").
 //!
-//! Apollo's lateral LQR uses the states [e_y, ė_y, e_ψ, ė_ψ]; here the paper's
-//! x = [e_y, Δψ, v_y, r] is kept so that all controllers act on the same error model. At each of
-//! [`LQR_SPEEDS`] speeds evenly spaced over [vx_min, vx_max] the continuous-time algebraic Riccati
+//! Apollo's lateral LQR uses the states \[e_y, ė_y, e_ψ, ė_ψ\]; here the paper's
+//! x = \[e_y, Δψ, v_y, r\] is kept so that all controllers act on the same error model. At each of
+//! [`LQR_SPEEDS`] speeds evenly spaced over \[vx_min, vx_max\] the continuous-time algebraic Riccati
 //! equation AᵀP + PA − PBR⁻¹BᵀP + Q = 0 is solved once at construction with the matrix sign
 //! function of the Hamiltonian (Newton iteration with determinant scaling; the stabilising P
-//! spans the stable invariant subspace: [W12; W22 + I] P = −[W11 + I; W21], solved by SVD least
+//! spans the stable invariant subspace: \[W12; W22 + I\] P = −\[W11 + I; W21\], solved by SVD least
 //! squares), and K = R⁻¹BᵀP. Each solution is checked: Riccati residual, symmetry, P ⪰ 0 and
 //! closed-loop eigenvalues in the open left half-plane. At run time the gain is interpolated
 //! linearly in vx between the two neighbouring speeds (clamped outside): no Riccati iteration
@@ -25,17 +25,17 @@ type V4 = SVector<f64, 4>;
 /// Nominal single-track model for the error dynamics (eq. 12–13).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ErrorModel {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub m: f64,
-    /// Yaw inertia [kg·m²].
+    /// Yaw inertia \[kg·m²\].
     pub iz: f64,
-    /// CG to front axle [m].
+    /// CG to front axle \[m\].
     pub lf: f64,
-    /// CG to rear axle [m].
+    /// CG to rear axle \[m\].
     pub lr: f64,
-    /// Front axle cornering stiffness [N/rad].
+    /// Front axle cornering stiffness \[N/rad\].
     pub cf: f64,
-    /// Rear axle cornering stiffness [N/rad].
+    /// Rear axle cornering stiffness \[N/rad\].
     pub cr: f64,
 }
 
@@ -69,7 +69,7 @@ impl ErrorModel {
 /// Why an LQR design failed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LqrError {
-    /// Speed of the failing design [m/s].
+    /// Speed of the failing design \[m/s\].
     pub vx: f64,
     /// What failed.
     pub what: String,
@@ -158,7 +158,7 @@ pub struct LqrSchedule {
 }
 
 impl LqrSchedule {
-    /// Design at evenly spaced speeds in [vx_min, vx_max] with Q = diag(q) and R = r.
+    /// Design at evenly spaced speeds in \[vx_min, vx_max\] with Q = diag(q) and R = r.
     pub fn design(
         model: &ErrorModel,
         q: [f64; 4],

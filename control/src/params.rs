@@ -75,127 +75,127 @@ pub struct ControllerParams {
     /// `controller`: 1 integrated (paper), 2 comparison (paper eq. 58), 3 LQR, 4 Stanley.
     /// Default 1.
     pub controller: i32,
-    /// `v_cruise`: desired speed where curvature allows [m/s]. Default 25 (paper Sect. 4.1 DLC).
+    /// `v_cruise`: desired speed where curvature allows \[m/s\]. Default 25 (paper Sect. 4.1 DLC).
     pub v_cruise: f64,
     /// `mu_est`: friction estimate for the feedforward limit (eq. 9) and the speed profile
-    /// (eq. 51–57) [-]. Default 0.75 (paper Sect. 4.1).
+    /// (eq. 51–57) \[-\]. Default 0.75 (paper Sect. 4.1).
     pub mu_est: f64,
     /// `m_nom`: design mass for the feedforward gradient G, the initial τ̂ and controller 2's
-    /// eq. (58) [kg]. Default 1200 (paper Sect. 4).
+    /// eq. (58) \[kg\]. Default 1200 (paper Sect. 4).
     pub m_nom: f64,
-    /// `Iz_nom`: design yaw inertia (controller 2's and the LQR's model) [kg·m²]. Default 1081
+    /// `Iz_nom`: design yaw inertia (controller 2's and the LQR's model) \[kg·m²\]. Default 1081
     /// (paper Sect. 4).
     pub iz_nom: f64,
-    /// `m_min`: smallest mass of the robust design (eq. 15) [kg]. Default 1200 (errata 10).
+    /// `m_min`: smallest mass of the robust design (eq. 15) \[kg\]. Default 1200 (errata 10).
     pub m_min: f64,
-    /// `m_max`: largest mass of the robust design (eq. 15) [kg]. Default 1600 (errata 10).
+    /// `m_max`: largest mass of the robust design (eq. 15) \[kg\]. Default 1600 (errata 10).
     pub m_max: f64,
-    /// `Iz_min`: smallest yaw inertia (eq. 16) [kg·m²]. Default 1081 (errata 10).
+    /// `Iz_min`: smallest yaw inertia (eq. 16) \[kg·m²\]. Default 1081 (errata 10).
     pub iz_min: f64,
-    /// `Iz_max`: largest yaw inertia (eq. 16) [kg·m²]. Default 1900 (errata 10).
+    /// `Iz_max`: largest yaw inertia (eq. 16) \[kg·m²\]. Default 1900 (errata 10).
     pub iz_max: f64,
-    /// `lf`: CG to front axle [m]. Default 1.06 (the plant's C-class value).
+    /// `lf`: CG to front axle \[m\]. Default 1.06 (the plant's C-class value).
     pub lf: f64,
-    /// `lr`: CG to rear axle [m]. Default 1.85 (the plant's C-class value; L = 2.91 m).
+    /// `lr`: CG to rear axle \[m\]. Default 1.85 (the plant's C-class value; L = 2.91 m).
     pub lr: f64,
-    /// `Cf0`: nominal front axle cornering stiffness (eq. 14) [N/rad]. Default 160000 (the
+    /// `Cf0`: nominal front axle cornering stiffness (eq. 14) \[N/rad\]. Default 160000 (the
     /// plant's tyre at the static front load).
     pub cf0: f64,
-    /// `Cr0`: nominal rear axle cornering stiffness (eq. 14) [N/rad]. Default 103500.
+    /// `Cr0`: nominal rear axle cornering stiffness (eq. 14) \[N/rad\]. Default 103500.
     pub cr0: f64,
-    /// `C_unc`: relative cornering-stiffness uncertainty C̃/C0 (eq. 14) [-]. Default 0.3 (paper
+    /// `C_unc`: relative cornering-stiffness uncertainty C̃/C0 (eq. 14) \[-\]. Default 0.3 (paper
     /// Sect. 4: 30 %).
     pub c_unc: f64,
-    /// `h_g`: CG height for the rollover limit (eq. 38) [m]. Default 0.54 (C-class).
+    /// `h_g`: CG height for the rollover limit (eq. 38) \[m\]. Default 0.54 (C-class).
     pub h_g: f64,
-    /// `track`: track width b for the rollover limit (eq. 38, errata 16) [m]. Default 1.675.
+    /// `track`: track width b for the rollover limit (eq. 38, errata 16) \[m\]. Default 1.675.
     pub track: f64,
-    /// `vx_min`: lower end of the scheduling polytope (eq. 18) [m/s]. Default 5.
+    /// `vx_min`: lower end of the scheduling polytope (eq. 18) \[m/s\]. Default 5.
     pub vx_min: f64,
-    /// `vx_max`: upper end of the scheduling polytope (eq. 18) [m/s]. Default 30.
+    /// `vx_max`: upper end of the scheduling polytope (eq. 18) \[m/s\]. Default 30.
     pub vx_max: f64,
-    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) [-]. Default 2.5, the
+    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) \[-\]. Default 2.5, the
     /// synthesis default: errata 12 suggests 1.2–1.5, but with 1.3 the minimum-energy gains
     /// destabilise the loop with the plant's 0.1 s steering lag + 0.05 s dead time (errata 14;
     /// see [`crate::lmi`]).
     pub gamma_factor: f64,
-    /// `t_preview`: feedforward preview time Δt (eq. 7–8) [s]. Default 0.3: the mean-curvature
+    /// `t_preview`: feedforward preview time Δt (eq. 7–8) \[s\]. Default 0.3: the mean-curvature
     /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag.
     pub t_preview: f64,
-    /// `S_delta`: steering safety factor S_δ (eq. 39) [-]. Default 0.9 (paper).
+    /// `S_delta`: steering safety factor S_δ (eq. 39) \[-\]. Default 0.9 (paper).
     pub s_delta: f64,
-    /// `sf_v`: speed safety factor (eq. 53) [-]. Default 0.95 (paper).
+    /// `sf_v`: speed safety factor (eq. 53) \[-\]. Default 0.95 (paper).
     pub sf_v: f64,
-    /// `sf_ax`: acceleration safety factor (eq. 55) [-]. Default 0.85 (paper).
+    /// `sf_ax`: acceleration safety factor (eq. 55) \[-\]. Default 0.85 (paper).
     pub sf_ax: f64,
-    /// `delta_max`: steering-system limit δ_flim (eq. 39) [rad]. Default 0.6 (the plant's lock).
+    /// `delta_max`: steering-system limit δ_flim (eq. 39) \[rad\]. Default 0.6 (the plant's lock).
     pub delta_max: f64,
     /// `drive_share`: static load share of the driven axle for traction in the speed profile
-    /// (errata 23) [-]. Default 0.64 = lr/L, front-wheel drive as the plant.
+    /// (errata 23) \[-\]. Default 0.64 = lr/L, front-wheel drive as the plant.
     pub drive_share: f64,
-    /// `ax_max`: comfort cap on the profile's |a_x| [m/s²]. Default 3.0.
+    /// `ax_max`: comfort cap on the profile's |a_x| \[m/s²\]. Default 3.0.
     pub ax_max: f64,
-    /// `profile_smoothing`: window of the speed profile's jerk smoothing [m] (not in the paper,
+    /// `profile_smoothing`: window of the speed profile's jerk smoothing \[m\] (not in the paper,
     /// see [`crate::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
     pub profile_smoothing: f64,
-    /// `Fx_max`: largest force command [N]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
+    /// `Fx_max`: largest force command \[N\]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
     /// friction-limited traction of the test cases).
     pub fx_max: f64,
-    /// `Fx_min`: most negative (braking) force command [N]. Default −15000 (≈ 1.1 g).
+    /// `Fx_min`: most negative (braking) force command \[N\]. Default −15000 (≈ 1.1 g).
     pub fx_min: f64,
-    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) [1/s]. Default 1.0.
+    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) \[1/s\]. Default 1.0.
     pub xi: f64,
-    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) [m/s²]. Default 0.2.
+    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) \[m/s²\]. Default 0.2.
     pub eta: f64,
-    /// `k_s`: proportional reaching gain k_s (eq. 45) [1/s]. Default 1.5.
+    /// `k_s`: proportional reaching gain k_s (eq. 45) \[1/s\]. Default 1.5.
     pub k_s: f64,
-    /// `phi`: boundary layer Φ of sat(S/Φ) (errata 20) [m/s]. Default 0.05 (errata: 0.05–0.1).
+    /// `phi`: boundary layer Φ of sat(S/Φ) (errata 20) \[m/s\]. Default 0.05 (errata: 0.05–0.1).
     pub phi: f64,
-    /// `int_max`: anti-windup clamp of |∫e_x| [m]. Default 5.
+    /// `int_max`: anti-windup clamp of |∫e_x| \[m\]. Default 5.
     pub int_max: f64,
-    /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) [1/m]. Default 5: learns a 0.3 m/s² resistance
+    /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) \[1/m\]. Default 5: learns a 0.3 m/s² resistance
     /// within a few seconds at S ≈ 0.03 m/s.
     pub sigma_w: f64,
-    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) [s²/(kg²·m)]. Default 1e-6:
+    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) \[s²/(kg²·m)\]. Default 1e-6:
     /// σ_m F_x² ≈ 3 1/s at 1.8 kN, so mass dominates the adaptation while accelerating hard and the
     /// disturbance (σ_w) at cruise. 3e-6 learned faster on a point mass but, with the plant's
     /// 0.15 s force lag, read the lag at the braking onset as mass (m̂ up to 1840 kg on the `ramp`,
     /// tyre utilisation > 1).
     pub sigma_m: f64,
-    /// `rbf_step_e`: spacing of the node centres along e_x [m/s]. Default 0.5.
+    /// `rbf_step_e`: spacing of the node centres along e_x \[m/s\]. Default 0.5.
     pub rbf_step_e: f64,
-    /// `rbf_step_i`: spacing of the node centres along ∫e_x [m]. Default 0.5.
+    /// `rbf_step_i`: spacing of the node centres along ∫e_x \[m\]. Default 0.5.
     pub rbf_step_i: f64,
     /// `rbf_width`: Gaussian width b (eq. 42). Default 1.0.
     pub rbf_width: f64,
-    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) [m/s]. Default 0.005 (0.1 Φ).
+    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) \[m/s\]. Default 0.005 (0.1 Φ).
     /// Larger zones hide small mass errors: the steady boundary-layer offset of S at cruise
     /// (≈ 0.02 m/s) then sits inside the zone and a 10 % lighter point mass stops adapting.
     pub dead_zone: f64,
-    /// `leakage`: σ-modification rate towards the initial weights [1/s]. Default 0.
+    /// `leakage`: σ-modification rate towards the initial weights \[1/s\]. Default 0.
     pub leakage: f64,
-    /// `w_max`: projection bound of the ŵ5 weights [m/s²]. Default 3.
+    /// `w_max`: projection bound of the ŵ5 weights \[m/s²\]. Default 3.
     pub w_max: f64,
     /// `smc2_literal`: controller 2 uses eq. (58) literally (η, k_s in N) instead of the fair
     /// reading (×m_nom, errata 21). Default false.
     pub smc2_literal: bool,
-    /// `lqr_q_ey`: LQR weight on e_y² [1/m²]. Default 0.05 (Apollo's default lateral weight).
+    /// `lqr_q_ey`: LQR weight on e_y² \[1/m²\]. Default 0.05 (Apollo's default lateral weight).
     pub lqr_q_ey: f64,
-    /// `lqr_q_epsi`: LQR weight on Δψ² [1/rad²]. Default 1.0 (Apollo's default heading weight).
+    /// `lqr_q_epsi`: LQR weight on Δψ² \[1/rad²\]. Default 1.0 (Apollo's default heading weight).
     pub lqr_q_epsi: f64,
-    /// `lqr_q_vy`: LQR weight on v_y² [s²/m²]. Default 0.
+    /// `lqr_q_vy`: LQR weight on v_y² \[s²/m²\]. Default 0.
     pub lqr_q_vy: f64,
-    /// `lqr_q_r`: LQR weight on r² [s²/rad²]. Default 0.
+    /// `lqr_q_r`: LQR weight on r² \[s²/rad²\]. Default 0.
     pub lqr_q_r: f64,
-    /// `lqr_r`: LQR weight on δ_fb² [1/rad²]. Default 10: with Apollo's R = 1 the gains ignore the
+    /// `lqr_r`: LQR weight on δ_fb² \[1/rad²\]. Default 10: with Apollo's R = 1 the gains ignore the
     /// plant's 0.05 s steering dead time + 0.1 s lag and the DLC at 25 m/s oscillates out of the
     /// lane (errata 14); R = 10 is the smallest of {1, 5, 10, 20, 50} that was well damped.
     pub lqr_r: f64,
-    /// `k_stanley`: Stanley cross-track gain k in atan(k e/(k_soft + v)) [1/s]. Default 1.0.
+    /// `k_stanley`: Stanley cross-track gain k in atan(k e/(k_soft + v)) \[1/s\]. Default 1.0.
     pub k_stanley: f64,
-    /// `k_soft`: Stanley softening speed [m/s]. Default 1.0.
+    /// `k_soft`: Stanley softening speed \[m/s\]. Default 1.0.
     pub k_soft: f64,
-    /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ [s]. Default 0.05.
+    /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ \[s\]. Default 0.05.
     pub k_yaw: f64,
 }
 
@@ -477,7 +477,7 @@ impl ControllerParams {
     }
 
     /// The LMI design model for controller `kind` (Sect. 3.2): controller 1 (and any other kind)
-    /// uses the full box m ∈ [m_min, m_max], Iz ∈ [Iz_min, Iz_max]; controller 2 (the paper's
+    /// uses the full box m ∈ \[m_min, m_max\], Iz ∈ \[Iz_min, Iz_max\]; controller 2 (the paper's
     /// comparison, Sect. 4) only the cornering-stiffness uncertainty, with m = m_nom and
     /// Iz = Iz_nom fixed.
     pub fn design_model(&self, kind: ControllerKind) -> DesignModel {
@@ -516,7 +516,7 @@ impl ControllerParams {
             .then(|| synthesize(&self.design_model(kind), &self.synthesis_options()))
     }
 
-    /// Wheelbase L = lf + lr [m].
+    /// Wheelbase L = lf + lr \[m\].
     pub fn wheelbase(&self) -> f64 {
         self.lf + self.lr
     }
@@ -562,7 +562,7 @@ impl ControllerParams {
         }
     }
 
-    /// RBF-SMC parameters (eq. 40–50); τ̂ band [1/(1.2 m_max), 1/(0.9 m_min)] (errata 19).
+    /// RBF-SMC parameters (eq. 40–50); τ̂ band \[1/(1.2 m_max), 1/(0.9 m_min)\] (errata 19).
     pub fn rbf_smc(&self) -> RbfSmcParams {
         RbfSmcParams {
             surface: self.surface(),

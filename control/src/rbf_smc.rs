@@ -2,7 +2,7 @@
 //! corrected per errata 17–20).
 //!
 //! Plant (eq. 40): v̇_x = τ F_x + r v_y + w5 with τ = 1/m and w5 the lumped disturbance (drag,
-//! grade, rolling resistance). Two 5-node Gaussian networks on x = [e_x, ∫e_x] estimate
+//! grade, rolling resistance). Two 5-node Gaussian networks on x = \[e_x, ∫e_x\] estimate
 //! ŵ5 = Wᵀh(x) and τ̂ = Vᵀh(x) (eq. 41), h_j = exp(−‖x − c_j‖²/(2 b²)) (eq. 42 misses the minus
 //! sign, errata 17).
 //!
@@ -15,7 +15,7 @@
 //! Implementation choices (documented deviations):
 //! - **Normalised regressor** h̄ = h/Σh (a partition of unity). With all V_j equal, τ̂ = V_j for
 //!   every x, so the initial τ̂ = 1/m_nom is exact, and projecting each V_j into the band
-//!   [τ_min, τ_max] = [1/(1.2 m_max), 1/(0.9 m_min)] (errata 19) keeps τ̂ in that band. The same h̄
+//!   \[τ_min, τ_max\] = \[1/(1.2 m_max), 1/(0.9 m_min)\] (errata 19) keeps τ̂ in that band. The same h̄
 //!   is used for ŵ5, whose weights are projected into ±`w_max`.
 //! - **Boundary layer** sat(S/Φ) instead of sgn(S) (errata 20).
 //! - **Dead zone**: no adaptation while |S| ≤ `dead_zone` (errata 20), plus optional leakage
@@ -37,36 +37,36 @@ pub const NODES: usize = 5;
 pub struct RbfSmcParams {
     /// Sliding surface (eq. 44).
     pub surface: SurfaceParams,
-    /// η > 0 [m/s²] (eq. 45).
+    /// η > 0 \[m/s²\] (eq. 45).
     pub eta: f64,
-    /// k_s > 0 [1/s] (eq. 45).
+    /// k_s > 0 \[1/s\] (eq. 45).
     pub k_s: f64,
-    /// Boundary-layer width Φ [m/s] (errata 20).
+    /// Boundary-layer width Φ \[m/s\] (errata 20).
     pub phi: f64,
-    /// σ_w > 0: ŵ5 adaptation gain [1/m] (eq. 49).
+    /// σ_w > 0: ŵ5 adaptation gain \[1/m\] (eq. 49).
     pub sigma_w: f64,
-    /// σ_m > 0: τ̂ adaptation gain [1/(kg²·m)·s²] (eq. 49 with F_x, errata 19).
+    /// σ_m > 0: τ̂ adaptation gain \[1/(kg²·m)·s²\] (eq. 49 with F_x, errata 19).
     pub sigma_m: f64,
     /// Node centres c_j = ((j − 2)·step_e, (j − 2)·step_i), j = 0..4; these are the steps
-    /// [m/s, m].
+    /// \[m/s, m\].
     pub center_step: [f64; 2],
     /// Gaussian width b (in the units of x) (eq. 42).
     pub width: f64,
-    /// No adaptation while |S| ≤ dead_zone [m/s].
+    /// No adaptation while |S| ≤ dead_zone \[m/s\].
     pub dead_zone: f64,
-    /// Leakage λ ≥ 0 [1/s] towards the initial weights.
+    /// Leakage λ ≥ 0 \[1/s\] towards the initial weights.
     pub leakage: f64,
-    /// Initial τ̂ = 1/m_nom [1/kg].
+    /// Initial τ̂ = 1/m_nom \[1/kg\].
     pub tau0: f64,
-    /// Projection band of τ̂ [1/kg] (errata 19).
+    /// Projection band of τ̂ \[1/kg\] (errata 19).
     pub tau_min: f64,
-    /// Projection band of τ̂ [1/kg] (errata 19).
+    /// Projection band of τ̂ \[1/kg\] (errata 19).
     pub tau_max: f64,
-    /// Projection bound of |ŵ5| weights [m/s²].
+    /// Projection bound of |ŵ5| weights \[m/s²\].
     pub w_max: f64,
-    /// Force bounds [N].
+    /// Force bounds \[N\].
     pub fx_min: f64,
-    /// Force bounds [N].
+    /// Force bounds \[N\].
     pub fx_max: f64,
 }
 
@@ -75,9 +75,9 @@ pub struct RbfSmcParams {
 pub struct RbfSmcState {
     /// Sliding surface state (∫e_x, saturation side).
     pub surface: Surface,
-    /// Weights of ŵ5 [m/s²].
+    /// Weights of ŵ5 \[m/s²\].
     pub w: [f64; NODES],
-    /// Weights of τ̂ [1/kg].
+    /// Weights of τ̂ \[1/kg\].
     pub v: [f64; NODES],
 }
 
@@ -114,7 +114,7 @@ impl RbfSmcParams {
         h
     }
 
-    /// One control sample of `dt` [s] (see the module doc for the order of operations).
+    /// One control sample of `dt` \[s\] (see the module doc for the order of operations).
     pub fn step(
         &self,
         st: &mut RbfSmcState,

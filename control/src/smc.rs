@@ -8,11 +8,11 @@
 //! (anti-windup), and frozen while the previous command was saturated in the direction e_x would
 //! push it (conditional integration).
 //!
-//! Controller 2 (eq. 58): F_x = m[v̇_xd − r v_y + ξ(v_xd − v_x)] + η sgn(S) + k_s S. There η and
+//! Controller 2 (eq. 58): F_x = m\[v̇_xd − r v_y + ξ(v_xd − v_x)\] + η sgn(S) + k_s S. There η and
 //! k_s act in newtons, while in eq. (45) the same symbols ("the same as the proposed controller")
 //! act in m/s². Read literally the reaching law is ~m ≈ 1200× weaker, which alone would produce a
 //! large "improvement" of controller 1 (errata 21). Default ([`ReachingLaw::ScaledByMass`]):
-//! F_x = m_nom [v̇_xd − r v_y + ξ e_x + η sat(S/Φ) + k_s S]. The literal reading is available as
+//! F_x = m_nom \[v̇_xd − r v_y + ξ e_x + η sat(S/Φ) + k_s S\]. The literal reading is available as
 //! [`ReachingLaw::Literal`]. Both use sat(S/Φ) instead of sgn(S) (errata 20: sgn chatters).
 
 /// Saturation sat(x) = clamp(x, −1, 1), the boundary-layer replacement of sgn (errata 20).
@@ -23,16 +23,16 @@ pub fn sat(x: f64) -> f64 {
 /// Sliding-surface parameters (eq. 44) and actuator bounds for anti-windup.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceParams {
-    /// ξ > 0 [1/s] (eq. 44).
+    /// ξ > 0 \[1/s\] (eq. 44).
     pub xi: f64,
-    /// Anti-windup clamp of |∫e_x| [m].
+    /// Anti-windup clamp of |∫e_x| \[m\].
     pub int_max: f64,
 }
 
 /// State of the sliding surface: ∫e_x and the sign of the last saturation (−1, 0, +1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Surface {
-    /// ∫e_x dt [m].
+    /// ∫e_x dt \[m\].
     pub int_ex: f64,
     /// Sign of the last command saturation: +1 at the upper force bound, −1 at the lower, 0 none.
     pub sat_sign: f64,
@@ -48,7 +48,7 @@ impl Surface {
         e_x + p.xi * self.int_ex
     }
 
-    /// Saturate a force command to [fx_min, fx_max] and remember the saturation side.
+    /// Saturate a force command to \[fx_min, fx_max\] and remember the saturation side.
     pub fn saturate(&mut self, fx: f64, fx_min: f64, fx_max: f64) -> f64 {
         if fx > fx_max {
             self.sat_sign = 1.0;
@@ -69,39 +69,39 @@ pub enum ReachingLaw {
     /// Fair reading (default): η and k_s in m/s² like eq. (45), multiplied by m_nom.
     #[default]
     ScaledByMass,
-    /// Literal eq. (58): η [N] and k_s [N·s/m] added to the force unscaled.
+    /// Literal eq. (58): η \[N\] and k_s \[N·s/m\] added to the force unscaled.
     Literal,
 }
 
 /// Inputs of a longitudinal law at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LongitudinalInput {
-    /// Reference speed v_xd [m/s].
+    /// Reference speed v_xd \[m/s\].
     pub vx_ref: f64,
-    /// Reference acceleration v̇_xd [m/s²].
+    /// Reference acceleration v̇_xd \[m/s²\].
     pub ax_ref: f64,
-    /// Measured v_x [m/s].
+    /// Measured v_x \[m/s\].
     pub vx: f64,
-    /// Measured v_y [m/s].
+    /// Measured v_y \[m/s\].
     pub vy: f64,
-    /// Measured yaw rate r [rad/s].
+    /// Measured yaw rate r \[rad/s\].
     pub r: f64,
 }
 
 /// Output of a longitudinal law at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LongitudinalOutput {
-    /// Force command after saturation [N].
+    /// Force command after saturation \[N\].
     pub fx: f64,
-    /// Force before saturation [N].
+    /// Force before saturation \[N\].
     pub fx_unsat: f64,
-    /// Speed error e_x = v_xd − v_x [m/s].
+    /// Speed error e_x = v_xd − v_x \[m/s\].
     pub e_x: f64,
-    /// Sliding variable S [m/s].
+    /// Sliding variable S \[m/s\].
     pub sliding: f64,
-    /// Mass estimate 1/τ̂ [kg] (controller 2: m_nom).
+    /// Mass estimate 1/τ̂ \[kg\] (controller 2: m_nom).
     pub m_hat: f64,
-    /// Disturbance estimate ŵ5 [m/s²] (controller 2: 0).
+    /// Disturbance estimate ŵ5 \[m/s²\] (controller 2: 0).
     pub w5_hat: f64,
 }
 
@@ -110,24 +110,24 @@ pub struct LongitudinalOutput {
 pub struct ExpReachingSmc {
     /// Surface parameters.
     pub surface: SurfaceParams,
-    /// Nominal (design) mass m [kg].
+    /// Nominal (design) mass m \[kg\].
     pub m_nom: f64,
     /// η (m/s² when scaled by mass, N when literal).
     pub eta: f64,
     /// k_s (1/s when scaled by mass, N·s/m when literal).
     pub k_s: f64,
-    /// Boundary-layer width Φ [m/s].
+    /// Boundary-layer width Φ \[m/s\].
     pub phi: f64,
     /// Reading of eq. (58).
     pub reaching: ReachingLaw,
-    /// Force bounds [N].
+    /// Force bounds \[N\].
     pub fx_min: f64,
-    /// Force bounds [N].
+    /// Force bounds \[N\].
     pub fx_max: f64,
 }
 
 impl ExpReachingSmc {
-    /// One control sample of `dt` [s]; `state` holds ∫e_x.
+    /// One control sample of `dt` \[s\]; `state` holds ∫e_x.
     pub fn step(
         &self,
         state: &mut Surface,

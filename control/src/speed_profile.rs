@@ -21,7 +21,7 @@
 //!   i.e. the latest-braking profile at the admissible deceleration. Along it, the constant
 //!   deceleration that reaches v_maxcur at the summit from any point, (v² − v_maxcur²)/(2 s_dis)
 //!   (eq. 56 with the missing factor 2, errata 23), is the mean of the profile's deceleration over
-//!   [s, s_summit] and hence ≤ a_max: the distance criterion of eq. (57) holds by construction and
+//!   \[s, s_summit\] and hence ≤ a_max: the distance criterion of eq. (57) holds by construction and
 //!   braking does not start earlier than needed;
 //! - **forward pass** (acceleration out of the turn and from the entry speed):
 //!   v_{i+1} = min(v_{i+1}, √(v_i² + 2 a_max,traction Δs)), started from the vehicle's entry speed at
@@ -41,7 +41,7 @@ use crate::path::Path;
 /// Speed profile parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpeedProfileParams {
-    /// Cruise (desired) speed [m/s].
+    /// Cruise (desired) speed \[m/s\].
     pub v_cruise: f64,
     /// Friction estimate μ.
     pub mu: f64,
@@ -51,9 +51,9 @@ pub struct SpeedProfileParams {
     pub sf_ax: f64,
     /// Static load share of the driven axle(s) in (0, 1] (errata 23; 1 = all-wheel drive).
     pub drive_share: f64,
-    /// Comfort cap on |a_x| of the profile [m/s²] (in addition to the friction ellipse).
+    /// Comfort cap on |a_x| of the profile \[m/s²\] (in addition to the friction ellipse).
     pub ax_max: f64,
-    /// Width w of the smoothing window [m]; 0 disables smoothing (see [`SpeedProfile::set_entry`]).
+    /// Width w of the smoothing window \[m\]; 0 disables smoothing (see [`SpeedProfile::set_entry`]).
     pub smoothing: f64,
 }
 
@@ -61,13 +61,13 @@ pub struct SpeedProfileParams {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpeedProfile {
     params: SpeedProfileParams,
-    /// Arc-length samples [m] (those of the path).
+    /// Arc-length samples \[m\] (those of the path).
     s: Vec<f64>,
-    /// |ρ| at the samples [1/m].
+    /// |ρ| at the samples \[1/m\].
     kabs: Vec<f64>,
-    /// Curvature- and cruise-limited speed after the backward pass [m/s].
+    /// Curvature- and cruise-limited speed after the backward pass \[m/s\].
     v_backward: Vec<f64>,
-    /// Final profile after the forward pass and smoothing [m/s].
+    /// Final profile after the forward pass and smoothing \[m/s\].
     v: Vec<f64>,
     /// Scratch buffer for the smoothing (no allocation in `set_entry`).
     work: Vec<f64>,
@@ -127,7 +127,7 @@ impl SpeedProfile {
         &self.params
     }
 
-    /// Forward pass from the entry speed `v_entry` [m/s] at arc length `s_entry` [m], then the
+    /// Forward pass from the entry speed `v_entry` \[m/s\] at arc length `s_entry` \[m\], then the
     /// smoothing below (no allocation). Before s_entry the profile is the backward-pass profile.
     pub fn set_entry(&mut self, s_entry: f64, v_entry: f64) {
         let n = self.s.len();
@@ -157,7 +157,7 @@ impl SpeedProfile {
     /// profile has corners in v(s) where the deceleration jumps (e.g. from 0 to −2.2 m/s² at the
     /// braking point), which a vehicle with actuator lag cannot follow and which the τ̂ adaptation
     /// then misreads as mass. With half-width h = w/2, v²(s) is replaced by the moving average
-    /// over [s − h, s + h] of the moving minimum over [t − h, t + h] of v². Every window of the
+    /// over \[s − h, s + h\] of the moving minimum over \[t − h, t + h\] of v². Every window of the
     /// minimum contains s, so the result is ≤ the unsmoothed profile everywhere (all speed limits
     /// hold), and v² is continuously differentiable across former corners (the acceleration
     /// ramps over ≈ w instead of jumping).
@@ -196,17 +196,17 @@ impl SpeedProfile {
         }
     }
 
-    /// Profile samples [m/s] (on the path's s samples).
+    /// Profile samples \[m/s\] (on the path's s samples).
     pub fn v_samples(&self) -> &[f64] {
         &self.v
     }
 
-    /// Arc-length samples [m].
+    /// Arc-length samples \[m\].
     pub fn s_samples(&self) -> &[f64] {
         &self.s
     }
 
-    /// (vx_ref, ax_ref) at arc length s [m] (clamped to the path).
+    /// (vx_ref, ax_ref) at arc length s \[m\] (clamped to the path).
     pub fn reference(&self, s: f64) -> (f64, f64) {
         let n = self.s.len();
         let s = s.clamp(self.s[0], self.s[n - 1]);

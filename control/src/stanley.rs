@@ -10,18 +10,18 @@
 /// Stanley gains.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stanley {
-    /// Cross-track gain k [1/s].
+    /// Cross-track gain k \[1/s\].
     pub k: f64,
-    /// Softening speed [m/s].
+    /// Softening speed \[m/s\].
     pub k_soft: f64,
-    /// Yaw-rate damping [s].
+    /// Yaw-rate damping \[s\].
     pub k_yaw: f64,
-    /// CG to front axle [m].
+    /// CG to front axle \[m\].
     pub lf: f64,
 }
 
 impl Stanley {
-    /// δ_fb from e_y [m], Δψ [rad], vx [m/s], r [rad/s] and the path curvature ρ [1/m].
+    /// δ_fb from e_y \[m\], Δψ \[rad\], vx \[m/s\], r \[rad/s\] and the path curvature ρ \[1/m\].
     pub fn feedback(&self, e_y: f64, e_psi: f64, vx: f64, r: f64, kappa: f64) -> f64 {
         let e_f = e_y + self.lf * e_psi.sin();
         -e_psi - (self.k * e_f / (self.k_soft + vx.abs())).atan() - self.k_yaw * (r - vx * kappa)

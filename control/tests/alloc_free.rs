@@ -1,6 +1,6 @@
 //! `PathController::step` allocates nothing (issue 4: allocation-free step), checked with a
 //! counting global allocator. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
-//! forwards to the system allocator); the library itself is `#![deny(unsafe_code)]`.
+//! forwards to the system allocator); the library itself is `#!\[deny(unsafe_code)\]`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -3,11 +3,11 @@
 
 use super::{DS_MAX, Path, PathError, gauss_legendre5};
 
-/// First X of the `dlc` path [m]: 50 m of (numerically) straight lead-in before X = 0.
+/// First X of the `dlc` path \[m\]: 50 m of (numerically) straight lead-in before X = 0.
 pub const DLC_X_START: f64 = -50.0;
-/// Last X of the `dlc` path [m]: the second transition has settled (|ρ| < 1e-6 1/m) long before.
+/// Last X of the `dlc` path \[m\]: the second transition has settled (|ρ| < 1e-6 1/m) long before.
 pub const DLC_X_END: f64 = 250.0;
-/// Radius of the `ramp` arc [m].
+/// Radius of the `ramp` arc \[m\].
 pub const RAMP_RADIUS: f64 = 45.0;
 
 /// Builds a path from analytic pieces whose curvature is linear in arc length (line, arc,
@@ -25,7 +25,7 @@ pub struct PathBuilder {
 }
 
 impl PathBuilder {
-    /// Start at (x0, y0) [m] with heading ψ0 [rad].
+    /// Start at (x0, y0) \[m\] with heading ψ0 \[rad\].
     pub fn new(x0: f64, y0: f64, psi0: f64) -> Self {
         PathBuilder {
             s: vec![0.0],
@@ -37,17 +37,17 @@ impl PathBuilder {
         }
     }
 
-    /// Straight line of `length` [m].
+    /// Straight line of `length` \[m\].
     pub fn line(self, length: f64) -> Self {
         self.piece(length, 0.0, 0.0)
     }
 
-    /// Circular arc of curvature `kappa` [1/m] (> 0 left) and `length` [m].
+    /// Circular arc of curvature `kappa` \[1/m\] (> 0 left) and `length` \[m\].
     pub fn arc(self, kappa: f64, length: f64) -> Self {
         self.piece(length, kappa, kappa)
     }
 
-    /// Clothoid of `length` [m] with curvature varying linearly from `kappa_start` to `kappa_end`.
+    /// Clothoid of `length` \[m\] with curvature varying linearly from `kappa_start` to `kappa_end`.
     pub fn clothoid(self, length: f64, kappa_start: f64, kappa_end: f64) -> Self {
         self.piece(length, kappa_start, kappa_end)
     }
@@ -97,7 +97,7 @@ impl PathBuilder {
 
 /// The `dlc` double lane change (issue 4, Falcone-style tanh steps of 3.5 m each):
 /// y(X) = 1.75(1 + tanh z1) − 1.75(1 + tanh z2), z1 = 2.4/37.5·(X − 40.785) − 1.2,
-/// z2 = 2.4/32.925·(X − 84.69) − 1.2, for X ∈ [−50, 250] m. The formula's own tails are the
+/// z2 = 2.4/32.925·(X − 84.69) − 1.2, for X ∈ \[−50, 250\] m. The formula's own tails are the
 /// straight lead-in and lead-out (|ρ| < 3e-5 1/m for X < 0 and X > 160 m). s = 0 at X = −50 m, so a
 /// vehicle starting at the origin starts at s ≈ 50 m. Peak offset ≈ 3.1 m, peak |ρ| ≈ 0.008 1/m.
 /// Heading and curvature are analytic; arc length by Gauss–Legendre quadrature of √(1 + y′²).

@@ -23,10 +23,10 @@ pub use csv::{CSV_FORMAT, from_csv_file, from_csv_str};
 use std::f64::consts::PI;
 use std::fmt;
 
-/// Maximum sample spacing used when paths are generated or resampled [m].
+/// Maximum sample spacing used when paths are generated or resampled \[m\].
 pub const DS_MAX: f64 = 0.25;
 
-/// Minimum path length accepted [m].
+/// Minimum path length accepted \[m\].
 pub const MIN_LENGTH: f64 = 1.0;
 
 /// Why a path could not be built or read.
@@ -72,16 +72,16 @@ pub enum PathError {
     TooShort {
         /// Number of distinct points found.
         points: usize,
-        /// Total length found [m].
+        /// Total length found \[m\].
         length: f64,
     },
     /// Two consecutive points coincide (closer than 1e-6 m).
     DuplicatePoint {
         /// 1-based line number (CSV) or 0-based sample index (in-memory samples) of the second point.
         line: usize,
-        /// The repeated x [m].
+        /// The repeated x \[m\].
         x: f64,
-        /// The repeated y [m].
+        /// The repeated y \[m\].
         y: f64,
     },
     /// Consecutive points turn by more than 90°: not a drivable path sampling.
@@ -162,17 +162,17 @@ impl std::error::Error for PathError {}
 /// Result of projecting a point onto the path (paper Fig. 5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Projection {
-    /// Arc length of the closest point d [m], clamped to [0, length].
+    /// Arc length of the closest point d \[m\], clamped to \[0, length\].
     pub s: f64,
-    /// Closest point on the path, x [m].
+    /// Closest point on the path, x \[m\].
     pub x: f64,
-    /// Closest point on the path, y [m].
+    /// Closest point on the path, y \[m\].
     pub y: f64,
-    /// Desired heading ψ_d(s) [rad], unwrapped (continuous along the path).
+    /// Desired heading ψ_d(s) \[rad\], unwrapped (continuous along the path).
     pub psi_d: f64,
-    /// Curvature ρ(d) [1/m] (> 0 turning left).
+    /// Curvature ρ(d) \[1/m\] (> 0 turning left).
     pub kappa: f64,
-    /// Signed lateral error e_y [m], > 0 when the point is left of the path.
+    /// Signed lateral error e_y \[m\], > 0 when the point is left of the path.
     pub e_y: f64,
     /// The point lies before the start (projection clamped to s = 0).
     pub before_start: bool,
@@ -281,7 +281,7 @@ impl Path {
         from_xy_lines(points, None)
     }
 
-    /// Total length [m].
+    /// Total length \[m\].
     pub fn length(&self) -> f64 {
         self.s[self.s.len() - 1]
     }
@@ -296,32 +296,32 @@ impl Path {
         self.s.is_empty()
     }
 
-    /// Sample arc lengths [m].
+    /// Sample arc lengths \[m\].
     pub fn s_samples(&self) -> &[f64] {
         &self.s
     }
 
-    /// Sample x [m].
+    /// Sample x \[m\].
     pub fn x_samples(&self) -> &[f64] {
         &self.x
     }
 
-    /// Sample y [m].
+    /// Sample y \[m\].
     pub fn y_samples(&self) -> &[f64] {
         &self.y
     }
 
-    /// Sample headings ψ_d [rad], unwrapped.
+    /// Sample headings ψ_d \[rad\], unwrapped.
     pub fn psi_samples(&self) -> &[f64] {
         &self.psi
     }
 
-    /// Sample curvatures ρ [1/m].
+    /// Sample curvatures ρ \[1/m\].
     pub fn kappa_samples(&self) -> &[f64] {
         &self.kappa
     }
 
-    /// Index i of the segment [s_i, s_{i+1}] containing s (clamped to the first/last segment).
+    /// Index i of the segment \[s_i, s_{i+1}\] containing s (clamped to the first/last segment).
     pub fn segment_index(&self, s: f64) -> usize {
         let n = self.s.len();
         if s <= self.s[0] {
@@ -353,7 +353,7 @@ impl Path {
         v[i] + u * (v[i + 1] - v[i])
     }
 
-    /// Curvature ρ(s) [1/m]; 0 beyond either end (straight continuation).
+    /// Curvature ρ(s) \[1/m\]; 0 beyond either end (straight continuation).
     pub fn kappa_at(&self, s: f64) -> f64 {
         if s < 0.0 || s > self.length() {
             return 0.0;
@@ -361,7 +361,7 @@ impl Path {
         self.lerp(&self.kappa, s)
     }
 
-    /// Heading ψ_d(s) [rad], unwrapped; constant beyond either end.
+    /// Heading ψ_d(s) \[rad\], unwrapped; constant beyond either end.
     pub fn heading_at(&self, s: f64) -> f64 {
         let s = s.clamp(0.0, self.length());
         let i = self.segment_index(s);
@@ -369,7 +369,7 @@ impl Path {
         self.heading_hermite(i, u)
     }
 
-    /// Mean curvature over [s0, s1] [1/m] = (ψ_d(s1) − ψ_d(s0))/(s1 − s0) (the straight
+    /// Mean curvature over \[s0, s1\] \[1/m\] = (ψ_d(s1) − ψ_d(s0))/(s1 − s0) (the straight
     /// continuation beyond the ends contributes 0); ρ(s0) when the interval is shorter than 1 mm.
     pub fn mean_kappa(&self, s0: f64, s1: f64) -> f64 {
         let d = s1 - s0;
@@ -401,7 +401,7 @@ impl Path {
         c
     }
 
-    /// Hermite curve on segment i at parameter u ∈ [0,1]: position, d/du, d²/du².
+    /// Hermite curve on segment i at parameter u ∈ \[0,1\]: position, d/du, d²/du².
     #[allow(clippy::type_complexity)]
     fn hermite(&self, i: usize, u: f64) -> ((f64, f64), (f64, f64), (f64, f64)) {
         let h = self.s[i + 1] - self.s[i];
@@ -437,7 +437,7 @@ impl Path {
         (c, d, e)
     }
 
-    /// Closest point on the chord of segment i: (u ∈ [0,1], squared distance).
+    /// Closest point on the chord of segment i: (u ∈ \[0,1\], squared distance).
     fn chord_projection(&self, i: usize, px: f64, py: f64) -> (f64, f64) {
         let (ax, ay) = (self.x[i], self.y[i]);
         let (dx, dy) = (self.x[i + 1] - ax, self.y[i + 1] - ay);
@@ -454,7 +454,7 @@ impl Path {
         self.project_segments(px, py, 0, self.s.len() - 2)
     }
 
-    /// Closest-point projection restricted to s ∈ [s_prev − back, s_prev + fwd] (warm start from the
+    /// Closest-point projection restricted to s ∈ \[s_prev − back, s_prev + fwd\] (warm start from the
     /// previous projection). With `back` small (≈ 1 m) the projection never jumps back to an
     /// earlier part of a self-approaching path, and with `fwd` ≥ the distance travelled per step
     /// plus a margin it follows the vehicle.
@@ -681,7 +681,7 @@ pub(crate) fn from_xy_lines(
     Path::from_samples(s, xs, ys, ps, ks)
 }
 
-/// 5-point Gauss–Legendre quadrature of f over [a, b].
+/// 5-point Gauss–Legendre quadrature of f over \[a, b\].
 pub(crate) fn gauss_legendre5(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     const X: [f64; 5] = [
         0.0,
