@@ -429,3 +429,76 @@ def compare(a: np.ndarray, b: np.ndarray, names: Sequence[str], h: float) -> Dif
     diffs = {n: float(np.max(np.abs(np.asarray(a[n], float)[ia] - np.asarray(b[n], float)[ib]))) for n in names}
     rms = lambda x: float(math.sqrt(np.mean(np.square(np.asarray(x, float)))))  # noqa: E731
     return Difference(rows=int(common.size), max_abs=diffs, rms_ey_a=rms(a["e_y"][ia]), rms_ey_b=rms(b["e_y"][ib]))
+
+
+# --- command line ---------------------------------------------------------------------------
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the SSP with the SSP masters and the runner; print their differences."""
+    import argparse
+    import sys
+    import time
+
+    from pathfmu_metrics import compute_metrics
+    from pathfmu_run import run_scenario
+    from pathfmu_scenario import resolve_scenario
+
+    parser = argparse.ArgumentParser(
+        prog="pathfmu_ssp.py",
+        description="Run target/ssp/<name>.ssp with fmpy.ssp and libcosim and the scenario runner "
+                    "(Gauss-Seidel and Jacobi); print metrics and the differences between the masters.")
+    parser.add_argument("name", nargs="?", default="dlc", help="SSP in scenarios/ssp/ (default %(default)s)")
+    parser.add_argument("--fmu-dir", type=Path, help=f"directory with the .fmu files (default {pf.fmu_dir()})")
+    parser.add_argument("--ssp", type=Path, help="an existing .ssp (default: build target/ssp/<name>.ssp first)")
+    args = parser.parse_args(argv)
+    ssp = args.ssp or build_ssp(args.name, fmu_dir=args.fmu_dir)
+    exp = experiment(ssp)
+    runs: dict[str, np.ndarray] = {}
+    walls: dict[str, float] = {}
+
+    def timed(label: str, fn: Any) -> None:
+        t = time.perf_counter()
+        try:
+            runs[label] = fn()
+        except Exception as exc:  # noqa: BLE001 - report and go on with the other masters
+            print(f"{label}: failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+            return
+        walls[label] = time.perf_counter() - t
+
+    scenario = resolve_scenario(args.name)
+    timed("runner gauss-seidel", lambda: run_scenario(scenario, fmu_dir=args.fmu_dir).result.data)
+    timed("runner jacobi", lambda: run_scenario(scenario.with_overrides(coupling="jacobi"),
+                                                fmu_dir=args.fmu_dir).result.data)
+    timed("fmpy.ssp", lambda: run_fmpy_ssp(ssp))
+    timed("fmpy.ssp simulate_ssp as is", lambda: run_fmpy_ssp(ssp, initial_transfer=False))
+    reason = libcosim_available()
+    if reason is None:
+        timed("libcosim", lambda: run_libcosim(ssp).data)
+    else:
+        print(f"libcosim: not available ({reason})", file=sys.stderr)
+    # compare over the SSP's window t_1 .. t_N
+    window = {k: v[(np.rint(v["time"] / exp.step) >= 1) & (np.rint(v["time"] / exp.step) <= exp.n_steps)]
+              for k, v in runs.items()}
+    print(f"{Path(ssp).name}: t = {exp.start + exp.step:g} .. {exp.stop:g} s, h = {exp.step:g} s")
+    print(f"{'master':30s} {'wall s':>6s} {'RMS e_y':>9s} {'max|e_y|':>9s} {'RMS e_v':>9s} {'RMS e_psi':>9s}")
+    for k, v in window.items():
+        m = compute_metrics(v)
+        print(f"{k:30s} {walls[k]:6.2f} {m.rms_ey:9.6f} {m.max_ey:9.4f} {m.rms_ev:9.5f} {m.rms_epsi:9.6f}")
+    names = ("X", "Y", "psi", "vx", "vy", "r", "delta_cmd", "Fx_cmd", "e_y")
+    for ref in ("runner gauss-seidel", "runner jacobi"):
+        if ref not in window:
+            continue
+        print(f"\ndifferences from {ref} (max |a - b| over common rows; |RMS e_y(a) - RMS e_y(b)|):")
+        for k, v in window.items():
+            if k == ref:
+                continue
+            d = compare(v, window[ref], names, exp.step)
+            cols = "  ".join(f"{n} {d.max_abs[n]:.2e}" for n in ("Y", "X", "psi", "delta_cmd", "Fx_cmd", "e_y"))
+            print(f"  {k:30s} rows {d.rows}  {cols}  dRMS e_y {d.rms_ey_diff:.2e}")
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
