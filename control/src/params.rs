@@ -120,7 +120,9 @@ pub struct ControllerParams {
     /// see [`crate::lmi`]).
     pub gamma_factor: f64,
     /// `t_preview`: feedforward preview time Δt (eq. 7–8) \[s\]. Default 0.3: the mean-curvature
-    /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag.
+    /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag. In the
+    /// closed-loop DLC (controller 1) RMS e_y was 0.252 m at 0, 0.245 m at 0.2–0.3 and 0.29 m at
+    /// 0.9 s: a weak optimum, not tuned further.
     pub t_preview: f64,
     /// `S_delta`: steering safety factor S_δ (eq. 39) \[-\]. Default 0.9 (paper).
     pub s_delta: f64,
