@@ -80,6 +80,8 @@ class CoSimResult:
     controller_outputs: tuple[str, ...]
     completed_steps: int
     error: str | None = None
+    stopped: bool = False
+    """True when the ``stop`` predicate ended the run before the scheduled duration."""
 
     def column(self, name: str) -> np.ndarray:
         """One recorded column."""
@@ -143,6 +145,7 @@ def run_coupled(
     u = controller.get_reals(controller_outputs)
 
     error: str | None = None
+    stopped = False
     k = 0
     for k in range(n):
         t = t0 + k * h  # never accumulated
@@ -178,6 +181,7 @@ def run_coupled(
             progress(k + 1, n)
         if stop is not None and stop():
             k += 1
+            stopped = True
             break
     else:
         k = n
@@ -194,4 +198,5 @@ def run_coupled(
         controller_outputs=tuple(ctrl_cols),
         completed_steps=completed,
         error=error,
+        stopped=stopped,
     )

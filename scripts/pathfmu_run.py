@@ -87,6 +87,7 @@ class RunRecord:
             "scenario": self.scenario.to_dict(),
             "coupling": self.scenario.coupling,
             "completed_steps": self.result.completed_steps,
+            "stopped_at_path_end": self.result.stopped,
             "error": self.result.error,
             "metrics": self.metrics.to_dict(),
             "fmus": {"plant": self.plant_fmu, "controller": self.controller_fmu},

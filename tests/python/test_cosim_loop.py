@@ -100,7 +100,7 @@ def _run(coupling: str, **kw: Any) -> tuple[cosim.CoSimResult, PointMassPlant, S
 
 def test_time_grid_is_t0_plus_k_h_and_n_rows() -> None:
     res, plant, _ = _run("gauss-seidel", duration=0.7, step=0.1)
-    assert len(res.data) == 7
+    assert len(res.data) == 7 and res.completed_steps == 7 and not res.stopped
     np.testing.assert_array_equal(res.data["time"], np.arange(7) * 0.1)
     assert [s[0] for s in plant.steps] == [k * 0.1 for k in range(7)]
     assert all(s[1] == 0.1 for s in plant.steps)
@@ -183,7 +183,7 @@ def test_stop_predicate_ends_the_run_normally() -> None:
     plant, ctrl = PointMassPlant(), SpeedController()
     res = cosim.run_coupled(plant, ctrl, _scenario(), PLANT_OUT, CTRL_OUT, {}, {},
                             stop=lambda: plant.x >= 1.0)
-    assert res.error is None
+    assert res.error is None and res.stopped
     # x reaches 1 m after the step that started at the last recorded row
     assert plant.x >= 1.0 and res.data["X"][-1] < 1.0
     assert res.completed_steps == len(res.data) == len(plant.steps)

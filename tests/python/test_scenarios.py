@@ -44,7 +44,9 @@ def test_run_completes_finite_in_corridor(run, name: str, controller: int) -> No
     rec = run(name, controller)
     m = rec.metrics
     assert rec.result.error is None
-    assert rec.result.completed_steps == rec.scenario.n_steps
+    # the scenario durations are upper bounds: the run must end at the path's end
+    assert rec.result.stopped, f"path end not reached within {rec.scenario.duration} s"
+    assert rec.result.completed_steps == len(rec.result.data) < rec.scenario.n_steps
     assert m.finite
     assert m.max_ey <= 1.0, f"left the 1 m corridor: max |e_y| = {m.max_ey:.3f} m"
     assert m.corridor_pass
