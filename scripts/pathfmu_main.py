@@ -3,7 +3,8 @@
 
 Runs the ``dlc`` and ``ramp`` scenarios with every controller the PathController.fmu offers
 (1 and 2, plus 3 and 4 when its XML declares them), writes each run's CSV and JSON to the results
-directory, writes ``report.md`` with the figures, and prints the comparison table.
+directory, reruns controllers 1 and 2 for a few single-change variants (:data:`SENSITIVITY`,
+``results/sensitivity/``), writes ``report.md`` with the figures, and prints the comparison table.
 
 Usage: ``.venv/bin/python scripts/pathfmu_main.py [--results DIR] [--scenarios dlc ramp]``.
 Build the FMUs first (``cargo xtask fmu``).
@@ -12,14 +13,46 @@ Build the FMUs first (``cargo xtask fmu``).
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 from typing import Sequence
 
 import pathfmu_fmu as pf
 import pathfmu_report as report
-from pathfmu_run import ProgressBar, RunRecord, run_scenario, write_outputs
+from pathfmu_run import ProgressBar, RunRecord, apply_sets, run_scenario, write_outputs
 from pathfmu_scenario import ScenarioError, resolve_scenario
+
+
+SENSITIVITY: tuple[tuple[str, str, tuple[str, ...], tuple[int, ...]], ...] = (
+    ("no_stiffness_mismatch", "plant tyre_lky = 1 (no cornering-stiffness mismatch at static load)",
+     ("plant.tyre_lky=1.0",), (1, 2)),
+    ("smc2_literal", "controller 2 with eq. 58 read literally (smc2_literal = true, errata 21)",
+     ("controller.smc2_literal=true",), (2,)),
+    ("ideal_steering", "plant steering without dead time, 1 ms lag, 10 rad/s rate limit",
+     ("plant.steer_delay=0.0", "plant.steer_tau=0.001", "plant.steer_rate_max=10.0"), (1, 2)),
+    ("plant_iz_sprung", "plant Iz = 1536.7 kg·m² (CarSim sprung value, inside controller 1's Iz range)",
+     ("plant.Iz=1536.7",), (1, 2)),
+)
+"""Single-change variants rerun for the report's sensitivity table: (key, description, --set
+overrides, controllers)."""
+
+
+def run_sensitivity(results: Path, scenarios: Sequence[str], progress: bool = True) -> None:
+    """Run every :data:`SENSITIVITY` variant into ``results/sensitivity/<key>/``."""
+    plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME))
+    controller_info = pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME))
+    for key, description, sets, controllers in SENSITIVITY:
+        out = results / "sensitivity" / key
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "variant.json").write_text(json.dumps({"key": key, "description": description, "set": list(sets)}) + "\n")
+        for name in scenarios:
+            base = apply_sets(resolve_scenario(name), sets)
+            for c in controllers:
+                sc = base.with_overrides(controller=c)
+                bar = ProgressBar(f"{key}: {name} ctrl{c}") if progress else None
+                rec = run_scenario(sc, progress=bar, plant_info=plant_info, controller_info=controller_info)
+                write_outputs(rec, out)
 
 
 def comparison_table(records: dict[str, dict[int, RunRecord]]) -> str:
@@ -72,9 +105,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--scenarios", nargs="+", default=["dlc", "ramp"], help="scenarios to run (default dlc ramp)")
     parser.add_argument("--controllers", nargs="+", type=int, help="controllers (default: all the FMU offers among 1-4)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+    parser.add_argument("--no-sensitivity", action="store_true",
+                        help="skip the single-change variants of the report's sensitivity table")
     args = parser.parse_args(argv)
     try:
         records = run_all(args.results, args.scenarios, args.controllers, progress=not args.no_progress)
+        if not args.no_sensitivity:
+            run_sensitivity(args.results, args.scenarios, progress=not args.no_progress)
     except (FileNotFoundError, ScenarioError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -15,7 +15,7 @@ from pathfmu_metrics import compute_metrics
 from pathfmu_scenario import resolve_scenario
 
 COLS = ("X", "Y", "psi", "vx", "vy", "r", "ax", "ay", "delta", "beta", "util_max", "delta_cmd",
-        "Fx_cmd", "e_y", "e_psi", "s", "kappa", "vx_ref")
+        "Fx_cmd", "e_y", "e_psi", "s", "kappa", "vx_ref", "delta_ffw", "delta_fb", "m_hat", "w5_hat")
 
 
 def _synthetic(scale: float, n: int = 300) -> np.ndarray:
@@ -31,6 +31,7 @@ def _synthetic(scale: float, n: int = 300) -> np.ndarray:
     d["e_psi"] = 0.01 * scale * np.cos(2 * t)
     d["psi"] = d["e_psi"]
     d["s"] = 50.0 + d["X"]
+    d["m_hat"] = 1200.0
     return d
 
 
@@ -82,3 +83,17 @@ def test_report_without_runs_is_an_error(tmp_path: Path) -> None:
 def test_ratio_pct() -> None:
     assert report.ratio_pct(1.0, 4.0) == 25.0
     assert report.ratio_pct(1.0, 0.0) is None
+
+
+def test_scheduled_gain_hits_the_vertices() -> None:
+    cp = {"vx_min": 5.0, "vx_max": 30.0, "gamma_star": 1.0}
+    for i in range(1, 5):
+        for j, x in enumerate(("ey", "epsi", "vy", "r")):
+            cp[f"K{i}_{x}"] = 10.0 * i + j
+    K = report.scheduled_gain(cp, np.array([5.0, 30.0, 12.0]))
+    np.testing.assert_allclose(K[0], [10, 11, 12, 13])  # (vx_min, 1/vx_min) -> K1
+    np.testing.assert_allclose(K[1], [40, 41, 42, 43])  # (vx_max, 1/vx_max) -> K4
+    # in between: a convex combination (weights sum to one)
+    assert 10 < K[2][0] < 40
+    cp["gamma_star"] = 0.0
+    assert report.scheduled_gain(cp, np.array([10.0])) is None
