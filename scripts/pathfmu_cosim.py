@@ -187,6 +187,8 @@ def run_coupled(
         k = n
 
     completed = k
+    if progress is not None and completed < n:
+        progress(max(completed, 1), max(completed, 1))  # a run that ended early closes at 100 %
     rows = rows[:completed]
     dtype = [(c, np.float64) for c in cols]
     data = np.zeros(len(rows), dtype=dtype)

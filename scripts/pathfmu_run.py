@@ -246,7 +246,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="named scenario (%(default)s; see --list) or a .toml/.json scenario file")
     parser.add_argument("--controller", type=int, help="PathController `controller` option (1 paper, 2 paper's controller 2, 3 LQR+FF, 4 Stanley+FF)")
     parser.add_argument("--step", type=float, help="communication step [s] (scenario default, usually 0.01)")
-    parser.add_argument("--duration", type=float, help="simulated time [s]")
+    parser.add_argument("--duration", type=float,
+                        help="simulated time [s]; an upper bound when the scenario stops at the path end (default)")
     parser.add_argument("--coupling", choices=("gauss-seidel", "jacobi"), help="coupling scheme (see below)")
     parser.add_argument("--corridor", type=float, help="pass/fail corridor half-width [m] (default 1)")
     parser.add_argument("--set", dest="sets", action="append", default=[], metavar="SECTION.KEY=VALUE",
