@@ -109,3 +109,33 @@ def test_extra_controllers_complete(run, controller_info) -> None:  # noqa: ANN0
             m = run(name, c).metrics
             assert m.finite, (name, c)
             assert m.corridor_pass, f"{name} controller {c}: max |e_y| = {m.max_ey:.3f} m"
+
+
+def test_user_scenario_file_with_csv_path(tmp_path, plant_fmu, controller_fmu) -> None:  # noqa: ANN001
+    """A scenario written by a user: own CSV path (straight then R = 80 m left arc), JSON format."""
+    import json
+
+    s = np.linspace(0.0, 150.0, 301)
+    x = np.where(s < 50.0, s, 50.0 + 80.0 * np.sin((s - 50.0) / 80.0))
+    y = np.where(s < 50.0, 0.0, 80.0 * (1.0 - np.cos((s - 50.0) / 80.0)))
+    (tmp_path / "paths").mkdir()
+    with open(tmp_path / "paths" / "bend.csv", "w") as f:
+        f.write("x,y\n")
+        for xi, yi in zip(x, y):
+            f.write(f"{xi:.6f},{yi:.6f}\n")
+    spec = {"scenario": {"name": "bend", "duration": 6.0, "controller": 1},
+            "road": {"mu": 0.9}, "plant": {"m": 1500.0, "vx0": 15.0},
+            "controller": {"path": "paths/bend.csv", "v_cruise": 15.0, "mu_est": 0.9}}
+    (tmp_path / "bend.json").write_text(json.dumps(spec))
+    import pathfmu_run
+
+    code = pathfmu_run.main([str(tmp_path / "bend.json"), "--out", str(tmp_path / "out"), "--progress", "off",
+                             "--fmu-dir", str(plant_fmu.parent)])
+    assert code == 0
+    summary = json.loads((tmp_path / "out" / "bend_ctrl1.json").read_text())
+    m = summary["metrics"]
+    assert m["finite"] and m["corridor_pass"]
+    assert summary["controller_parameters"]["path"].endswith("bend.csv")
+    assert summary["plant_parameters"]["m"] == 1500.0
+    d = read_csv(str(tmp_path / "out" / "bend_ctrl1.csv"))
+    assert d["psi"][-1] > 0.3  # it followed the left arc (about 0.5 rad of heading by 6 s)
