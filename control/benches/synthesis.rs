@@ -1,5 +1,7 @@
 //! Synthesis time of the default design (issue 4, Performance: ≤ 20 ms, ≥ 10× faster than
 //! cvxpy + Clarabel on the same LMIs; compare with `python scripts/lmi_cvxpy.py --bench`).
+// `criterion_group!` generates an undocumented `pub fn`.
+#![allow(missing_docs)]
 
 use control::lmi::{DesignModel, SynthesisOptions, synthesize};
 use criterion::{Criterion, criterion_group, criterion_main};

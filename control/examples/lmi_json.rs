@@ -5,7 +5,7 @@
 //! Keys (all optional, defaults of `DesignModel::default()` and `SynthesisOptions::default()`):
 //! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
 //! w_weights (5 numbers), z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1),
-//! lmi_margin, verbose (0/1), repeat (time n syntheses; prints time_min_s and time_median_s).
+//! lmi_margin, tol, verbose (0/1), repeat (time n syntheses; prints time_min_s and time_median_s).
 
 use control::lmi::{DesignModel, Formulation, SynthesisOptions, synthesize};
 
@@ -77,6 +77,7 @@ fn main() {
             "gamma_factor" => o.gamma_factor = x,
             "u_weight" => o.u_weight = x,
             "lmi_margin" => o.lmi_margin = x,
+            "tol" => o.tol = x,
             "tie_stiffness" => o.tie_stiffness = x != 0.0,
             "verbose" => o.verbose = x != 0.0,
             "repeat" if x >= 1.0 => repeat = x as usize,

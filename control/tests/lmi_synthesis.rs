@@ -38,6 +38,8 @@ fn default_design_is_verified_with_sane_gains() {
     let v = &r.verification;
     assert_eq!(v.lmi_count, 64, "4 speed vertices × 16 corners");
     assert!(v.lmi_max_eig < 0.0, "{} at {}", v.lmi_max_eig, v.lmi_worst);
+    assert_eq!(v.lmi_max_eigs.len(), 64);
+    assert!(v.lmi_max_eigs.iter().all(|e| *e <= v.lmi_max_eig));
     assert!(v.q_min_eig > 0.0);
     assert!(v.closed_loop_max_re < 0.0);
     assert!(v.actuator_max_re.expect("actuator check on by default") < 0.0);
@@ -172,6 +174,11 @@ fn low_gamma_factor_is_destabilised_by_the_actuator_and_rejected() {
         }
         other => panic!("expected VerificationFailed, got {other:?}"),
     }
+    let msg = synthesize(&model, &strict).unwrap_err().to_string();
+    assert!(
+        msg.contains("verification failed") && msg.contains("value"),
+        "{msg}"
+    );
 
     // With relaxation (default) γ is raised until the actuator check passes.
     let relaxed = SynthesisOptions {

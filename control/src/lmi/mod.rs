@@ -40,6 +40,7 @@
 //!   each ~3–4 ms for 64 PSD cones of size 8 with clarabel's direct KKT solver); see
 //!   `benches/synthesis.rs`.
 
+mod blas_threads;
 mod design_model;
 mod solve;
 mod svec;

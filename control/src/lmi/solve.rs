@@ -74,6 +74,7 @@ pub(crate) struct SolveSettings {
 impl Sdp {
     /// Assembles the conic problem and solves it with clarabel.
     pub fn solve(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
+        super::blas_threads::single_thread();
         let m: usize = self.lmis.iter().map(|l| svec_len(l.dim)).sum();
         let (mut I, mut J, mut V) = (Vec::new(), Vec::new(), Vec::new());
         let mut b = Vec::with_capacity(m);

@@ -280,8 +280,10 @@ pub(crate) fn solve_theorem1(
     let x = &sol.x;
     let mut worst = f64::NEG_INFINITY;
     let mut worst_name = String::new();
+    let mut eigs = Vec::with_capacity(verts.len());
     for (i, e) in verts.iter().enumerate() {
         let m = max_eig(&lhs28(e, x, i));
+        eigs.push(m);
         if m > worst || m.is_nan() {
             worst = m;
             worst_name = format!("eq. (28) at vertex {}", i + 1);
@@ -330,6 +332,7 @@ pub(crate) fn solve_theorem1(
             lmi_count: verts.len(),
             lmi_max_eig: worst,
             lmi_worst: worst_name,
+            lmi_max_eigs: eigs,
             q_min_eig,
             grid_points: super::verify::grid_len(model),
             closed_loop_max_re: cl,

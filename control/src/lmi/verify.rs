@@ -26,6 +26,8 @@ pub struct Verification {
     pub lmi_max_eig: f64,
     /// The LMI attaining `lmi_max_eig`.
     pub lmi_worst: String,
+    /// Largest eigenvalue of each rebuilt LMI, in vertex order (speed vertex major, corner minor).
+    pub lmi_max_eigs: Vec<f64>,
     /// Smallest eigenvalue of Q (must be > 0).
     pub q_min_eig: f64,
     /// Number of frozen grid points checked.
@@ -162,6 +164,7 @@ pub(crate) fn verify(
     let Qd = dense(Q);
     let mut lmi_max_eig = f64::NEG_INFINITY;
     let mut lmi_worst = String::new();
+    let mut lmi_max_eigs = Vec::with_capacity(points.len());
     for v in points {
         let plant = model.plant(v.vw.0, v.vw.1, &v.p);
         let mut B2 = dense(&plant.B2);
@@ -180,6 +183,7 @@ pub(crate) fn verify(
             g2,
         );
         let e = max_eig(&M);
+        lmi_max_eigs.push(e);
         if e.is_nan() || e > lmi_max_eig {
             lmi_max_eig = e;
             lmi_worst = point_name(v);
@@ -246,6 +250,7 @@ pub(crate) fn verify(
         lmi_count: points.len(),
         lmi_max_eig,
         lmi_worst,
+        lmi_max_eigs,
         q_min_eig,
         grid_points: grid.len(),
         closed_loop_max_re,
