@@ -386,3 +386,59 @@ fn no_step_before_initialization_or_after_termination() {
         &["fmi2DoStep", "in state terminated"]
     ));
 }
+
+/// A step whose end time overflows to infinity must be refused: `h` is finite, but
+/// `t + h` is not. Otherwise the FMU time becomes infinite, fmi2LastSuccessfulTime reports
+/// it with fmi2OK, and the FMU state of the instance can be serialized but not deserialized.
+#[test]
+#[ignore = "bug: fmi2/src/instance.rs do_step checks h but not that t + h (and t0 + n·h) stay finite"]
+fn steps_whose_end_time_overflows_are_refused() {
+    let f = ready(0.0, None);
+    assert_eq!(f.set_real(U, 0.0), OK, "x stays 0: only the time is huge");
+    assert_eq!(f.step(0.0, f64::MAX), OK, "ends at f64::MAX: finite");
+    f.clear_logs();
+    let s = f.step(f64::MAX, f64::MAX);
+    let t = f.last_successful_time();
+    assert!(
+        t.is_finite(),
+        "the FMU time became {t} (doStep returned {})",
+        status_name(s)
+    );
+    assert_eq!(s, ERROR);
+    assert!(has(&f.logs(), log::Level::Error, &["fmi2DoStep"]));
+}
+
+/// The same through the FMU state: whatever the time, a serialized state must deserialize.
+#[test]
+#[ignore = "bug: fmi2/src/instance.rs do_step lets the time overflow; Snapshot::from_bytes then rejects the bytes"]
+fn serialized_state_after_a_huge_step_deserializes() {
+    let f = ready(0.0, None);
+    assert_eq!(f.set_real(U, 0.0), OK);
+    assert_eq!(f.step(0.0, f64::MAX), OK);
+    let _ = f.step(f64::MAX, f64::MAX);
+    let st = f.get_state();
+    let bytes = f.serialize(st);
+    f.free_state(st);
+    let (s, st) = f.deserialize(&bytes);
+    assert_eq!(s, OK, "{:?}", f.logs());
+    f.free_state(st);
+}
+
+/// A model computation that yields NaN must not be reported with fmi2OK (issue 6: "never NaN
+/// outputs reported as OK"). The demo's x + h·k·u is NaN for h·k = inf and u = 0; the demo
+/// does not catch it (its discard test is |x| > 1e6, false for NaN), so only a check in the
+/// layer (finite Real outputs after fmi2DoStep, else fmi2Error/fmi2Discard) would.
+#[test]
+#[ignore = "bug: fmi2/src/instance.rs do_step accepts non-finite outputs from the model and returns fmi2OK"]
+fn non_finite_outputs_are_never_reported_with_ok() {
+    let f = Fmu::new("step");
+    f.init();
+    assert_eq!(f.set_reals(&[U, K], &[0.0, 10.0]), OK);
+    let s = f.step(0.0, f64::MAX); // h·k = inf, inf·0 = NaN
+    let (g, x) = f.get_reals(&[X]);
+    assert!(
+        !(s == OK && g == OK && !x[0].is_finite()),
+        "doStep fmi2OK and then fmi2GetReal fmi2OK with x = {}",
+        x[0]
+    );
+}
