@@ -90,6 +90,13 @@ impl CoSimModel for Demo {
     }
 
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String> {
+        // Test hook: a model that cannot be created (fmi2Instantiate must return NULL, logged).
+        if ctx.instance_name.starts_with("fail-instantiate") {
+            return Err(format!(
+                "deliberate instantiate failure for '{}'",
+                ctx.instance_name
+            ));
+        }
         // Lets the tests see which resource directory the layer resolved.
         if let Some(dir) = ctx.resource_dir {
             ctx.logger

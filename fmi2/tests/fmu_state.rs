@@ -593,3 +593,69 @@ fn a_state_restores_into_another_live_instance() {
     assert_eq!(run(&a, 4, 0.01), run(&b, 4, 0.01));
     a.free_state(st);
 }
+
+/// fmi2GetFMUstate can never capture stepInProgress, stepCanceled or fatal; bytes that claim
+/// one of them (forged with a valid checksum) must not put the instance there. Otherwise a
+/// restored "stepInProgress" leaves an instance that refuses fmi2Reset, fmi2SetFMUstate and
+/// fmi2GetReal (and accepts fmi2CancelStep), and a restored "fatal" kills it.
+#[test]
+#[ignore = "bug: fmi2/src/fmu_state.rs Snapshot::from_bytes (or Instance::restore) accepts machine states GetFMUstate cannot produce"]
+fn forged_unreachable_machine_states_are_rejected() {
+    for (code, name) in [(3u8, "stepInProgress"), (5, "stepCanceled"), (8, "fatal")] {
+        let f = running(2);
+        let st = f.get_state();
+        let mut bytes = f.serialize(st);
+        f.free_state(st);
+        let m = machine_offset(&bytes);
+        assert_eq!(bytes[m], 2, "taken in stepComplete");
+        bytes[m] = code;
+        reseal(&mut bytes);
+        let (d, st) = f.deserialize(&bytes);
+        let set = if d == OK { f.set_state(st) } else { d };
+        let after = f.snapshot().map(|s| s.machine.name());
+        // Clean up before asserting (free_state needs an allowed state).
+        if !st.is_null() {
+            let other = Fmu::new("state-cleanup");
+            other.free_state(st);
+        }
+        assert_eq!(
+            set,
+            ERROR,
+            "{name}: restoring it returned {}, instance now in {after:?}",
+            status_name(set)
+        );
+        assert_eq!(after, Some("stepComplete"), "{name}");
+    }
+}
+
+/// Values inside a (checksum-valid, forged) state are not validated like fmi2Set* values:
+/// a NaN input or an out-of-range parameter comes back through fmi2GetReal with fmi2OK.
+#[test]
+#[ignore = "hardening: fmi2/src/fmu_state.rs Snapshot::from_bytes does not check Real slots for finiteness or declared ranges"]
+fn forged_non_finite_or_out_of_range_values_are_rejected() {
+    let f = running(2);
+    let st = f.get_state();
+    let good = f.serialize(st);
+    f.free_state(st);
+    let slots = machine_offset(&good) + 1 + 24 + 8 + 8 + 1 + 8 + 1;
+    // Slot 0 is u (tag + f64), slot 1 is k in [-10, 10].
+    for (at, value, what) in [
+        (slots + 4 + 1, f64::NAN, "u = NaN"),
+        (slots + 4 + 9 + 1, 1e9, "k = 1e9"),
+    ] {
+        let mut bad = good.clone();
+        bad[at..at + 8].copy_from_slice(&value.to_le_bytes());
+        reseal(&mut bad);
+        let (d, st) = f.deserialize(&bad);
+        let set = if d == OK { f.set_state(st) } else { d };
+        if !st.is_null() {
+            f.free_state(st);
+        }
+        assert_eq!(
+            set,
+            ERROR,
+            "{what} accepted: u, k = {:?}",
+            f.get_reals(&[U, K])
+        );
+    }
+}

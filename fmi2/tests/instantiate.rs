@@ -385,3 +385,28 @@ fn null_resource_location_is_fine() {
     );
     free(c);
 }
+
+/// A model that fails to instantiate: NULL, and the model's reason logged.
+#[test]
+#[ignore = "bug: fmi2/src/abi.rs instantiate drops the error of Instance::new (`Err(_) => null`) without logging it"]
+fn failing_model_is_null_and_logged() {
+    let name = unique_name("fail-instantiate");
+    let c = instantiate_raw(
+        Some(&cs(&name)),
+        fmi2Type_fmi2CoSimulation,
+        Some(&guid()),
+        None,
+        &CALLBACKS.0,
+        false,
+    );
+    assert!(c.is_null());
+    let logs = take_logs(&name);
+    assert!(
+        has(
+            &logs,
+            log::Level::Error,
+            &["fmi2Instantiate", "deliberate instantiate failure"]
+        ),
+        "{logs:?}"
+    );
+}

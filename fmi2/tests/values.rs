@@ -485,3 +485,20 @@ fn get_string_pointers_stay_valid_until_the_next_call() {
         assert_eq!(std::ffi::CStr::from_ptr(out[0]).to_str(), Ok("first"));
     }
 }
+
+#[test]
+fn arrays_up_to_the_layer_limit_work_and_longer_ones_are_errors() {
+    let f = in_init();
+    assert_eq!(f.set_real(X0, 1.25), OK);
+    let n = fmi2::abi::MAX_ARRAY;
+    let (s, xs) = f.get_reals(&vec![X; n]);
+    assert_eq!(s, OK);
+    assert!(xs.iter().all(|&x| x == 1.25));
+    let (s, _) = f.get_reals(&vec![X; n + 1]);
+    assert_eq!(s, ERROR);
+    assert!(has(
+        &f.logs(),
+        log::Level::Error,
+        &["fmi2GetReal", &format!("nvr = {}", n + 1)]
+    ));
+}
