@@ -2,7 +2,9 @@
 //!
 //! [`STANDARD`] is the table of FMI 2.0.4, section 4.2.4 ("State Machine of Calling Sequence
 //! from Master to Slave", the table of which function may be called in which state), written
-//! here independently of `fmi2::state_machine::ALLOWED`. For every one of the 34 functions and
+//! here independently of `fmi2::state_machine::ALLOWED` (and cross-checked against the
+//! per-function state masks of two independent exporters built on that table, the Modelica
+//! Association's Reference FMUs and the FMU SDK). For every one of the 34 functions and
 //! every state the layer can reach (instantiated, initializationMode, stepComplete, stepFailed,
 //! terminated, error, fatal), a fresh instance is driven into the state and the function is
 //! called:
