@@ -18,8 +18,8 @@
 //!    only ever store finite values);
 //! 5. bytes that fmi2SerializeFMUstate produced are accepted by fmi2DeSerializeFMUstate, and
 //!    after fmi2SetFMUstate(s) the instance serializes to exactly the bytes of s;
-//! 6. the instance can always be freed (also with FMU states still allocated, which are then
-//!    freed through a fresh instance).
+//! 6. the FMU states left at the end can be freed (through the instance, or in fatal through
+//!    another instance), and the instance can always be freed.
 //!
 //! CI runs 2,000 sequences; `PATHFMU_FUZZ_SEQUENCES=100000 cargo test -p fmi2 --test
 //! fuzz_calls -- --nocapture` runs 10⁵ (about 10 s; `PATHFMU_FUZZ_SEED=<hex>` changes the base

@@ -921,17 +921,32 @@ fn run(mut rng: Rng, seed: u64) {
             break;
         }
     }
-    // Property 6: free the instance in whatever state it is, then its leftover FMU states
-    // through a fresh instance.
+    // Property 6: release the leftover FMU states (through the instance itself, or, when it
+    // refuses in fatal, through a fresh one while it still exists), then free the instance in
+    // whatever state it is.
     let leftover = std::mem::take(&mut seq.states);
-    // SAFETY: our live instance, freed once.
-    unsafe { fmi2FreeInstance(seq.c) };
-    if !leftover.is_empty() {
+    let mut refused = Vec::new();
+    for mut st in leftover {
+        // SAFETY: a live state of this FMU.
+        if unsafe { fmi2FreeFMUstate(seq.c, &mut st) } != OK {
+            refused.push(st);
+        } else if !st.is_null() {
+            seq.trace
+                .fail("fmi2FreeFMUstate returned fmi2OK without setting the state to NULL");
+        }
+    }
+    if !refused.is_empty() {
+        if !seq.fatal {
+            seq.trace
+                .fail("fmi2FreeFMUstate refused outside the fatal state");
+        }
         let f = Fmu::with("fuzz-cleanup", false, None);
-        for st in leftover {
+        for st in refused {
             f.free_state(st);
         }
     }
+    // SAFETY: our live instance, freed once.
+    unsafe { fmi2FreeInstance(seq.c) };
     take_logs(&name);
     take_logs("?");
 }
