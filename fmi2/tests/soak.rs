@@ -1,33 +1,46 @@
 //! Leaks: instantiate → run → free cycles (with FMU states, strings and logging) must return
-//! every byte the layer allocated. Measured with a counting global allocator, in a test binary
-//! of its own with one test (plus an ignored one), so that nothing else allocates meanwhile.
+//! every byte the layer allocated. Measured with a global allocator that counts per thread, in
+//! a test binary of its own.
 
 mod common;
 
 use common::*;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicI64, Ordering::SeqCst};
+use std::cell::Cell;
 
-/// The system allocator, counting the bytes currently allocated.
+/// The system allocator, counting per thread the bytes that thread allocated minus those it
+/// freed (only on threads that switched counting on, so that the test harness's own
+/// allocations on other threads do not disturb a measurement).
 struct Counting;
 
-static LIVE: AtomicI64 = AtomicI64::new(0);
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static LIVE: Cell<i64> = const { Cell::new(0) };
+}
 
-// SAFETY: forwards to the system allocator; only adds bookkeeping.
+fn count(delta: i64) {
+    let _ = COUNTING.try_with(|on| {
+        if on.get() {
+            let _ = LIVE.try_with(|l| l.set(l.get() + delta));
+        }
+    });
+}
+
+// SAFETY: forwards to the system allocator; only adds bookkeeping (const thread-locals, which
+// never allocate).
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        LIVE.fetch_add(layout.size() as i64, SeqCst);
+        count(layout.size() as i64);
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size() as i64, SeqCst);
+        count(-(layout.size() as i64));
         // SAFETY: same contract as the caller's.
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        LIVE.fetch_add(new_size as i64 - layout.size() as i64, SeqCst);
+        count(new_size as i64 - layout.size() as i64);
         // SAFETY: same contract as the caller's.
         unsafe { System.realloc(ptr, layout, new_size) }
     }
@@ -36,8 +49,17 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOC: Counting = Counting;
 
-/// The tests of this file run one at a time (the counter is process-wide).
-static SERIAL: Mutex<()> = Mutex::new(());
+/// Bytes this thread allocated (and has not freed) while `f` ran, after a warm-up run of
+/// `warm_up` (lazily built statics reach their final size).
+fn retained(warm_up: impl Fn(), f: impl FnOnce()) -> i64 {
+    COUNTING.with(|c| c.set(true));
+    warm_up();
+    let before = LIVE.with(Cell::get);
+    f();
+    let after = LIVE.with(Cell::get);
+    COUNTING.with(|c| c.set(false));
+    after - before
+}
 
 /// One full cycle through the C ABI: instantiate, set every type, initialize, step, query,
 /// FMU state get/serialize/deserialize/set/free, a few errors (logged), terminate, free.
@@ -69,30 +91,17 @@ fn cycle(i: usize) {
 
 #[test]
 fn cycles_leak_nothing() {
-    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     init();
-    // Warm up: lazily built statics (the interface, the log map) reach their final size.
-    for i in 0..50 {
-        cycle(i);
-    }
-    let before = LIVE.load(SeqCst);
-    for i in 0..1_000 {
-        cycle(i);
-    }
-    let after = LIVE.load(SeqCst);
-    assert!(
-        after - before < SLACK,
-        "{} bytes still allocated after 1,000 cycles",
-        after - before
+    let leaked = retained(|| (0..50).for_each(cycle), || (0..1_000).for_each(cycle));
+    assert_eq!(
+        leaked, 0,
+        "{leaked} bytes still allocated after 1,000 cycles"
     );
-    failed_instantiations_leak_nothing();
 }
 
-/// Allocations of the test harness itself (results of other tests) may fall into a
-/// measurement; a leak of 2 bytes per cycle already exceeds this.
-const SLACK: i64 = 1024;
-
+#[test]
 fn failed_instantiations_leak_nothing() {
+    init();
     let bad = std::ffi::CString::new("{not the guid}").unwrap();
     let run = || {
         for k in [0u32, 1] {
@@ -109,16 +118,12 @@ fn failed_instantiations_leak_nothing() {
         }
         take_logs("soak-bad");
     };
-    for _ in 0..20 {
-        run();
-    }
-    let before = LIVE.load(SeqCst);
-    for _ in 0..500 {
-        run();
-    }
-    let leaked = LIVE.load(SeqCst) - before;
-    assert!(
-        leaked < SLACK,
+    let leaked = retained(
+        || (0..20).for_each(|_| run()),
+        || (0..500).for_each(|_| run()),
+    );
+    assert_eq!(
+        leaked, 0,
         "{leaked} bytes still allocated after 1,000 failed instantiations"
     );
 }
@@ -129,16 +134,13 @@ fn failed_instantiations_leak_nothing() {
 #[test]
 #[ignore = "deviation: fmi2/src/abi.rs free_instance does not release FMU states still allocated for the instance"]
 fn free_instance_releases_outstanding_fmu_states() {
-    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     init();
-    cycle(0);
-    let before = LIVE.load(SeqCst);
-    for _ in 0..100 {
+    let forget = || {
         let f = Fmu::with("soak-states", false, None);
         f.init();
         let _forgotten = f.get_state();
         f.free();
-    }
-    let leaked = LIVE.load(SeqCst) - before;
-    assert!(leaked < SLACK, "{leaked} bytes of 100 forgotten FMU states");
+    };
+    let leaked = retained(|| cycle(0), || (0..100).for_each(|_| forget()));
+    assert_eq!(leaked, 0, "{leaked} bytes of 100 forgotten FMU states");
 }
