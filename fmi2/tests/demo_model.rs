@@ -137,6 +137,12 @@ impl CoSimModel for Demo {
             panic!("deliberate test panic at t = {t}");
         }
         let next = self.x + h * values.real(DemoVar::K) * values.real(DemoVar::U);
+        if next.abs() > 1e12 {
+            // Far out of range: discard and ask the master to stop (fmi2Terminated).
+            return Err(ModelError::terminate(format!(
+                "x would reach {next}; stopping"
+            )));
+        }
         if next.abs() > 1e6 {
             return Err(ModelError::discard(format!("x would reach {next}")));
         }

@@ -257,6 +257,38 @@ fn discarded_step_enters_step_failed_with_status_answers() {
 }
 
 #[test]
+fn a_model_that_asks_to_stop_answers_terminated() {
+    let f = ready(0.0, None);
+    assert_eq!(f.step(0.0, 0.5), OK);
+    assert_eq!(f.set_real(U, 1e13), OK);
+    f.clear_logs();
+    assert_eq!(
+        f.step(0.5, 0.5),
+        DISCARD,
+        "the demo stops when |x| would exceed 1e12"
+    );
+    assert!(has(
+        &f.logs(),
+        log::Level::Trace,
+        &["fmi2DoStep at t = 0.5", "stopping"]
+    ));
+    let mut terminated = 0;
+    // SAFETY: valid out-pointer.
+    let s = unsafe { fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut terminated) };
+    assert_eq!((s, terminated), (OK, 1), "fmi2Terminated = fmi2True");
+    assert_eq!(f.last_successful_time(), 0.5);
+    assert_eq!(f.real(X), 0.5, "state as before the failed step");
+    assert_eq!(f.terminate(), OK);
+    // Reset clears the request.
+    assert_eq!(f.reset(), OK);
+    f.init();
+    assert_eq!(f.step(0.0, 0.1), OK);
+    // SAFETY: valid out-pointer.
+    let s = unsafe { fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut terminated) };
+    assert_eq!((s, terminated), (OK, 0));
+}
+
+#[test]
 fn status_queries_answer_discard_where_unsupported() {
     let f = ready(0.0, None);
     assert_eq!(f.step(0.0, 0.25), OK);
