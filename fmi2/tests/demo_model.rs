@@ -90,6 +90,13 @@ impl CoSimModel for Demo {
     }
 
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String> {
+        // Test hook: a model that cannot be created (fmi2Instantiate must return NULL, logged).
+        if ctx.instance_name.starts_with("fail-instantiate") {
+            return Err(format!(
+                "deliberate instantiate failure for '{}'",
+                ctx.instance_name
+            ));
+        }
         // Lets the tests see which resource directory the layer resolved.
         if let Some(dir) = ctx.resource_dir {
             ctx.logger
@@ -130,6 +137,12 @@ impl CoSimModel for Demo {
             panic!("deliberate test panic at t = {t}");
         }
         let next = self.x + h * values.real(DemoVar::K) * values.real(DemoVar::U);
+        if next.abs() > 1e12 {
+            // Far out of range: discard and ask the master to stop (fmi2Terminated).
+            return Err(ModelError::terminate(format!(
+                "x would reach {next}; stopping"
+            )));
+        }
         if next.abs() > 1e6 {
             return Err(ModelError::discard(format!("x would reach {next}")));
         }
