@@ -6,15 +6,18 @@
 //! contains LAPACK) plus the static Fortran runtime it needs (`libgfortran.a`, `libquadmath.a`).
 //! Linking them here, in `control`, makes every cdylib that depends on `control` self-contained.
 //!
-//! Finding (checked with a throwaway cdylib that depends on `control` and calls `synthesize`):
-//! `ldd` lists only libc, libm, libgcc_s and ld-linux (plus libpthread/libdl on older glibc),
-//! and `nm -D --defined-only` shows no BLAS/LAPACK/gfortran symbols exported from the .so —
-//! the archives' objects are pulled in as local code only.
+//! Finding (checked with a throwaway cdylib in /tmp that depends on `control` by path and calls
+//! `synthesize`, release profile with thin LTO and stripped symbols, Debian 12, glibc 2.36):
+//! `ldd` lists only linux-vdso, libm.so.6, libgcc_s.so.1, libc.so.6 and ld-linux-x86-64 (pthread
+//! and dl are inside libc since glibc 2.34); `nm -D --defined-only` lists only the probe's own
+//! `#[no_mangle]` function — no BLAS/LAPACK/gfortran symbol is exported. Loaded with ctypes it
+//! returned the same γ* as the Rust test. The .so is ≈ 27 MB, almost all of it OpenBLAS's
+//! DYNAMIC_ARCH kernels for every x86-64 CPU generation.
 //!
 //! Search order for OpenBLAS: the serial build (`openblas-serial/`, apt `libopenblas-serial-dev`,
 //! no thread pool inside an FMU) if installed, else the pthread build (`openblas-pthread/`, apt
-//! `libopenblas-pthread-dev`, the default of `libopenblas-dev`). With the pthread build OpenBLAS
-//! keeps a small thread pool; the SDP blocks here (≤ 32×32) are below its threading thresholds.
+//! `libopenblas-pthread-dev`, the default of `libopenblas-dev`). With the pthread build the
+//! synthesis pins OpenBLAS to one thread at run time (`src/lmi/blas_threads.rs`).
 //! `PATHFMU_OPENBLAS_DIR` overrides the directory. Set `PATHFMU_BLAS_DYNAMIC=1` to link the
 //! shared libraries instead (not self-contained; for machines without the static archives).
 

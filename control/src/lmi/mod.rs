@@ -36,9 +36,13 @@
 //!   13×13 matrices of eq. (25) in physical units.
 //! * Only the input is scaled (ũ = δ·max|B1|); a state scaling was measured to be harmful here.
 //! * Clarabel settings: tolerance 1e-7, chordal decomposition off (it slowed the solve), one
-//!   thread. Synthesis time of the default design ≈ 0.15–0.3 s (two solves of ~35 iterations,
-//!   each ~3–4 ms for 64 PSD cones of size 8 with clarabel's direct KKT solver); see
-//!   `benches/synthesis.rs`.
+//!   thread, OpenBLAS pinned to one thread (`blas_threads.rs`).
+//! * Cost (measured on the shared 2-core development machine): the default design takes two
+//!   solves of ~34 iterations, 64 PSD cones of size 8, ≈ 0.3 s CPU per synthesis (≈ 0.3 s wall
+//!   at load 4, up to ≈ 1 s wall at load 12); cvxpy + Clarabel on the same LMIs took 2.5–4 s
+//!   wall. The target of ≤ 20 ms is **not** met: the time is clarabel's direct KKT
+//!   factorisation and its per-cone eigen-decompositions (profiled), not problem assembly or
+//!   verification. See `benches/synthesis.rs` and `scripts/lmi_cvxpy.py --bench`.
 
 mod blas_threads;
 mod design_model;
