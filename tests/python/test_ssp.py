@@ -8,9 +8,10 @@ Both SSP masters are Jacobi-type (see ``scripts/pathfmu_ssp.py`` and docs/scenar
   the last bit;
 * libcosim passes step sizes h_k = t_{k+1} − t_k computed from integer nanoseconds, which differ
   from 0.01 in the last bits; the closed loop is stable, so this round-off stays at round-off
-  level (measured: 1e-14 relative). The tolerance is 1e-9 × (1 + max |x|) per signal: five
-  orders of magnitude above the measured round-off, six below the one-step delay that separates
-  Jacobi from Gauss–Seidel (max |ΔY| ≈ 8e-3 m), so a master that coupled differently would fail.
+  level (measured: at most 2e-13 relative, Fx_cmd). The tolerance is 1e-9 × (1 + max |x|) per
+  signal: three orders of magnitude above the measured round-off, six below the one-step delay
+  that separates Jacobi from Gauss–Seidel (max |ΔY| ≈ 8e-3 m), so a master that coupled
+  differently would fail.
 
 Against the default Gauss–Seidel runner the Jacobi masters differ by one communication step of
 delay; that difference must be non-zero (else the coupling order documented is wrong) and stay
