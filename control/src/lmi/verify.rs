@@ -304,3 +304,43 @@ pub fn actuator_margin(
         })
         .fold(f64::NEG_INFINITY, f64::max)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lmi::vertex::vertex_points;
+    use crate::lmi::{SynthesisOptions, synthesize};
+
+    /// The verifier must reject a certificate that does not hold: flip the sign of K_1 (positive
+    /// feedback at speed vertex 1) and rebuild H_1 = K_1 Q.
+    #[test]
+    fn tampered_certificate_is_rejected_naming_the_lmi() {
+        let model = DesignModel::default();
+        let opts = SynthesisOptions::default();
+        let r = synthesize(&model, &opts).expect("default synthesis");
+        let perf = Performance::new(opts.z_weights, opts.u_weight, opts.w_weights, 0.0);
+        let points = vertex_points(&model, false);
+        let Q = SMatrix::<f64, NX, NX>::from_fn(|i, j| r.q[i][j]);
+        let mut k = r.gains.k;
+        let H: [SMatrix<f64, 1, NX>; 4] =
+            std::array::from_fn(|i| SMatrix::<f64, 1, NX>::from_row_slice(&k[i]) * Q);
+        let g2 = r.gamma * r.gamma;
+        // The untampered certificate passes.
+        assert!(verify(&model, &points, &perf, &Q, &H, g2, &r.gains, None, 1e-10).is_ok());
+        for v in k[0].iter_mut() {
+            *v = -*v;
+        }
+        let bad_gains = ScheduledGains { k, ..r.gains };
+        let mut bad_h = H;
+        bad_h[0] = SMatrix::<f64, 1, NX>::from_row_slice(&k[0]) * Q;
+        match verify(
+            &model, &points, &perf, &Q, &bad_h, g2, &bad_gains, None, 1e-10,
+        ) {
+            Err(SynthesisError::VerificationFailed { which, by }) => {
+                assert!(which.contains("speed vertex 1"), "{which}");
+                assert!(by > 0.0, "{by}");
+            }
+            other => panic!("expected VerificationFailed, got {other:?}"),
+        }
+    }
+}
