@@ -141,10 +141,13 @@ def solve(p, step2=False):
 
 
 def rust_example():
-    """Path of the release build of control/examples/lmi_json.rs (built on demand)."""
+    """Path of the release build of control/examples/lmi_json.rs.
+
+    `cargo build` runs every time (a no-op when up to date) so a stale binary is never used;
+    set LMI_NO_BUILD=1 to use an existing binary as is."""
     target = os.environ.get("CARGO_TARGET_DIR", os.path.join(REPO, "target"))
     exe = os.path.join(target, "release", "examples", "lmi_json")
-    if not os.path.exists(exe) or os.environ.get("LMI_REBUILD"):
+    if not os.environ.get("LMI_NO_BUILD"):
         subprocess.run(["cargo", "build", "--release", "-p", "control", "--example", "lmi_json"],
                        cwd=REPO, check=True)
     return exe
