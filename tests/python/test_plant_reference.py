@@ -17,10 +17,19 @@ import pathfmu_reference as ref
 from make_reference import single_track_yaw_rate
 
 
+_RUNS: dict[int, np.ndarray] = {}
+
+
+def _simulate(plant_fmu: Path, model: int) -> np.ndarray:
+    if model not in _RUNS:
+        _RUNS[model] = ref.simulate_step_steer(plant_fmu, model)
+    return _RUNS[model]
+
+
 @pytest.fixture(scope="module", params=(1, 2), ids=("model1", "model2"))
 def step_steer(request: pytest.FixtureRequest, plant_fmu: Path) -> tuple[int, np.ndarray]:
     """(model, result) of the reference step steer."""
-    return request.param, ref.simulate_step_steer(plant_fmu, request.param)
+    return request.param, _simulate(plant_fmu, request.param)
 
 
 def _reference(model: int) -> np.ndarray:
@@ -50,11 +59,9 @@ def test_band_detects_a_truncated_run(step_steer: tuple[int, np.ndarray]) -> Non
     assert report["vx"]["outside"] > 0
 
 
-def test_single_track_steady_yaw_rate_matches_eq6(step_steer: tuple[int, np.ndarray],
-                                                 plant_info: pf.FmuInfo) -> None:
-    model, res = step_steer
-    if model != 1:
-        pytest.skip("eq. 6 is exact only for the linear single-track model (model 1)")
+def test_single_track_steady_yaw_rate_matches_eq6(plant_fmu: Path, plant_info: pf.FmuInfo) -> None:
+    """model 1 is the linear single-track model: its steady yaw rate is paper eq. 6 exactly."""
+    res = _simulate(plant_fmu, 1)
     params = plant_info.start_values(("parameter",))
     r_th = single_track_yaw_rate(params, float(res["vx"][-1]), ref.STEP_STEER_ANGLE)
     assert res["r"][-1] == pytest.approx(r_th, rel=0.02)
