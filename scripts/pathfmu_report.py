@@ -612,8 +612,9 @@ def findings(results: Path, runs: dict[str, dict[int, Run]]) -> list[str]:
                "contains ξ∫e_x, which removes most of the steady mass error, so both speed errors stay small.")
         if lit is not None:
             txt += (f" With eq. 58 read literally (reaching terms in N instead of scaled by the mass, errata 21) the "
-                    f"ratio becomes {fmt(lit, 3)} %: the paper's large velocity improvement is consistent with that "
-                    "reading, which we do not use by default because it makes controller 2's reaching law about m_nom times weaker.")
+                    f"ratio becomes {fmt(lit, 3)} %: velocity ratios of the order of the paper's appear only with that "
+                    "reading, which we do not use by default because it makes controller 2's reaching law about "
+                    "m_nom times weaker.")
         lines.append(txt)
         ideal = [_variant_ratio(results, "ideal_steering", name, runs, k) for k in ("rms_ey", "rms_epsi")]
         txt = (f"- **{name}, lateral/heading:** ratios {fmt(ratio_pct(m1['rms_ey'], m2['rms_ey']), 3)} % / "
