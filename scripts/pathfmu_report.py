@@ -137,8 +137,12 @@ def _plt():
     return plt
 
 
-def make_figures(name: str, runs: dict[int, Run], fig_dir: Path) -> list[tuple[str, Path]]:
-    """The paper's figure groups for one scenario; returns (caption, path) pairs."""
+def make_figures(name: str, runs: dict[int, Run], fig_dir: Path, tag: str = "") -> list[tuple[str, Path]]:
+    """The paper's figure groups for one scenario; returns (caption, path) pairs.
+
+    ``tag`` is inserted in the file names (``<name>_<tag>_<figure>.png``) to keep several
+    controller selections apart.
+    """
     plt = _plt()
     fig_dir.mkdir(parents=True, exist_ok=True)
     out: list[tuple[str, Path]] = []
@@ -146,7 +150,7 @@ def make_figures(name: str, runs: dict[int, Run], fig_dir: Path) -> list[tuple[s
     first = runs[ctrls[0]].data
 
     def save(fig: Any, stem: str, caption: str) -> None:
-        path = fig_dir / f"{name}_{stem}.png"
+        path = fig_dir / (f"{name}_{tag}_{stem}.png" if tag else f"{name}_{stem}.png")
         fig.tight_layout()
         fig.savefig(path, dpi=100)
         plt.close(fig)
@@ -679,11 +683,17 @@ def build_report(results: Path, plant_fmu: Path | None = None, measure_stiffness
         errors = [f"controller {c}: {r.summary['error']}" for c, r in sruns.items() if r.summary.get("error")]
         if errors:
             lines += ["Runs that stopped early: " + "; ".join(errors), ""]
-        lines += [f"Figures (paper Figs {PAPER_FIGS.get(name, '–')}):", ""]
-        for caption, path in make_figures(name, sruns, fig_dir):
+        pair = {c: r for c, r in sruns.items() if c in (1, 2)}
+        lines += [f"Figures, controllers 1 and 2 as in the paper (paper Figs {PAPER_FIGS.get(name, '–')}):", ""]
+        for caption, path in make_figures(name, pair or sruns, fig_dir):
             lines.append(f"- [{caption}](figures/{path.name})")
             lines.append(f"  ![{caption}](figures/{path.name})")
         lines.append("")
+        if len(sruns) > len(pair) and pair:
+            lines += [f"The same figures with all controllers ({', '.join(str(c) for c in sorted(sruns))}):", ""]
+            for caption, path in make_figures(name, sruns, fig_dir, tag="all"):
+                lines.append(f"- [{caption}](figures/{path.name})")
+            lines.append("")
     stiffness = None
     if measure_stiffness and plant_fmu is not None and plant_fmu.is_file():
         pp = first["plant_parameters"]
