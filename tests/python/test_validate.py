@@ -25,9 +25,17 @@ def test_validate_fmu_finds_no_problems(fmu: Path) -> None:
     assert validate_fmu(str(fmu)) == []
 
 
-def test_validate_cli_exits_zero(fmu: Path) -> None:
-    proc = subprocess.run([sys.executable, "-m", "fmpy", "validate", str(fmu)],
-                          capture_output=True, text=True, timeout=120)
+def _fmpy_script() -> str:
+    script = Path(sys.executable).with_name("fmpy")
+    assert script.is_file(), f"the fmpy console script is missing beside {sys.executable}"
+    return str(script)
+
+
+@pytest.mark.parametrize("cli", ("python -m fmpy", "fmpy"))
+def test_validate_cli_exits_zero(fmu: Path, cli: str) -> None:
+    # fmpy 0.3.32 has no fmpy.command_line module; `python -m fmpy` runs fmpy.cli
+    cmd = [sys.executable, "-m", "fmpy"] if cli == "python -m fmpy" else [_fmpy_script()]
+    proc = subprocess.run([*cmd, "validate", str(fmu)], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "No problems found" in proc.stdout
 
