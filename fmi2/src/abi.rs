@@ -214,6 +214,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
         };
         match Instance::<M>::new(name, logger, resources) {
             Ok(inst) => Box::into_raw(Box::new(inst)).cast::<c_void>(),
+            // Instance::new has logged the reason.
             Err(_) => std::ptr::null_mut(),
         }
     }));
@@ -227,7 +228,13 @@ pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: pointer from our fmi2Instantiate, freed exactly once by the importer.
-        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
+        let mut inst = unsafe { Box::from_raw(c.cast::<Instance<M>>()) };
+        // FMI 2.0 section 2.1.6: free everything the instance allocated, FMU states included.
+        for a in std::mem::take(&mut inst.live_states) {
+            // SAFETY: every address in `live_states` is a live Box<StateBox> of this instance.
+            drop(unsafe { Box::from_raw(a as *mut StateBox) });
+        }
+        drop(inst);
     }));
 }
 
@@ -311,7 +318,10 @@ pub unsafe fn get_values<M: CoSimModel, T: Copy>(
         // SAFETY: importer arrays of nvr elements.
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
         else {
-            return inst.fail(&format!("{}: NULL array with nvr = {nvr}", f.c_name()));
+            return inst.fail(&format!(
+                "{}: NULL array with nvr = {nvr} (or nvr above {MAX_ARRAY})",
+                f.c_name()
+            ));
         };
         inst.get(f, t, vrs, |i, v| out[i] = conv(v))
     })
@@ -345,7 +355,9 @@ pub unsafe fn get_string<M: CoSimModel>(
         // SAFETY: importer arrays of nvr elements.
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
         else {
-            return inst.fail(&format!("fmi2GetString: NULL array with nvr = {nvr}"));
+            return inst.fail(&format!(
+                "fmi2GetString: NULL array with nvr = {nvr} (or nvr above {MAX_ARRAY})"
+            ));
         };
         let s = inst.get_strings(vrs);
         if s == Status::Ok {
@@ -371,7 +383,10 @@ pub unsafe fn set_values<M: CoSimModel, T: Copy>(
         // SAFETY: importer arrays of nvr elements.
         let (Some(vrs), Some(vals)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
         else {
-            return inst.fail(&format!("{}: NULL array with nvr = {nvr}", f.c_name()));
+            return inst.fail(&format!(
+                "{}: NULL array with nvr = {nvr} (or nvr above {MAX_ARRAY})",
+                f.c_name()
+            ));
         };
         let vals: Vec<SetValue<'_>> = vals.iter().map(|&v| conv(v)).collect();
         inst.set(f, t, vrs, &vals)
@@ -389,7 +404,9 @@ pub unsafe fn set_string<M: CoSimModel>(
         // SAFETY: importer arrays of nvr elements.
         let (Some(vrs), Some(raw)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
         else {
-            return inst.fail(&format!("fmi2SetString: NULL array with nvr = {nvr}"));
+            return inst.fail(&format!(
+                "fmi2SetString: NULL array with nvr = {nvr} (or nvr above {MAX_ARRAY})"
+            ));
         };
         let mut vals = Vec::with_capacity(raw.len());
         for (&p, &r) in raw.iter().zip(vrs) {
@@ -422,30 +439,39 @@ pub struct StateBox {
 
 const STATE_MAGIC: u64 = 0x5041_5448_464d_5531; // "PATHFMU1"
 
-/// Borrows an `fmi2FMUstate` created by this layer (None for NULL or a foreign pointer).
-unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if s.is_null() {
+/// Borrows an `fmi2FMUstate` of this instance (None for NULL, a freed state, or a pointer this
+/// instance did not hand out).
+fn state_box<'a, M: CoSimModel>(inst: &Instance<M>, s: fmi2FMUstate) -> Option<&'a mut StateBox> {
+    if s.is_null() || !inst.live_states.contains(&(s as usize)) {
         return None;
     }
-    // SAFETY: a non-null fmi2FMUstate is a pointer our GetFMUstate/DeSerializeFMUstate returned;
-    // the magic catches states of other libraries and most stale pointers.
+    // SAFETY: the address is one this instance allocated as a Box<StateBox> and has not freed
+    // (tracked in `live_states`); the magic is a second check against memory corruption.
     let b = unsafe { &mut *s.cast::<StateBox>() };
     (b.magic == STATE_MAGIC).then_some(b)
 }
 
-fn store_state(slot: &mut fmi2FMUstate, snapshot: Snapshot) {
-    // SAFETY: `*slot` is NULL or a state of ours (checked by `state_box`).
-    if let Some(b) = unsafe { state_box(*slot) } {
+fn store_state<M: CoSimModel>(inst: &mut Instance<M>, slot: &mut fmi2FMUstate, snapshot: Snapshot) {
+    if let Some(b) = state_box(inst, *slot) {
         b.snapshot = snapshot;
         b.bytes = None;
     } else {
-        *slot = Box::into_raw(Box::new(StateBox {
+        let p = Box::into_raw(Box::new(StateBox {
             magic: STATE_MAGIC,
             snapshot,
             bytes: None,
-        }))
-        .cast::<c_void>();
+        }));
+        inst.live_states.push(p as usize);
+        *slot = p.cast::<c_void>();
     }
+}
+
+/// Frees a state of this instance (after `state_box` accepted it).
+fn drop_state<M: CoSimModel>(inst: &mut Instance<M>, s: fmi2FMUstate) {
+    inst.live_states.retain(|&a| a != s as usize);
+    // SAFETY: `s` was allocated by this instance as a Box<StateBox> and is freed exactly once
+    // (it has just been removed from `live_states`).
+    drop(unsafe { Box::from_raw(s.cast::<StateBox>()) });
 }
 
 /// `fmi2GetFMUstate`
@@ -460,7 +486,7 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
         match inst.snapshot() {
             Ok(snap) => {
                 // SAFETY: non-null out-pointer from the importer.
-                store_state(unsafe { &mut *state }, snap);
+                store_state(inst, unsafe { &mut *state }, snap);
                 Status::Ok
             }
             Err(s) => s,
@@ -471,10 +497,14 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
 /// `fmi2SetFMUstate`
 pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     guard::<M>(c, Function::SetFMUstate, |inst| {
-        // SAFETY: see `state_box`.
-        match unsafe { state_box(state) } {
+        if let Err(s) = inst.check(Function::SetFMUstate) {
+            return s;
+        }
+        match state_box(inst, state) {
             Some(b) => inst.restore(&b.snapshot),
-            None => inst.fail("fmi2SetFMUstate: FMUstate is NULL or not a state of this FMU"),
+            None => {
+                inst.fail("fmi2SetFMUstate: FMUstate is NULL or not a live state of this instance")
+            }
         }
     })
 }
@@ -496,12 +526,10 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
         if slot.is_null() {
             return Status::Ok;
         }
-        // SAFETY: see `state_box`.
-        if unsafe { state_box(*slot) }.is_none() {
-            return inst.fail("fmi2FreeFMUstate: not a state of this FMU");
+        if state_box(inst, *slot).is_none() {
+            return inst.fail("fmi2FreeFMUstate: not a live state of this instance");
         }
-        // SAFETY: our own box, freed once; the slot is cleared.
-        drop(unsafe { Box::from_raw(slot.cast::<StateBox>()) });
+        drop_state(inst, *slot);
         *slot = std::ptr::null_mut();
         Status::Ok
     })
@@ -517,10 +545,10 @@ pub unsafe fn serialized_size<M: CoSimModel>(
         if let Err(s) = inst.check(Function::SerializedFMUstateSize) {
             return s;
         }
-        // SAFETY: see `state_box`.
-        let Some(b) = (unsafe { state_box(state) }) else {
-            return inst
-                .fail("fmi2SerializedFMUstateSize: FMUstate is NULL or not a state of this FMU");
+        let Some(b) = state_box(inst, state) else {
+            return inst.fail(
+                "fmi2SerializedFMUstateSize: FMUstate is NULL or not a live state of this instance",
+            );
         };
         if size.is_null() {
             return inst.fail("fmi2SerializedFMUstateSize: size pointer is NULL");
@@ -543,9 +571,10 @@ pub unsafe fn serialize<M: CoSimModel>(
         if let Err(s) = inst.check(Function::SerializeFMUstate) {
             return s;
         }
-        // SAFETY: see `state_box`.
-        let Some(b) = (unsafe { state_box(state) }) else {
-            return inst.fail("fmi2SerializeFMUstate: FMUstate is NULL or not a state of this FMU");
+        let Some(b) = state_box(inst, state) else {
+            return inst.fail(
+                "fmi2SerializeFMUstate: FMUstate is NULL or not a live state of this instance",
+            );
         };
         let bytes = b.bytes.get_or_insert_with(|| b.snapshot.to_bytes());
         if size < bytes.len() {
@@ -587,7 +616,7 @@ pub unsafe fn deserialize<M: CoSimModel>(
         match Snapshot::from_bytes(data, &iface.guid, &iface.info) {
             Ok(snap) => {
                 // SAFETY: non-null out-pointer.
-                store_state(unsafe { &mut *state }, snap);
+                store_state(inst, unsafe { &mut *state }, snap);
                 Status::Ok
             }
             Err(e) => inst.fail(&format!("fmi2DeSerializeFMUstate: {e}")),

@@ -148,6 +148,19 @@ impl Snapshot {
             ));
         }
         let machine = MachineState::from_code(r.u8()?).ok_or("invalid machine state code")?;
+        // Only states a snapshot can be taken in (fmi2GetFMUstate is legal there and pathfmu
+        // can reach them).
+        if !crate::state_machine::Function::GetFMUstate.allowed_in(machine)
+            || matches!(
+                machine,
+                MachineState::StepInProgress | MachineState::StepCanceled
+            )
+        {
+            return Err(format!(
+                "FMU state in machine state {} cannot have been saved by this FMU",
+                machine.name()
+            ));
+        }
         let start_time = r.f64()?;
         let time_base = r.f64()?;
         let step_size = r.f64()?;
@@ -182,6 +195,17 @@ impl Snapshot {
             if v.scalar_type() != var.scalar_type {
                 return Err(format!(
                     "FMU state value of '{}' has the wrong type",
+                    var.name
+                ));
+            }
+            let admissible = match &v {
+                Value::Real(x) => x.is_finite() && var.in_range(*x),
+                Value::Integer(i) => var.in_range(f64::from(*i)),
+                _ => true,
+            };
+            if !admissible {
+                return Err(format!(
+                    "FMU state value of '{}' ({v:?}) is not finite or outside its declared range",
                     var.name
                 ));
             }
@@ -267,13 +291,20 @@ pub mod f64s {
 
     /// Reads a sequence written by [`write`] starting at `*at`, advancing `*at`.
     pub fn read(data: &[u8], at: &mut usize) -> Result<Vec<f64>, String> {
-        let n_bytes = data.get(*at..*at + 8).ok_or("model state truncated")?;
-        let n =
-            u64::from_le_bytes(n_bytes.try_into().map_err(|_| "model state truncated")?) as usize;
-        *at += 8;
-        let len = n.checked_mul(8).ok_or("model state length overflow")?;
-        let body = data.get(*at..*at + len).ok_or("model state truncated")?;
-        *at += len;
+        let head_end = at.checked_add(8).ok_or("model state length overflow")?;
+        let n_bytes = data.get(*at..head_end).ok_or("model state truncated")?;
+        let n = u64::from_le_bytes(n_bytes.try_into().map_err(|_| "model state truncated")?);
+        let len = usize::try_from(n)
+            .ok()
+            .and_then(|n| n.checked_mul(8))
+            .ok_or("model state length overflow")?;
+        let body_end = head_end
+            .checked_add(len)
+            .ok_or("model state length overflow")?;
+        let body = data
+            .get(head_end..body_end)
+            .ok_or("model state truncated")?;
+        *at = body_end;
         Ok(body
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))

@@ -60,6 +60,9 @@ pub struct Instance<M: CoSimModel> {
     clock: Clock,
     /// Strings handed out by the last `fmi2GetString` (valid until the next call).
     pub string_out: Vec<CString>,
+    /// Addresses of the FMU states this instance allocated and has not freed yet: only these
+    /// are accepted by the FMU-state functions, and `fmi2FreeInstance` releases what is left.
+    pub live_states: Vec<usize>,
 }
 
 /// A value to set, already converted from C.
@@ -97,7 +100,8 @@ impl<M: CoSimModel> Instance<M> {
                 resource_dir: resource_dir.as_deref(),
                 logger: &logger,
             };
-            M::instantiate(&values, &ctx)?
+            M::instantiate(&values, &ctx)
+                .inspect_err(|e| logger.error(&format!("fmi2Instantiate: {e}")))?
         };
         Ok(Instance {
             name: name.to_string(),
@@ -108,6 +112,7 @@ impl<M: CoSimModel> Instance<M> {
             model,
             clock: Clock::default(),
             string_out: Vec::new(),
+            live_states: Vec::new(),
         })
     }
 
@@ -452,6 +457,16 @@ impl<M: CoSimModel> Instance<M> {
                 ));
             }
         }
+        let end = if h == self.clock.step_size {
+            self.clock.time_base + (self.clock.n_steps + 1) as f64 * h
+        } else {
+            now + h
+        };
+        if !end.is_finite() {
+            return self.fail(&format!(
+                "fmi2DoStep: the step from {now} by {h} ends at a non-finite time"
+            ));
+        }
         let mut values = self.values.clone();
         let ctx = Context {
             instance_name: &self.name,
@@ -460,6 +475,25 @@ impl<M: CoSimModel> Instance<M> {
         };
         match self.model.do_step(&mut values, now, h, &ctx) {
             Ok(()) => {
+                // Never report a non-finite value with fmi2OK (the model has advanced, so this
+                // is an error of the computation, not a rejected argument).
+                let bad = Self::iface()
+                    .info
+                    .variables
+                    .iter()
+                    .zip(values.slots())
+                    .find_map(|(var, v)| match v {
+                        Value::Real(x) if !x.is_finite() => Some((var.name.as_str(), *x)),
+                        _ => None,
+                    });
+                if let Some((name, x)) = bad {
+                    self.logger.error(&format!(
+                        "fmi2DoStep at t = {now}: the model computed {name} = {x}; the instance is in the error state"
+                    ));
+                    self.clock.last_successful_time = now;
+                    self.state = MachineState::Error;
+                    return Status::Error;
+                }
                 self.values = values;
                 if h == self.clock.step_size {
                     self.clock.n_steps += 1;

@@ -136,7 +136,7 @@ pub const ALLOWED: &[(Function, u32)] = &[
     (Function::SetupExperiment, INST),
     (Function::EnterInitializationMode, INST),
     (Function::ExitInitializationMode, INIT),
-    (Function::Terminate, DONE | FAIL | CANC),
+    (Function::Terminate, DONE | FAIL),
     (
         Function::Reset,
         INST | INIT | DONE | FAIL | CANC | TERM | ERR,
@@ -184,11 +184,11 @@ pub const ALLOWED: &[(Function, u32)] = &[
     ),
     (Function::DoStep, DONE),
     (Function::CancelStep, PROG),
-    (Function::GetStatus, DONE | PROG | FAIL | CANC),
-    (Function::GetRealStatus, DONE | PROG | FAIL | CANC),
-    (Function::GetIntegerStatus, DONE | PROG | FAIL | CANC),
-    (Function::GetBooleanStatus, DONE | PROG | FAIL | CANC),
-    (Function::GetStringStatus, DONE | PROG | FAIL | CANC),
+    (Function::GetStatus, DONE | PROG | FAIL | TERM),
+    (Function::GetRealStatus, DONE | PROG | FAIL | TERM),
+    (Function::GetIntegerStatus, DONE | PROG | FAIL | TERM),
+    (Function::GetBooleanStatus, DONE | PROG | FAIL | TERM),
+    (Function::GetStringStatus, DONE | PROG | FAIL | TERM),
 ];
 
 impl Function {

@@ -95,23 +95,7 @@ const EXTENSIONS: &[(&str, &str, &str)] = &[(
 /// Cells where `ALLOWED` differs from the standard and that are not deliberate: reported to
 /// the owner of `fmi2/src/state_machine.rs`. The ABI tests skip them (reachable ones are
 /// checked by the ignored `disagreements_follow_the_standard`).
-const DISAGREEMENTS: &[(&str, &str)] = &[
-    // DISAGREEMENT: the standard allows fmi2Get*Status in `terminated` (e.g. to ask for
-    // fmi2LastSuccessfulTime after terminating); ALLOWED refuses it. Reachable.
-    ("fmi2GetStatus", "terminated"),
-    ("fmi2GetRealStatus", "terminated"),
-    ("fmi2GetIntegerStatus", "terminated"),
-    ("fmi2GetBooleanStatus", "terminated"),
-    ("fmi2GetStringStatus", "terminated"),
-    // DISAGREEMENT: the standard does not list fmi2Get*Status and fmi2Terminate in
-    // `stepCanceled`; ALLOWED accepts them. Not reachable (pathfmu never cancels a step).
-    ("fmi2GetStatus", "stepCanceled"),
-    ("fmi2GetRealStatus", "stepCanceled"),
-    ("fmi2GetIntegerStatus", "stepCanceled"),
-    ("fmi2GetBooleanStatus", "stepCanceled"),
-    ("fmi2GetStringStatus", "stepCanceled"),
-    ("fmi2Terminate", "stepCanceled"),
-];
+const DISAGREEMENTS: &[(&str, &str)] = &[];
 
 fn standard(function: &str, state: &str) -> bool {
     let col = STATES
@@ -342,6 +326,17 @@ impl Drop for Donor {
     }
 }
 
+/// A state owned by `f` (FMU states belong to the instance that created them) holding the
+/// donor's content, made by deserializing the donor's bytes into `f`; None where `f` cannot.
+fn own_state(f: &Fmu, donor: &Donor) -> Option<fmi2FMUstate> {
+    let mut st: fmi2FMUstate = null_mut();
+    // SAFETY: valid buffer and out-pointer.
+    let s = unsafe {
+        fmi2DeSerializeFMUstate(f.c, donor.bytes.as_ptr().cast(), donor.bytes.len(), &mut st)
+    };
+    (s == OK && !st.is_null()).then_some(st)
+}
+
 /// Calls `function` on `f` (in `state`) with arguments valid for it wherever the standard
 /// allows it; returns the status and what an allowed call must do.
 fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Effect) {
@@ -512,8 +507,17 @@ fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Eff
                 }
             }
             "fmi2FreeFMUstate" => {
-                let s = fmi2FreeFMUstate(c, &mut donor.state);
-                let problem = match (s == OK, donor.state.is_null()) {
+                let mut st = if allowed {
+                    own_state(f, donor).unwrap_or(donor.state)
+                } else {
+                    donor.state
+                };
+                let was_donor = st == donor.state;
+                let s = fmi2FreeFMUstate(c, &mut st);
+                if was_donor {
+                    donor.state = st;
+                }
+                let problem = match (s == OK, st.is_null()) {
                     (true, false) => {
                         Some("fmi2OK but the state pointer was not set to NULL".to_string())
                     }
@@ -532,7 +536,15 @@ fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Eff
             }
             "fmi2SerializedFMUstateSize" => {
                 let mut n = 0usize;
-                let s = fmi2SerializedFMUstateSize(c, donor.state, &mut n);
+                let st = if allowed {
+                    own_state(f, donor).unwrap_or(donor.state)
+                } else {
+                    donor.state
+                };
+                let s = fmi2SerializedFMUstateSize(c, st, &mut n);
+                if st != donor.state {
+                    f.free_state(st);
+                }
                 let problem = (s == OK && n != donor.bytes.len())
                     .then(|| format!("size {n}, expected {}", donor.bytes.len()));
                 (
@@ -545,7 +557,15 @@ fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Eff
             }
             "fmi2SerializeFMUstate" => {
                 let mut buf = vec![0u8; donor.bytes.len()];
-                let s = fmi2SerializeFMUstate(c, donor.state, buf.as_mut_ptr().cast(), buf.len());
+                let st = if allowed {
+                    own_state(f, donor).unwrap_or(donor.state)
+                } else {
+                    donor.state
+                };
+                let s = fmi2SerializeFMUstate(c, st, buf.as_mut_ptr().cast(), buf.len());
+                if st != donor.state {
+                    f.free_state(st);
+                }
                 let problem = (s == OK && buf != donor.bytes)
                     .then(|| "bytes differ from the donor's".to_string());
                 (
@@ -572,7 +592,7 @@ fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Eff
                     _ => None,
                 };
                 if !st.is_null() {
-                    donor.fmu.free_state(st);
+                    f.free_state(st);
                 }
                 (
                     Called {
@@ -848,7 +868,6 @@ fn in_fatal() {
 /// reachable cells of [`DISAGREEMENTS`]. Fails until `ALLOWED` allows fmi2Get*Status in
 /// terminated.
 #[test]
-#[ignore = "disagreement: ALLOWED refuses fmi2Get*Status in terminated, FMI 2.0.4 4.2.4 allows it"]
 fn disagreements_follow_the_standard() {
     let mut problems = Vec::new();
     for (function, state) in DISAGREEMENTS {

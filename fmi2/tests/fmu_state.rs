@@ -457,7 +457,6 @@ fn forged_model_state_is_rejected_at_set() {
 /// A model-state count whose byte length overflows must be an error, not a panic (which the
 /// layer turns into fmi2Fatal, killing the instance).
 #[test]
-#[ignore = "bug: fmi2/src/fmu_state.rs f64s::read computes `*at + len` unchecked and panics (debug) on a forged count; fmi2SetFMUstate returns fmi2Fatal"]
 fn forged_model_state_length_overflow_is_an_error_not_fatal() {
     let f = running(2);
     let st = f.get_state();
@@ -474,7 +473,11 @@ fn forged_model_state_length_overflow_is_an_error_not_fatal() {
     let logs = f.logs();
     assert_eq!(status_name(set), "fmi2Error", "{logs:?}");
     assert!(
-        has(&logs, log::Level::Error, &["fmi2SetFMUstate", "truncated"]),
+        has(
+            &logs,
+            log::Level::Error,
+            &["fmi2SetFMUstate", "length overflow"]
+        ),
         "{logs:?}"
     );
     f.free_state(st);
@@ -544,7 +547,10 @@ fn null_and_foreign_states_are_rejected() {
     assert!(fake.iter().all(|&w| w == 0), "nor written");
     let errors = f.errors();
     assert_eq!(errors.len(), 6, "{errors:?}");
-    assert!(errors[1].contains("not a state of this FMU"), "{errors:?}");
+    assert!(
+        errors[1].contains("not a live state of this instance"),
+        "{errors:?}"
+    );
     assert_eq!(f.snapshot().unwrap(), before);
 }
 
@@ -582,16 +588,34 @@ fn a_state_from_before_initialization_restores_the_instantiated_state() {
     f.free_state(st);
 }
 
+/// FMU states belong to the instance that made them (FMI 2.0: `fmi2SetFMUstate` restores a
+/// state this instance copied); another instance refuses the pointer with a message and is
+/// unchanged. Moving a state between instances goes through the serialized bytes.
 #[test]
-fn a_state_restores_into_another_live_instance() {
+fn a_state_pointer_of_another_instance_is_refused_and_its_bytes_restore() {
     let a = running(3);
     let b = Fmu::new("state-b");
     b.init();
     let st = a.get_state();
-    assert_eq!(b.set_state(st), OK);
+    let b_before = b.snapshot().unwrap();
+    assert_eq!(b.set_state(st), ERROR);
+    assert!(
+        b.errors()
+            .iter()
+            .any(|e| e.contains("fmi2SetFMUstate")
+                && e.contains("not a live state of this instance")),
+        "{:?}",
+        b.errors()
+    );
+    assert_eq!(b.snapshot().unwrap(), b_before);
+    let bytes = a.serialize(st);
+    let (s, st_b) = b.deserialize(&bytes);
+    assert_eq!(s, OK);
+    assert_eq!(b.set_state(st_b), OK);
     assert_eq!(b.snapshot().unwrap(), a.snapshot().unwrap());
     assert_eq!(run(&a, 4, 0.01), run(&b, 4, 0.01));
     a.free_state(st);
+    b.free_state(st_b);
 }
 
 /// fmi2GetFMUstate can never capture stepInProgress, stepCanceled or fatal; bytes that claim
@@ -599,7 +623,6 @@ fn a_state_restores_into_another_live_instance() {
 /// restored "stepInProgress" leaves an instance that refuses fmi2Reset, fmi2SetFMUstate and
 /// fmi2GetReal (and accepts fmi2CancelStep), and a restored "fatal" kills it.
 #[test]
-#[ignore = "bug: fmi2/src/fmu_state.rs Snapshot::from_bytes (or Instance::restore) accepts machine states GetFMUstate cannot produce"]
 fn forged_unreachable_machine_states_are_rejected() {
     for (code, name) in [(3u8, "stepInProgress"), (5, "stepCanceled"), (8, "fatal")] {
         let f = running(2);
@@ -631,7 +654,6 @@ fn forged_unreachable_machine_states_are_rejected() {
 /// Values inside a (checksum-valid, forged) state are not validated like fmi2Set* values:
 /// a NaN input or an out-of-range parameter comes back through fmi2GetReal with fmi2OK.
 #[test]
-#[ignore = "hardening: fmi2/src/fmu_state.rs Snapshot::from_bytes does not check Real slots for finiteness or declared ranges"]
 fn forged_non_finite_or_out_of_range_values_are_rejected() {
     let f = running(2);
     let st = f.get_state();

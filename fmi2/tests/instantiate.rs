@@ -388,7 +388,6 @@ fn null_resource_location_is_fine() {
 
 /// A model that fails to instantiate: NULL, and the model's reason logged.
 #[test]
-#[ignore = "bug: fmi2/src/abi.rs instantiate drops the error of Instance::new (`Err(_) => null`) without logging it"]
 fn failing_model_is_null_and_logged() {
     let name = unique_name("fail-instantiate");
     let c = instantiate_raw(

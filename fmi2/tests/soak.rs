@@ -132,7 +132,6 @@ fn failed_instantiations_leak_nothing() {
 /// resources that have been allocated by the functions of the FMU interface". FMU states the
 /// master did not free are not released with their instance.
 #[test]
-#[ignore = "deviation: fmi2/src/abi.rs free_instance does not release FMU states still allocated for the instance"]
 fn free_instance_releases_outstanding_fmu_states() {
     init();
     let forget = || {

@@ -423,7 +423,6 @@ fn no_step_before_initialization_or_after_termination() {
 /// `t + h` is not. Otherwise the FMU time becomes infinite, fmi2LastSuccessfulTime reports
 /// it with fmi2OK, and the FMU state of the instance can be serialized but not deserialized.
 #[test]
-#[ignore = "bug: fmi2/src/instance.rs do_step checks h but not that t + h (and t0 + n·h) stay finite"]
 fn steps_whose_end_time_overflows_are_refused() {
     let f = ready(0.0, None);
     assert_eq!(f.set_real(U, 0.0), OK, "x stays 0: only the time is huge");
@@ -442,7 +441,6 @@ fn steps_whose_end_time_overflows_are_refused() {
 
 /// The same through the FMU state: whatever the time, a serialized state must deserialize.
 #[test]
-#[ignore = "bug: fmi2/src/instance.rs do_step lets the time overflow; Snapshot::from_bytes then rejects the bytes"]
 fn serialized_state_after_a_huge_step_deserializes() {
     let f = ready(0.0, None);
     assert_eq!(f.set_real(U, 0.0), OK);
@@ -461,7 +459,6 @@ fn serialized_state_after_a_huge_step_deserializes() {
 /// does not catch it (its discard test is |x| > 1e6, false for NaN), so only a check in the
 /// layer (finite Real outputs after fmi2DoStep, else fmi2Error/fmi2Discard) would.
 #[test]
-#[ignore = "bug: fmi2/src/instance.rs do_step accepts non-finite outputs from the model and returns fmi2OK"]
 fn non_finite_outputs_are_never_reported_with_ok() {
     let f = Fmu::new("step");
     f.init();

@@ -109,8 +109,10 @@ impl CoSimModel for PlantModel {
         // Outputs in initialization mode: the initial state of a plant built from the current
         // parameters (left at their previous values while the parameters are invalid).
         if let Ok(p) = params_from(values) {
-            if let Ok(plant) = Plant::new(&p) {
-                write_outputs(values, &plant.outputs());
+            if let Ok(mut plant) = Plant::new(&p) {
+                if plant.preset_inputs(&inputs_from(values)).is_ok() {
+                    write_outputs(values, &plant.outputs());
+                }
             }
         }
     }
@@ -121,7 +123,9 @@ impl CoSimModel for PlantModel {
         ctx: &Context<'_>,
     ) -> Result<(), ModelError> {
         let p = params_from(values).map_err(ModelError::error)?;
-        let plant = Plant::new(&p).map_err(|e| ModelError::error(e.to_string()))?;
+        let mut plant = Plant::new(&p).map_err(|e| ModelError::error(e.to_string()))?;
+        // Inputs given during initialization are the actuators' history (steady state).
+        plant.preset_inputs(&inputs_from(values)).map_err(|e| ModelError::error(e.to_string()))?;
         write_outputs(values, &plant.outputs());
         ctx.logger.log(
             fmi2::Status::Ok,

@@ -100,6 +100,11 @@ pub enum StepError {
         /// Index of the first non-finite state.
         index: usize,
     },
+    /// [`Plant::preset_inputs`] after the first step.
+    AlreadyStarted {
+        /// Plant time \[s\].
+        time: f64,
+    },
 }
 
 impl fmt::Display for StepError {
@@ -120,6 +125,10 @@ impl fmt::Display for StepError {
             StepError::NonFiniteState { time, index } => write!(
                 f,
                 "state {index} became non-finite at t = {time} s; step rolled back"
+            ),
+            StepError::AlreadyStarted { time } => write!(
+                f,
+                "actuator presets apply only before the first step (plant time {time} s)"
             ),
         }
     }
@@ -273,6 +282,28 @@ impl Plant {
             time: 0.0,
             last: PlantInputs::default(),
         })
+    }
+
+    /// Sets the actuators to their steady state under the inputs `u`, as if `u` had been
+    /// applied for all time before the current time: both dead-time histories hold the command
+    /// and both lags sit at it (the steering command clamped to ±`steer_max` first, as in
+    /// [`Plant::step`]). This is what inputs given during an FMU's initialization mean; without
+    /// it a plant started on a grade with the holding force would roll back while the actuator
+    /// builds the force up. Only before the first step (else `Err(StepError::AlreadyStarted)`);
+    /// rebuilds the delay buffers, so it allocates.
+    pub fn preset_inputs(&mut self, u: &PlantInputs) -> Result<(), StepError> {
+        Self::check_inputs(u, self.p.dt_max)?;
+        if self.time != 0.0 {
+            return Err(StepError::AlreadyStarted { time: self.time });
+        }
+        let steer_cmd = u.delta_cmd.clamp(-self.p.steer_max, self.p.steer_max);
+        self.act.steer_delay = DelayLine::new(self.p.steer_delay, self.p.dt_max, steer_cmd);
+        self.act.fx_delay = DelayLine::new(self.p.fx_delay, self.p.dt_max, u.fx_cmd);
+        self.act.steer.y = steer_cmd;
+        self.act.fx.y = u.fx_cmd;
+        self.act_backup = self.act.clone();
+        self.last = *u;
+        Ok(())
     }
 
     /// The parameters the plant was built with.

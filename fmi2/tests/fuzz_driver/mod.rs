@@ -921,9 +921,9 @@ fn run(mut rng: Rng, seed: u64) {
             break;
         }
     }
-    // Property 6: release the leftover FMU states (through the instance itself, or, when it
-    // refuses in fatal, through a fresh one while it still exists), then free the instance in
-    // whatever state it is.
+    // Property 6: release the leftover FMU states through the instance itself; in fatal it
+    // refuses, and fmi2FreeInstance releases them (FMI 2.0 section 2.1.6). Then free the
+    // instance in whatever state it is.
     let leftover = std::mem::take(&mut seq.states);
     let mut refused = Vec::new();
     for mut st in leftover {
@@ -935,15 +935,9 @@ fn run(mut rng: Rng, seed: u64) {
                 .fail("fmi2FreeFMUstate returned fmi2OK without setting the state to NULL");
         }
     }
-    if !refused.is_empty() {
-        if !seq.fatal {
-            seq.trace
-                .fail("fmi2FreeFMUstate refused outside the fatal state");
-        }
-        let f = Fmu::with("fuzz-cleanup", false, None);
-        for st in refused {
-            f.free_state(st);
-        }
+    if !refused.is_empty() && !seq.fatal {
+        seq.trace
+            .fail("fmi2FreeFMUstate refused outside the fatal state");
     }
     // SAFETY: our live instance, freed once.
     unsafe { fmi2FreeInstance(seq.c) };
