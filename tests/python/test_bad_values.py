@@ -77,9 +77,14 @@ class Fmu:
         self.watch = PLANT_WATCH if self.is_plant else CTRL_WATCH
         self.vars = info.variables
 
-    def slave(self) -> tuple[pf.Slave, pf.LogCapture]:
+    def slave(self, log_discards: bool = False) -> tuple[pf.Slave, pf.LogCapture]:
+        """A new instance and its log. Errors are always logged; ``log_discards`` also enables
+        the warning and discard categories (off by default, as loggingOn is false)."""
         log = pf.LogCapture(max_messages=100_000)
-        return pf.Slave(self.info, log=log, unzipdir=self.unzipdir), log
+        slave = pf.Slave(self.info, log=log, unzipdir=self.unzipdir)
+        if log_discards:
+            slave.raw.setDebugLogging(True, ["logStatusWarning", "logStatusDiscard"])
+        return slave, log
 
     def reals(self, causality: str) -> list[Any]:
         return [v for v in self.info.md.modelVariables
@@ -296,7 +301,7 @@ def _huge_input_outcomes(controller: Fmu, kind: int, names: list[str]) -> list[s
             if v.causality == "output" and v.type == "Real"]
 
     def fresh() -> tuple[pf.Slave, pf.LogCapture]:
-        s, lg = controller.slave()
+        s, lg = controller.slave(log_discards=True)
         s.initialize({"controller": kind}, 0.0, None, init_inputs=controller.inputs)
         return s, lg
 
