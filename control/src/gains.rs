@@ -34,7 +34,7 @@ impl ScheduledGains {
     /// The (vx, 1/vx) coordinates of vertex `i` (0-based) in the order of eq. (19).
     pub fn vertex(&self, i: usize) -> (f64, f64) {
         let v = if i < 2 { self.vx_min } else { self.vx_max };
-        let w = if i % 2 == 0 { 1.0 / self.vx_min } else { 1.0 / self.vx_max };
+        let w = if i.is_multiple_of(2) { 1.0 / self.vx_min } else { 1.0 / self.vx_max };
         (v, w)
     }
 

@@ -65,7 +65,7 @@ pub const REAL_PARAMETERS: &[RealParam] = &[
     p!("track", track, "m", 0.5, 3.0, "Track width b for the rollover steering limit (eq. 38, errata 16)"),
     p!("vx_min", vx_min, "m/s", 0.5, 80.0, "Lower end of the speed-scheduling polytope (eq. 18)"),
     p!("vx_max", vx_max, "m/s", 0.5, 80.0, "Upper end of the speed-scheduling polytope (eq. 18)"),
-    p!("gamma_factor", gamma_factor, "1", 1.0, 100.0, "gamma = gamma_factor * gamma* in the regularised synthesis (errata 12)"),
+    p!("gamma_factor", gamma_factor, "1", 1.01, 20.0, "gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)"),
     p!("t_preview", t_preview, "s", 0.0, 5.0, "Feedforward preview time (eq. 7-8, errata 2)"),
     p!("S_delta", s_delta, "1", 0.1, 1.0, "Steering safety factor (eq. 39)"),
     p!("sf_v", sf_v, "1", 0.1, 1.0, "Speed safety factor (eq. 53)"),
@@ -96,6 +96,8 @@ pub const REAL_PARAMETERS: &[RealParam] = &[
     p!("k_stanley", k_stanley, "1/s", 0.0, 100.0, "Stanley baseline cross-track gain (controller 4)"),
     p!("k_soft", k_soft, "m/s", 0.0, 100.0, "Stanley baseline softening speed (controller 4)"),
     p!("k_yaw", k_yaw, "s", 0.0, 10.0, "Stanley baseline yaw-rate damping (controller 4)"),
+    // Appended after the first release of the table: value references of existing parameters stay.
+    p!("profile_smoothing", profile_smoothing, "m", 0.0, 200.0, "Window of the safe speed profile's smoothing (moving minimum then moving average; never above the unsmoothed profile)"),
 ];
 
 /// Value reference of the i-th Real parameter.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{09aab66b-7a08-295f-eac3-a073442bf124}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{83b2704c-7cc9-d61e-e9b4-9d8aea800566}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -320,8 +320,8 @@
       <Real unit="m/s" min="0.5" max="80" start="30"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="gamma_factor" valueReference="67" description="gamma = gamma_factor * gamma* in the regularised synthesis (errata 12)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1" max="100" start="2.5"/>
+    <ScalarVariable name="gamma_factor" valueReference="67" description="gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.01" max="20" start="2.5"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="t_preview" valueReference="68" description="Feedforward preview time (eq. 7-8, errata 2)" causality="parameter" variability="fixed" initial="exact">
@@ -442,6 +442,10 @@
     <!-- index 98 -->
     <ScalarVariable name="k_yaw" valueReference="97" description="Stanley baseline yaw-rate damping (controller 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="profile_smoothing" valueReference="98" description="Window of the safe speed profile&apos;s smoothing (moving minimum then moving average; never above the unsmoothed profile)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="200" start="10"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
