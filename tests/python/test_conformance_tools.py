@@ -6,8 +6,8 @@ code with pathfmu (``fmpy validate`` is in test_validate.py):
 - ``fmutool -check`` (fmu-manipulation-toolbox) runs its generic (XSD) and semantic checks
   (causality/variability/initial combinations, start values, ModelStructure);
 - ``fmucontainer`` (fmu-manipulation-toolbox) wires both FMUs into one container FMU, which fmpy
-  validates and simulates; the sequential container must reproduce pathfmu's own Gauss-Seidel
-  loop (scripts/pathfmu_cosim.py) bit for bit.
+  validates and simulates; the sequential container must reproduce, bit for bit, a Gauss-Seidel
+  loop driven directly through fmpy with the container's initialization order.
 
 Each check also runs on a deliberately broken copy, so that a tool that silently accepts anything
 would fail the test. fmu-manipulation-toolbox is not in requirements.txt yet: its tests skip
@@ -197,29 +197,51 @@ def test_container_fmu_validates_in_fmpy(sequential_container: Path) -> None:
     assert {p for _, p in CONTAINER_OUTPUTS} <= names
 
 
-def test_sequential_container_reproduces_the_gauss_seidel_loop(sequential_container: Path) -> None:
-    """fmpy runs the container for 3 s of the default scenario (double lane change, start values
-    of both FMUs). The plant outputs equal pathfmu's own fmpy Gauss-Seidel loop bit for bit; the
-    controller outputs too, one communication point later (the container reports at t_k+1 the
-    outputs of the controller step from t_k, pathfmu_cosim records them at t_k)."""
-    import pathfmu_run as pr
-    from pathfmu_scenario import Scenario
+def _reference_gauss_seidel(directory: Path, n: int) -> dict[str, np.ndarray]:
+    """Gauss-Seidel loop through fmpy with the container's initialization order, recorded at
+    t_0 ... t_n as the container reports: every output's current value at each point.
 
+    Initialization (what fmucontainer does, and warns about): the controller first, with its
+    inputs at their start values; then the plant, with the controller's initial outputs as its
+    command inputs (they preset the actuator histories) and the road inputs at their start
+    values. (pathfmu_cosim initialises the plant first, with zero commands, so it is not the
+    same run.) Each step: the controller gets y(t_k) and steps, then the plant gets u_k and steps.
+    """
+    plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME, directory))
+    ctrl_info = pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME, directory))
+    y_names = [n for a, n, _, _ in LINKS if a == pf.PLANT_NAME]
+    u_names = [n for a, n, _, _ in LINKS if a == pf.CONTROLLER_NAME]
+    rec: dict[str, list[float]] = {p: [] for _, p in CONTAINER_OUTPUTS}
+
+    with pf.Slave(plant_info) as plant, pf.Slave(ctrl_info) as ctrl:
+        def record() -> None:
+            for fmu_name, port in CONTAINER_OUTPUTS:
+                rec[port].append((plant if fmu_name == pf.PLANT_NAME else ctrl).get([port])[port])
+
+        ctrl.initialize({}, 0.0, None)
+        road = {v: pf.parse_start(plant_info.variables[v]) for v in ("mu", "grade")}
+        plant.initialize({}, 0.0, None, init_inputs={**ctrl.get(u_names), **road})
+        record()
+        for k in range(n):
+            ctrl.set(plant.get(y_names))
+            ctrl.do_step(k * H, H)
+            plant.set(ctrl.get(u_names))
+            plant.do_step(k * H, H)
+            record()
+    return {p: np.array(v) for p, v in rec.items()}
+
+
+def test_sequential_container_reproduces_a_gauss_seidel_loop(sequential_container: Path) -> None:
+    """fmpy runs the container for 3 s of the default scenario (double lane change, start values
+    of both FMUs): every exposed output equals, bit for bit, a Gauss-Seidel loop driven directly
+    through fmpy with the same initialization order (see _reference_gauss_seidel)."""
     result = _simulate(sequential_container)
     n = int(round(CONTAINER_SECONDS / H))
     assert len(result) == n + 1
-    plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME, sequential_container.parent))
-    ctrl_info = pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME, sequential_container.parent))
-    scenario = Scenario(name="container", duration=CONTAINER_SECONDS, step=H,
-                        coupling="gauss-seidel", stop_at_path_end=False)
-    ref = pr.run_scenario(scenario, plant_info=plant_info, controller_info=ctrl_info).result.data
-    assert len(ref) == n
-    for fmu_name, port in CONTAINER_OUTPUTS:
-        got = result[port]
-        if fmu_name == pf.PLANT_NAME:
-            np.testing.assert_array_equal(got[:n], ref[port], err_msg=port)
-        else:
-            np.testing.assert_array_equal(got[1:n + 1], ref[port], err_msg=port)
+    np.testing.assert_allclose(result["time"], np.arange(n + 1) * H, rtol=0, atol=1e-9)
+    ref = _reference_gauss_seidel(sequential_container.parent, n)
+    for _, port in CONTAINER_OUTPUTS:
+        np.testing.assert_array_equal(result[port], ref[port], err_msg=port)
     assert np.all(np.isfinite(result["e_y"])) and np.max(np.abs(result["e_y"])) < 0.5
     assert result["X"][-1] > 50.0  # it drove: about 20-25 m/s for 3 s
 
