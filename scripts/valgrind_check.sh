@@ -84,7 +84,7 @@ rc=$?
 set -e
 rows=$(($(wc -l < "$work/run.csv" 2>/dev/null || echo 1) - 1))
 echo "== master exit status $rc; $rows trajectory rows written"
-grep -E "ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|still reachable|in use at exit|All heap blocks were freed|Invalid (read|write|free)|uninitialised" "$log" \
+grep -E "ERROR SUMMARY|(definitely|indirectly|possibly) lost:|still reachable:|in use at exit:|All heap blocks were freed|Invalid (read|write|free)|uninitialised" "$log" \
   | sed -E 's/^==[0-9]+== //' || true
 if [ "$rc" -ne 0 ]; then
   echo "== valgrind reported errors or the master failed (status $rc); full log:"
