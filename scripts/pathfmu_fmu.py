@@ -344,13 +344,10 @@ class Slave:
         init_inputs: Mapping[str, Any] | None = None,
     ) -> None:
         """Set start values, then setupExperiment / enter / (init_inputs) / exit initialization."""
-        if start_values:
-            self.set(start_values)
-        self._fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
-        self._fmu.enterInitializationMode()
+        self.enter_initialization(start_values, start_time, stop_time)
         if init_inputs:
             self.set(init_inputs)
-        self._fmu.exitInitializationMode()
+        self.exit_initialization()
 
     def enter_initialization(self, start_values: Mapping[str, Any], start_time: float,
                              stop_time: float | None) -> None:
