@@ -26,13 +26,12 @@ CYCLES = int(os.environ.get("PATHFMU_SOAK_CYCLES", "100"))
 VALGRIND_SECONDS = os.environ.get("PATHFMU_VALGRIND_SECONDS", "1")
 REPO = pf.REPO_ROOT
 
-LEAK_REASON = (
-    "bug: every unload of an FMU's shared library leaks its heap: each dlopen -> fmi2Instantiate "
-    "-> fmi2FreeInstance -> dlclose cycle grows the host's RSS by ~47 KiB (VehiclePlant) / ~61 KiB "
-    "(PathController), with or without steps, through FMU2Slave and simulate_fmu alike; with the "
-    "library held loaded the same cycles do not grow (test_cycles_with_the_library_held_loaded_"
-    "do_not_grow). Likely the interface built once per load into a static (OnceLock) that is never "
-    "freed when the library is unmapped")
+SIMULATE_LEAK_REASON = (
+    "bug: since the FMU binaries are linked with -z nodelete (commit 68f8ddb), dlclose never "
+    "unmaps them, and every simulate_fmu call extracts the FMU to a new directory, so each call "
+    "maps one more copy of the library that stays for the life of the process: RSS grows by "
+    "~0.55 MB (VehiclePlant) / ~2.1 MB (PathController) per call (and the deleted .so files keep "
+    "their disk space). Before 68f8ddb each unload leaked ~47 / ~61 KB of interface data instead")
 
 
 @pytest.fixture(scope="module")
@@ -58,9 +57,10 @@ def test_soak_completes_every_cycle(soaked: soak.SoakResult) -> None:
     assert soaked.cycles == CYCLES, soaked.line()
 
 
-@pytest.mark.xfail(strict=True, reason=LEAK_REASON)
-def test_soak_rss_does_not_grow(soaked: soak.SoakResult) -> None:
+def test_soak_rss_does_not_grow(soaked: soak.SoakResult, request: pytest.FixtureRequest) -> None:
     """The RSS growth over the run stays within the bound of scripts/soak.py."""
+    if soaked.kind == "simulate":
+        request.applymarker(pytest.mark.xfail(strict=True, reason=SIMULATE_LEAK_REASON))
     assert soaked.error is None, soaked.line()
     assert soaked.growth_kib <= soaked.limit_kib, soaked.line()
 
@@ -69,7 +69,8 @@ def test_soak_rss_does_not_grow(soaked: soak.SoakResult) -> None:
 def test_cycles_with_the_library_held_loaded_do_not_grow(infos: dict[str, pf.FmuInfo],
                                                          name: str) -> None:
     """The same FMU2Slave cycles with one extra handle keeping the library mapped: the instances
-    themselves (instantiate, initialise incl. synthesis, step, free) leave nothing behind."""
+    themselves (instantiate, initialise incl. synthesis, step, free) leave nothing behind. (Since
+    the binaries are linked with -z nodelete this is what every reload from the same path does.)"""
     r = soak.soak(infos[name], "slave", CYCLES, keep_loaded=True)
     assert r.error is None, r.line()
     assert r.growth_kib <= r.limit_kib, r.line()
@@ -195,9 +196,6 @@ def test_valgrind_finds_no_invalid_access_and_the_run_completes(
     assert rows and int(rows.group(1)) >= int(float(VALGRIND_SECONDS) / 0.01), out
 
 
-@pytest.mark.xfail(strict=True, reason=LEAK_REASON.replace(
-    "bug: ", "bug (valgrind: ~91 KB definitely + ~11 KB indirectly lost for one load of each FMU, "
-    "blocks of the size of the generated modelDescription.xml and of 98 per-variable records): "))
 def test_valgrind_finds_no_leak(memcheck: tuple[dict[str, int], str, str]) -> None:
     """0 bytes definitely and indirectly lost, hence no error at all."""
     summary, text, _ = memcheck
