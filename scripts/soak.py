@@ -10,8 +10,11 @@ Three kinds of cycle, each run ``--cycles`` times per FMU (``both`` = the first 
 - ``simulate``: ``fmpy.simulate_fmu`` on the ``.fmu`` file: extract, read the model description,
   load, simulate ``--steps`` communication steps, free, unload, delete the extraction.
 - ``instantiate``: ``FMU2Slave`` load → ``fmi2Instantiate`` → ``fmi2FreeInstance`` → unload, with
-  no step in between (a master that only inspects an FMU). After an ``fmi2DoStep`` glibc keeps
-  the library loaded (``dlclose`` does nothing), so only this kind really unloads it every cycle.
+  no step in between (a master that only inspects an FMU).
+
+"Unload" is fmpy's ``dlclose``; for binaries linked with ``-z nodelete`` it unmaps nothing, and a
+later load from the same path reuses the mapped copy, while ``simulate`` (a new extraction, so a
+new path, per call) maps a new copy every cycle.
 
 After every cycle Python's cyclic garbage collector runs (``gc.collect()``: fmpy's ``FMU2Slave``
 objects form reference cycles that would otherwise pile up until a rare full collection and look
