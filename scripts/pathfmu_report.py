@@ -42,7 +42,7 @@ CONTROLLER_KEYS = {
     "synthesis": ("formulation", "gamma_factor", "gamma_star", "gamma", "synthesis_time",
                   "synthesis_iterations", "lmi_max_eig", "closed_loop_max_re"),
     "feedforward and limits": ("t_preview", "S_delta", "delta_max", "h_g", "track"),
-    "speed profile": ("v_cruise", "mu_est", "sf_v", "sf_ax", "ax_max", "drive_share"),
+    "speed profile": ("v_cruise", "mu_est", "sf_v", "sf_ax", "ax_max", "drive_share", "profile_smoothing"),
     "longitudinal SMC / RBF": ("xi", "eta", "k_s", "phi", "int_max", "sigma_w", "sigma_m",
                                "rbf_step_e", "rbf_step_i", "rbf_width", "dead_zone", "leakage",
                                "w_max", "smc2_literal", "Fx_max", "Fx_min"),
