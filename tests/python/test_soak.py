@@ -11,6 +11,7 @@ tenth, after a ``gc.collect()`` per cycle).
 
 from __future__ import annotations
 
+import mmap
 import os
 import re
 import shutil
@@ -79,10 +80,17 @@ def test_cycles_with_the_library_held_loaded_do_not_grow(infos: dict[str, pf.Fmu
 def test_rss_measure_sees_a_deliberate_leak(plant_info: pf.FmuInfo) -> None:
     """Keep 64 KiB per cycle alive on top of clean (held-loaded) cycles: the growth measure must
     report it above the bound, else the soak tests above could not fail."""
-    hoard: list[bytes] = []
+    hoard: list[mmap.mmap] = []
+
+    def leak(k: int) -> None:
+        # fresh anonymous pages, each touched: resident for sure (a malloc'd block could reuse
+        # memory that earlier tests freed and that is already resident)
+        m = mmap.mmap(-1, 65536)
+        m.write(b"\x5a" * 65536)
+        hoard.append(m)
+
     cycles = max(CYCLES, 50)
-    r = soak.soak(plant_info, "slave", cycles, steps=2, keep_loaded=True,
-                  on_cycle=lambda k: hoard.append(bytes(bytearray(b"\x5a" * 65536))))
+    r = soak.soak(plant_info, "slave", cycles, steps=2, keep_loaded=True, on_cycle=leak)
     assert r.error is None
     expected = 64 * (cycles - 2 * soak.window(cycles))  # KiB between the two windows' middles
     assert r.growth_kib > r.limit_kib, r.line()
