@@ -112,12 +112,12 @@ pub fn declare(v: CtrlVar) -> Variable {
     use CtrlVar::*;
     let d = ControllerParams::default();
     match v {
-        X => Variable::input("X", 0.0, "m", "Measured ground x position of the CG (plant output X)"),
-        Y => Variable::input("Y", 0.0, "m", "Measured ground y position of the CG (plant output Y)"),
-        Psi => Variable::input("psi", 0.0, "rad", "Measured yaw angle (plant output psi)"),
-        Vx => Variable::input("vx", 0.0, "m/s", "Measured longitudinal velocity (plant output vx)"),
-        Vy => Variable::input("vy", 0.0, "m/s", "Measured lateral velocity, + left (plant output vy)"),
-        R => Variable::input("r", 0.0, "rad/s", "Measured yaw rate (plant output r)"),
+        X => Variable::input("X", 0.0, "m", "Measured ground x position of the CG (plant output X)").range(-1.0e7, 1.0e7),
+        Y => Variable::input("Y", 0.0, "m", "Measured ground y position of the CG (plant output Y)").range(-1.0e7, 1.0e7),
+        Psi => Variable::input("psi", 0.0, "rad", "Measured yaw angle (plant output psi, not wrapped)").range(-1.0e6, 1.0e6),
+        Vx => Variable::input("vx", 0.0, "m/s", "Measured longitudinal velocity (plant output vx)").range(-100.0, 100.0),
+        Vy => Variable::input("vy", 0.0, "m/s", "Measured lateral velocity, + left (plant output vy)").range(-100.0, 100.0),
+        R => Variable::input("r", 0.0, "rad/s", "Measured yaw rate (plant output r)").range(-50.0, 50.0),
         DeltaCmd => Variable::output("delta_cmd", "rad", "Front road-wheel angle command after the limits (eq. 37-39), to the plant's delta_cmd"),
         FxCmd => Variable::output("Fx_cmd", "N", "Total longitudinal force command (eq. 45 / 58), to the plant's Fx_cmd"),
         EY => Variable::output("e_y", "m", "Lateral error to the closest path point, + vehicle left of the path (eq. 10)"),

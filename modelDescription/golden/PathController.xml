@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{83b2704c-7cc9-d61e-e9b4-9d8aea800566}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{118885d3-dfc9-03f0-3025-8427de39584b}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -53,27 +53,27 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="X" valueReference="0" description="Measured ground x position of the CG (plant output X)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="Y" valueReference="1" description="Measured ground y position of the CG (plant output Y)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="psi" valueReference="2" description="Measured yaw angle (plant output psi)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="psi" valueReference="2" description="Measured yaw angle (plant output psi, not wrapped)" causality="input" variability="continuous">
+      <Real unit="rad" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="vx" valueReference="3" description="Measured longitudinal velocity (plant output vx)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="vy" valueReference="4" description="Measured lateral velocity, + left (plant output vy)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="r" valueReference="5" description="Measured yaw rate (plant output r)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0"/>
+      <Real unit="rad/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="delta_cmd" valueReference="6" description="Front road-wheel angle command after the limits (eq. 37-39), to the plant&apos;s delta_cmd" causality="output" variability="continuous" initial="calculated">

@@ -347,19 +347,15 @@ def _huge_input_outcomes(controller: Fmu, kind: int, names: list[str]) -> list[s
 
 @pytest.mark.parametrize("kind", (1, 2, 3, 4))
 def test_huge_position_heading_and_rate_inputs_never_fail_silently(controller: Fmu, kind: int) -> None:
-    """X, Y, psi, vy, r are declared without a range, so huge finite values may be set; the step
-    must then error/discard with a message, or give finite commands inside their limits."""
+    """X, Y, psi, vy, r to huge finite values: rejected at set time by the declared ranges, or the
+    step must error/discard with a message, or give finite commands inside their limits."""
     bad = _huge_input_outcomes(controller, kind, ["X", "Y", "psi", "vy", "r"])
     assert not bad, "\n".join(bad)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: PathController input vx = +-1e300 (or DBL_MAX) makes "
-                   "fmi2DoStep panic ('min > max, or either was NaN') and return fmi2Fatal, for "
-                   "controllers 1-4 (1 and 2 seen by hand; 3 and 4 here, cheap to initialise); "
-                   "a huge finite vx must give fmi2Error/fmi2Discard")
 @pytest.mark.parametrize("kind", (3, 4))
 def test_huge_speed_input_never_fails_silently(controller: Fmu, kind: int) -> None:
-    """vx (declared without a range) to huge values: same contract as the other inputs."""
+    """vx to huge values (its declared range rejects them at set time): same contract as the other inputs."""
     bad = _huge_input_outcomes(controller, kind, ["vx"])
     assert not bad, "\n".join(bad)
 
