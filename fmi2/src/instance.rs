@@ -179,19 +179,19 @@ impl<M: CoSimModel> Instance<M> {
                 "fmi2SetupExperiment: startTime must be finite, got {start}"
             ));
         }
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0) {
-                return self.fail(&format!(
-                    "fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"
-                ));
-            }
+        if let Some(t) = tolerance
+            && !(t.is_finite() && t > 0.0)
+        {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: tolerance must be finite and > 0, got {t}"
+            ));
         }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return self.fail(&format!(
-                    "fmi2SetupExperiment: stopTime must be finite and >= startTime {start}, got {s}"
-                ));
-            }
+        if let Some(s) = stop
+            && !(s.is_finite() && s >= start)
+        {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: stopTime must be finite and >= startTime {start}, got {s}"
+            ));
         }
         self.clock = Clock {
             start_time: start,
@@ -390,16 +390,16 @@ impl<M: CoSimModel> Instance<M> {
                 }
                 _ => None,
             };
-            if let Some(x) = x {
-                if !var.in_range(x) {
-                    return self.fail(&format!(
-                        "{}: '{}' = {x} is outside its declared range [{}, {}]",
-                        f.c_name(),
-                        var.name,
-                        var.min.map_or("-inf".into(), |m| m.to_string()),
-                        var.max.map_or("inf".into(), |m| m.to_string())
-                    ));
-                }
+            if let Some(x) = x
+                && !var.in_range(x)
+            {
+                return self.fail(&format!(
+                    "{}: '{}' = {x} is outside its declared range [{}, {}]",
+                    f.c_name(),
+                    var.name,
+                    var.min.map_or("-inf".into(), |m| m.to_string()),
+                    var.max.map_or("inf".into(), |m| m.to_string())
+                ));
             }
         }
         let before = self.values.clone();
@@ -449,13 +449,13 @@ impl<M: CoSimModel> Instance<M> {
                 "fmi2DoStep: communicationStepSize must be finite and > 0, got {h}"
             ));
         }
-        if let Some(stop) = self.clock.stop_time {
-            if now + h > stop + tol {
-                return self.fail(&format!(
-                    "fmi2DoStep: step to {} would pass stopTime {stop}",
-                    now + h
-                ));
-            }
+        if let Some(stop) = self.clock.stop_time
+            && now + h > stop + tol
+        {
+            return self.fail(&format!(
+                "fmi2DoStep: step to {} would pass stopTime {stop}",
+                now + h
+            ));
         }
         let end = if h == self.clock.step_size {
             self.clock.time_base + (self.clock.n_steps + 1) as f64 * h

@@ -102,10 +102,10 @@ impl Logger {
     /// passed on; others only if their category is enabled.
     pub fn log(&self, status: Status, category: &str, message: &str) {
         let always = matches!(status, Status::Error | Status::Fatal);
-        if always || self.enabled(category) {
-            if let Some(sink) = &self.sink {
-                sink(status, category, message);
-            }
+        if (always || self.enabled(category))
+            && let Some(sink) = &self.sink
+        {
+            sink(status, category, message);
         }
     }
 

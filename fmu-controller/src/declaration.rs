@@ -42,62 +42,405 @@ pub struct RealParam {
 
 macro_rules! p {
     ($name:literal, $field:ident, $unit:literal, $min:expr, $max:expr, $desc:literal) => {
-        RealParam { name: $name, unit: $unit, min: $min, max: $max, description: $desc, field: |p| &mut p.$field }
+        RealParam {
+            name: $name,
+            unit: $unit,
+            min: $min,
+            max: $max,
+            description: $desc,
+            field: |p| &mut p.$field,
+        }
     };
 }
 
 /// The Real parameters, in value-reference order after [`CtrlVar`].
 pub const REAL_PARAMETERS: &[RealParam] = &[
-    p!("v_cruise", v_cruise, "m/s", 0.5, 60.0, "Desired speed where curvature and friction allow (safe speed profile cap, eq. 53)"),
-    p!("mu_est", mu_est, "1", 0.05, 1.5, "Friction estimate for the feedforward yaw-rate limit (eq. 9) and the safe speed profile (eq. 51-57)"),
-    p!("m_nom", m_nom, "kg", 200.0, 10000.0, "Design mass: feedforward gradient G (eq. 6), initial mass estimate, controller 2's eq. 58"),
-    p!("Iz_nom", iz_nom, "kg.m2", 100.0, 20000.0, "Design yaw inertia (controller 2 and LQR design model)"),
-    p!("m_min", m_min, "kg", 200.0, 10000.0, "Smallest mass of the robust design box (eq. 15, errata 5)"),
-    p!("m_max", m_max, "kg", 200.0, 10000.0, "Largest mass of the robust design box (eq. 15, errata 5)"),
-    p!("Iz_min", iz_min, "kg.m2", 100.0, 20000.0, "Smallest yaw inertia of the robust design box (eq. 16, errata 5)"),
-    p!("Iz_max", iz_max, "kg.m2", 100.0, 20000.0, "Largest yaw inertia of the robust design box (eq. 16, errata 5)"),
-    p!("lf", lf, "m", 0.2, 5.0, "Design distance CG to front axle (eq. 4, 12)"),
-    p!("lr", lr, "m", 0.2, 5.0, "Design distance CG to rear axle (eq. 4, 12)"),
-    p!("Cf0", cf0, "N/rad", 1000.0, 1.0e6, "Nominal front axle cornering stiffness (eq. 14)"),
-    p!("Cr0", cr0, "N/rad", 1000.0, 1.0e6, "Nominal rear axle cornering stiffness (eq. 14)"),
-    p!("C_unc", c_unc, "1", 0.0, 0.9, "Relative cornering-stiffness uncertainty C~/C0 (eq. 14)"),
-    p!("h_g", h_g, "m", 0.05, 3.0, "CG height for the rollover steering limit (eq. 38, errata 16)"),
-    p!("track", track, "m", 0.5, 3.0, "Track width b for the rollover steering limit (eq. 38, errata 16)"),
-    p!("vx_min", vx_min, "m/s", 0.5, 80.0, "Lower end of the speed-scheduling polytope (eq. 18)"),
-    p!("vx_max", vx_max, "m/s", 0.5, 80.0, "Upper end of the speed-scheduling polytope (eq. 18)"),
-    p!("gamma_factor", gamma_factor, "1", 1.01, 20.0, "gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)"),
-    p!("t_preview", t_preview, "s", 0.0, 5.0, "Feedforward preview time (eq. 7-8, errata 2)"),
-    p!("S_delta", s_delta, "1", 0.1, 1.0, "Steering safety factor (eq. 39)"),
+    p!(
+        "v_cruise",
+        v_cruise,
+        "m/s",
+        0.5,
+        60.0,
+        "Desired speed where curvature and friction allow (safe speed profile cap, eq. 53)"
+    ),
+    p!(
+        "mu_est",
+        mu_est,
+        "1",
+        0.05,
+        1.5,
+        "Friction estimate for the feedforward yaw-rate limit (eq. 9) and the safe speed profile (eq. 51-57)"
+    ),
+    p!(
+        "m_nom",
+        m_nom,
+        "kg",
+        200.0,
+        10000.0,
+        "Design mass: feedforward gradient G (eq. 6), initial mass estimate, controller 2's eq. 58"
+    ),
+    p!(
+        "Iz_nom",
+        iz_nom,
+        "kg.m2",
+        100.0,
+        20000.0,
+        "Design yaw inertia (controller 2 and LQR design model)"
+    ),
+    p!(
+        "m_min",
+        m_min,
+        "kg",
+        200.0,
+        10000.0,
+        "Smallest mass of the robust design box (eq. 15, errata 5)"
+    ),
+    p!(
+        "m_max",
+        m_max,
+        "kg",
+        200.0,
+        10000.0,
+        "Largest mass of the robust design box (eq. 15, errata 5)"
+    ),
+    p!(
+        "Iz_min",
+        iz_min,
+        "kg.m2",
+        100.0,
+        20000.0,
+        "Smallest yaw inertia of the robust design box (eq. 16, errata 5)"
+    ),
+    p!(
+        "Iz_max",
+        iz_max,
+        "kg.m2",
+        100.0,
+        20000.0,
+        "Largest yaw inertia of the robust design box (eq. 16, errata 5)"
+    ),
+    p!(
+        "lf",
+        lf,
+        "m",
+        0.2,
+        5.0,
+        "Design distance CG to front axle (eq. 4, 12)"
+    ),
+    p!(
+        "lr",
+        lr,
+        "m",
+        0.2,
+        5.0,
+        "Design distance CG to rear axle (eq. 4, 12)"
+    ),
+    p!(
+        "Cf0",
+        cf0,
+        "N/rad",
+        1000.0,
+        1.0e6,
+        "Nominal front axle cornering stiffness (eq. 14)"
+    ),
+    p!(
+        "Cr0",
+        cr0,
+        "N/rad",
+        1000.0,
+        1.0e6,
+        "Nominal rear axle cornering stiffness (eq. 14)"
+    ),
+    p!(
+        "C_unc",
+        c_unc,
+        "1",
+        0.0,
+        0.9,
+        "Relative cornering-stiffness uncertainty C~/C0 (eq. 14)"
+    ),
+    p!(
+        "h_g",
+        h_g,
+        "m",
+        0.05,
+        3.0,
+        "CG height for the rollover steering limit (eq. 38, errata 16)"
+    ),
+    p!(
+        "track",
+        track,
+        "m",
+        0.5,
+        3.0,
+        "Track width b for the rollover steering limit (eq. 38, errata 16)"
+    ),
+    p!(
+        "vx_min",
+        vx_min,
+        "m/s",
+        0.5,
+        80.0,
+        "Lower end of the speed-scheduling polytope (eq. 18)"
+    ),
+    p!(
+        "vx_max",
+        vx_max,
+        "m/s",
+        0.5,
+        80.0,
+        "Upper end of the speed-scheduling polytope (eq. 18)"
+    ),
+    p!(
+        "gamma_factor",
+        gamma_factor,
+        "1",
+        1.01,
+        20.0,
+        "gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)"
+    ),
+    p!(
+        "t_preview",
+        t_preview,
+        "s",
+        0.0,
+        5.0,
+        "Feedforward preview time (eq. 7-8, errata 2)"
+    ),
+    p!(
+        "S_delta",
+        s_delta,
+        "1",
+        0.1,
+        1.0,
+        "Steering safety factor (eq. 39)"
+    ),
     p!("sf_v", sf_v, "1", 0.1, 1.0, "Speed safety factor (eq. 53)"),
-    p!("sf_ax", sf_ax, "1", 0.1, 1.0, "Acceleration safety factor (eq. 55)"),
-    p!("delta_max", delta_max, "rad", 0.01, 1.2, "Steering-system limit (eq. 39)"),
-    p!("drive_share", drive_share, "1", 0.05, 1.0, "Load share of the driven axle for traction in the speed profile (errata 23)"),
-    p!("ax_max", ax_max, "m/s2", 0.1, 15.0, "Comfort cap on the speed profile's |ax|"),
-    p!("Fx_max", fx_max, "N", 0.0, 1.0e5, "Largest drive force command"),
-    p!("Fx_min", fx_min, "N", -1.0e5, 0.0, "Most negative (braking) force command"),
-    p!("xi", xi, "1/s", 0.0, 100.0, "xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44)"),
-    p!("eta", eta, "m/s2", 0.0, 100.0, "Reaching term eta (eq. 45; eq. 58 per smc2_literal)"),
-    p!("k_s", k_s, "1/s", 0.0, 100.0, "Proportional reaching gain k_s (eq. 45)"),
-    p!("phi", phi, "m/s", 1.0e-4, 10.0, "Boundary layer of sat(S/phi) replacing sgn (errata 20)"),
-    p!("int_max", int_max, "m", 0.0, 1000.0, "Anti-windup clamp of |int(e_x)|"),
-    p!("sigma_w", sigma_w, "1", 0.0, 1.0e4, "w5 adaptation gain sigma_w (eq. 49), per m"),
-    p!("sigma_m", sigma_m, "1", 0.0, 1.0, "tau adaptation gain sigma_m (eq. 49 with Fx, errata 19), s2/(kg2.m)"),
-    p!("rbf_step_e", rbf_step_e, "m/s", 1.0e-3, 100.0, "Spacing of the RBF node centres along e_x (eq. 42)"),
-    p!("rbf_step_i", rbf_step_i, "m", 1.0e-3, 100.0, "Spacing of the RBF node centres along int(e_x) (eq. 42)"),
-    p!("rbf_width", rbf_width, "1", 1.0e-3, 100.0, "Gaussian width b of the RBF nodes (eq. 42, errata 17)"),
-    p!("dead_zone", dead_zone, "m/s", 0.0, 10.0, "No adaptation while |S| <= dead_zone (errata 20)"),
-    p!("leakage", leakage, "1/s", 0.0, 100.0, "Leakage of the adaptive weights towards their initial values"),
-    p!("w_max", w_max, "m/s2", 0.0, 100.0, "Projection bound of the w5 weights"),
-    p!("lqr_q_ey", lqr_q_ey, "1", 0.0, 1.0e6, "LQR baseline weight on e_y^2 (controller 3), 1/m2"),
-    p!("lqr_q_epsi", lqr_q_epsi, "1", 0.0, 1.0e6, "LQR baseline weight on e_psi^2 (controller 3), 1/rad2"),
-    p!("lqr_q_vy", lqr_q_vy, "1", 0.0, 1.0e6, "LQR baseline weight on v_y^2 (controller 3), s2/m2"),
-    p!("lqr_q_r", lqr_q_r, "1", 0.0, 1.0e6, "LQR baseline weight on r^2 (controller 3), s2/rad2"),
-    p!("lqr_r", lqr_r, "1", 1.0e-6, 1.0e6, "LQR baseline weight on delta_fb^2 (controller 3), 1/rad2"),
-    p!("k_stanley", k_stanley, "1/s", 0.0, 100.0, "Stanley baseline cross-track gain (controller 4)"),
-    p!("k_soft", k_soft, "m/s", 0.0, 100.0, "Stanley baseline softening speed (controller 4)"),
-    p!("k_yaw", k_yaw, "s", 0.0, 10.0, "Stanley baseline yaw-rate damping (controller 4)"),
+    p!(
+        "sf_ax",
+        sf_ax,
+        "1",
+        0.1,
+        1.0,
+        "Acceleration safety factor (eq. 55)"
+    ),
+    p!(
+        "delta_max",
+        delta_max,
+        "rad",
+        0.01,
+        1.2,
+        "Steering-system limit (eq. 39)"
+    ),
+    p!(
+        "drive_share",
+        drive_share,
+        "1",
+        0.05,
+        1.0,
+        "Load share of the driven axle for traction in the speed profile (errata 23)"
+    ),
+    p!(
+        "ax_max",
+        ax_max,
+        "m/s2",
+        0.1,
+        15.0,
+        "Comfort cap on the speed profile's |ax|"
+    ),
+    p!(
+        "Fx_max",
+        fx_max,
+        "N",
+        0.0,
+        1.0e5,
+        "Largest drive force command"
+    ),
+    p!(
+        "Fx_min",
+        fx_min,
+        "N",
+        -1.0e5,
+        0.0,
+        "Most negative (braking) force command"
+    ),
+    p!(
+        "xi",
+        xi,
+        "1/s",
+        0.0,
+        100.0,
+        "xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44)"
+    ),
+    p!(
+        "eta",
+        eta,
+        "m/s2",
+        0.0,
+        100.0,
+        "Reaching term eta (eq. 45; eq. 58 per smc2_literal)"
+    ),
+    p!(
+        "k_s",
+        k_s,
+        "1/s",
+        0.0,
+        100.0,
+        "Proportional reaching gain k_s (eq. 45)"
+    ),
+    p!(
+        "phi",
+        phi,
+        "m/s",
+        1.0e-4,
+        10.0,
+        "Boundary layer of sat(S/phi) replacing sgn (errata 20)"
+    ),
+    p!(
+        "int_max",
+        int_max,
+        "m",
+        0.0,
+        1000.0,
+        "Anti-windup clamp of |int(e_x)|"
+    ),
+    p!(
+        "sigma_w",
+        sigma_w,
+        "1",
+        0.0,
+        1.0e4,
+        "w5 adaptation gain sigma_w (eq. 49), per m"
+    ),
+    p!(
+        "sigma_m",
+        sigma_m,
+        "1",
+        0.0,
+        1.0,
+        "tau adaptation gain sigma_m (eq. 49 with Fx, errata 19), s2/(kg2.m)"
+    ),
+    p!(
+        "rbf_step_e",
+        rbf_step_e,
+        "m/s",
+        1.0e-3,
+        100.0,
+        "Spacing of the RBF node centres along e_x (eq. 42)"
+    ),
+    p!(
+        "rbf_step_i",
+        rbf_step_i,
+        "m",
+        1.0e-3,
+        100.0,
+        "Spacing of the RBF node centres along int(e_x) (eq. 42)"
+    ),
+    p!(
+        "rbf_width",
+        rbf_width,
+        "1",
+        1.0e-3,
+        100.0,
+        "Gaussian width b of the RBF nodes (eq. 42, errata 17)"
+    ),
+    p!(
+        "dead_zone",
+        dead_zone,
+        "m/s",
+        0.0,
+        10.0,
+        "No adaptation while |S| <= dead_zone (errata 20)"
+    ),
+    p!(
+        "leakage",
+        leakage,
+        "1/s",
+        0.0,
+        100.0,
+        "Leakage of the adaptive weights towards their initial values"
+    ),
+    p!(
+        "w_max",
+        w_max,
+        "m/s2",
+        0.0,
+        100.0,
+        "Projection bound of the w5 weights"
+    ),
+    p!(
+        "lqr_q_ey",
+        lqr_q_ey,
+        "1",
+        0.0,
+        1.0e6,
+        "LQR baseline weight on e_y^2 (controller 3), 1/m2"
+    ),
+    p!(
+        "lqr_q_epsi",
+        lqr_q_epsi,
+        "1",
+        0.0,
+        1.0e6,
+        "LQR baseline weight on e_psi^2 (controller 3), 1/rad2"
+    ),
+    p!(
+        "lqr_q_vy",
+        lqr_q_vy,
+        "1",
+        0.0,
+        1.0e6,
+        "LQR baseline weight on v_y^2 (controller 3), s2/m2"
+    ),
+    p!(
+        "lqr_q_r",
+        lqr_q_r,
+        "1",
+        0.0,
+        1.0e6,
+        "LQR baseline weight on r^2 (controller 3), s2/rad2"
+    ),
+    p!(
+        "lqr_r",
+        lqr_r,
+        "1",
+        1.0e-6,
+        1.0e6,
+        "LQR baseline weight on delta_fb^2 (controller 3), 1/rad2"
+    ),
+    p!(
+        "k_stanley",
+        k_stanley,
+        "1/s",
+        0.0,
+        100.0,
+        "Stanley baseline cross-track gain (controller 4)"
+    ),
+    p!(
+        "k_soft",
+        k_soft,
+        "m/s",
+        0.0,
+        100.0,
+        "Stanley baseline softening speed (controller 4)"
+    ),
+    p!(
+        "k_yaw",
+        k_yaw,
+        "s",
+        0.0,
+        10.0,
+        "Stanley baseline yaw-rate damping (controller 4)"
+    ),
     // Appended after the first release of the table: value references of existing parameters stay.
-    p!("profile_smoothing", profile_smoothing, "m", 0.0, 200.0, "Window of the safe speed profile's smoothing (moving minimum then moving average; never above the unsmoothed profile)"),
+    p!(
+        "profile_smoothing",
+        profile_smoothing,
+        "m",
+        0.0,
+        200.0,
+        "Window of the safe speed profile's smoothing (moving minimum then moving average; never above the unsmoothed profile)"
+    ),
 ];
 
 /// Value reference of the i-th Real parameter.
@@ -166,7 +509,9 @@ pub fn variables() -> Vec<Variable> {
     for rp in REAL_PARAMETERS {
         let mut dd = d;
         let start = *(rp.field)(&mut dd);
-        vars.push(Variable::parameter(rp.name, start, rp.unit, rp.description).range(rp.min, rp.max));
+        vars.push(
+            Variable::parameter(rp.name, start, rp.unit, rp.description).range(rp.min, rp.max),
+        );
     }
     vars
 }

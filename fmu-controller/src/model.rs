@@ -27,7 +27,11 @@ pub struct ControllerModel {
 
 /// The controller parameters from the FMU's values.
 pub fn params_from(v: &Values) -> ControllerParams {
-    let mut p = ControllerParams { controller: v.integer(CtrlVar::Controller), smc2_literal: v.boolean(CtrlVar::Smc2Literal), ..ControllerParams::default() };
+    let mut p = ControllerParams {
+        controller: v.integer(CtrlVar::Controller),
+        smc2_literal: v.boolean(CtrlVar::Smc2Literal),
+        ..ControllerParams::default()
+    };
     for (i, rp) in REAL_PARAMETERS.iter().enumerate() {
         *(rp.field)(&mut p) = v.real(real_param_vr(i));
     }
@@ -39,7 +43,9 @@ pub fn load_path(spec: &str, ctx: &Context<'_>) -> Result<Path, String> {
     let trimmed = spec.trim();
     let resolved = match (trimmed, ctx.resource_dir) {
         ("dlc" | "ramp" | "", _) => trimmed.to_string(),
-        (f, Some(dir)) if std::path::Path::new(f).is_relative() && dir.join(f).is_file() => dir.join(f).to_string_lossy().into_owned(),
+        (f, Some(dir)) if std::path::Path::new(f).is_relative() && dir.join(f).is_file() => {
+            dir.join(f).to_string_lossy().into_owned()
+        }
         (f, _) => f.to_string(),
     };
     Path::from_spec(&resolved).map_err(|e| format!("path '{spec}': {e}"))
@@ -47,7 +53,14 @@ pub fn load_path(spec: &str, ctx: &Context<'_>) -> Result<Path, String> {
 
 fn measurement(v: &Values) -> Measurement {
     use CtrlVar::*;
-    Measurement { x: v.real(X), y: v.real(Y), psi: v.real(Psi), vx: v.real(Vx), vy: v.real(Vy), r: v.real(R) }
+    Measurement {
+        x: v.real(X),
+        y: v.real(Y),
+        psi: v.real(Psi),
+        vx: v.real(Vx),
+        vy: v.real(Vy),
+        r: v.real(R),
+    }
 }
 
 fn write_command(v: &mut Values, c: &Command) {
@@ -98,13 +111,19 @@ fn gains_from(v: &Values, p: &ControllerParams) -> ScheduledGains {
             *x = v.real(CtrlVar::K1Ey.vr() + (4 * i + j) as u32);
         }
     }
-    ScheduledGains { vx_min: p.vx_min, vx_max: p.vx_max, k }
+    ScheduledGains {
+        vx_min: p.vx_min,
+        vx_max: p.vx_max,
+        k,
+    }
 }
 
 fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, ModelError> {
     let p = params_from(values);
     p.validate().map_err(|e| ModelError::error(e.to_string()))?;
-    let kind = p.kind().ok_or_else(|| ModelError::error(format!("controller = {} must be 1..4", p.controller)))?;
+    let kind = p
+        .kind()
+        .ok_or_else(|| ModelError::error(format!("controller = {} must be 1..4", p.controller)))?;
     let path = load_path(values.string(CtrlVar::PathSpec), ctx).map_err(ModelError::error)?;
     let gains = if kind.needs_lmi_gains() {
         let mut opts = p.synthesis_options();
@@ -112,7 +131,12 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
             2 => Formulation::PaperTheorem1,
             _ => Formulation::VertexExact,
         };
-        let r = control::lmi::synthesize(&p.design_model(kind), &opts).map_err(|e| ModelError::error(format!("LMI synthesis for controller {}: {e}", p.controller)))?;
+        let r = control::lmi::synthesize(&p.design_model(kind), &opts).map_err(|e| {
+            ModelError::error(format!(
+                "LMI synthesis for controller {}: {e}",
+                p.controller
+            ))
+        })?;
         ctx.logger.log(
             Status::Ok,
             "logSynthesis",
@@ -149,7 +173,11 @@ impl CoSimModel for ControllerModel {
         Ok(ControllerModel { ctrl: None })
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, ctx: &Context<'_>) -> Result<(), ModelError> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
         let ctrl = build(values, ctx)?;
         // Initial outputs: the command the first sample would give for the initial inputs (a
         // preview on a copy; the controller's state is untouched), so that masters reading the
@@ -162,12 +190,26 @@ impl CoSimModel for ControllerModel {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _ctx: &Context<'_>) -> Result<(), ModelError> {
-        let ctrl = self.ctrl.as_mut().ok_or_else(|| ModelError::error("controller not initialised"))?;
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        _t: f64,
+        h: f64,
+        _ctx: &Context<'_>,
+    ) -> Result<(), ModelError> {
+        let ctrl = self
+            .ctrl
+            .as_mut()
+            .ok_or_else(|| ModelError::error("controller not initialised"))?;
         if values.boolean(CtrlVar::PathEnd) {
-            return Err(ModelError::terminate(format!("end of the path reached at s = {:.3} m", values.real(CtrlVar::S))));
+            return Err(ModelError::terminate(format!(
+                "end of the path reached at s = {:.3} m",
+                values.real(CtrlVar::S)
+            )));
         }
-        let c = ctrl.step(&measurement(values), h).map_err(|e| ModelError::discard(e.to_string()))?;
+        let c = ctrl
+            .step(&measurement(values), h)
+            .map_err(|e| ModelError::discard(e.to_string()))?;
         write_command(values, &c);
         Ok(())
     }
@@ -180,7 +222,13 @@ impl CoSimModel for ControllerModel {
         f64s::write(out, &xs);
     }
 
-    fn restore_state(&mut self, values: &Values, initialized: bool, data: &[u8], ctx: &Context<'_>) -> Result<(), String> {
+    fn restore_state(
+        &mut self,
+        values: &Values,
+        initialized: bool,
+        data: &[u8],
+        ctx: &Context<'_>,
+    ) -> Result<(), String> {
         let mut at = 0;
         let xs = f64s::read(data, &mut at)?;
         if at != data.len() {

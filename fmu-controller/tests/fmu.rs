@@ -8,7 +8,11 @@ use fmu_controller::*;
 use std::ffi::CString;
 
 fn vr(name: &str) -> u32 {
-    <ControllerModel as fmi2::CoSimModel>::interface().info.by_name(name).unwrap_or_else(|| panic!("no {name}")).value_reference
+    <ControllerModel as fmi2::CoSimModel>::interface()
+        .info
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .value_reference
 }
 
 struct Ctrl {
@@ -25,8 +29,23 @@ impl Ctrl {
             stepFinished: None,
             componentEnvironment: std::ptr::null_mut(),
         });
-        let guid = CString::new(<ControllerModel as fmi2::CoSimModel>::interface().guid.clone()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"ctrl".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*cb, 0, 0) };
+        let guid = CString::new(
+            <ControllerModel as fmi2::CoSimModel>::interface()
+                .guid
+                .clone(),
+        )
+        .unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                c"ctrl".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*cb,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         Ctrl { c, _cb: cb }
     }
@@ -41,7 +60,10 @@ impl Ctrl {
     fn get(&self, n: &str) -> f64 {
         let r = vr(n);
         let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &r, 1, &mut x) }, fmi2Status_fmi2OK);
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &r, 1, &mut x) },
+            fmi2Status_fmi2OK
+        );
         x
     }
     fn init(&self) -> fmi2Status {
@@ -51,7 +73,14 @@ impl Ctrl {
     }
     /// Feeds a vehicle driving straight along y = offset at 25 m/s.
     fn feed(&self, t: f64, offset: f64) {
-        for (n, x) in [("X", 25.0 * t), ("Y", offset), ("psi", 0.0), ("vx", 25.0), ("vy", 0.0), ("r", 0.0)] {
+        for (n, x) in [
+            ("X", 25.0 * t),
+            ("Y", offset),
+            ("psi", 0.0),
+            ("vx", 25.0),
+            ("vy", 0.0),
+            ("r", 0.0),
+        ] {
             assert_eq!(self.set(n, x), 0);
         }
     }
@@ -65,9 +94,15 @@ impl Drop for Ctrl {
 
 #[test]
 fn golden_model_description() {
-    let golden = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/golden/PathController.xml"))
-        .expect("golden file (create with `cargo xtask golden`)");
-    assert!(model_description_xml() == golden, "PathController's interface changed: review and run `cargo xtask golden`");
+    let golden = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../modelDescription/golden/PathController.xml"
+    ))
+    .expect("golden file (create with `cargo xtask golden`)");
+    assert!(
+        model_description_xml() == golden,
+        "PathController's interface changed: review and run `cargo xtask golden`"
+    );
 }
 
 #[test]
@@ -77,7 +112,10 @@ fn synthesis_results_are_exposed_and_the_loop_steers_back() {
     assert_eq!(c.init(), fmi2Status_fmi2OK);
     let (gs, g) = (c.get("gamma_star"), c.get("gamma"));
     assert!(gs > 0.0 && gs.is_finite(), "gamma* {gs}");
-    assert!((g / gs - 2.5).abs() < 1e-6, "gamma = gamma_factor * gamma*: {g} vs {gs}");
+    assert!(
+        (g / gs - 2.5).abs() < 1e-6,
+        "gamma = gamma_factor * gamma*: {g} vs {gs}"
+    );
     assert!(c.get("lmi_max_eig") < 0.0, "verified LMIs");
     assert!(c.get("closed_loop_max_re") < 0.0, "verified closed loop");
     let k1_ey = c.get("K1_ey");
@@ -85,8 +123,16 @@ fn synthesis_results_are_exposed_and_the_loop_steers_back() {
     // A vehicle 0.5 m left of the straight lead-in of the DLC must be steered right (delta < 0).
     c.feed(0.0, 0.5);
     assert_eq!(fmi2DoStep(c.c, 0.0, 0.01, 1), 0);
-    assert!(c.get("e_y") > 0.49 && c.get("e_y") < 0.51, "e_y {}", c.get("e_y"));
-    assert!(c.get("delta_fb") < 0.0 && c.get("delta_cmd") < 0.0, "delta_fb {}", c.get("delta_fb"));
+    assert!(
+        c.get("e_y") > 0.49 && c.get("e_y") < 0.51,
+        "e_y {}",
+        c.get("e_y")
+    );
+    assert!(
+        c.get("delta_fb") < 0.0 && c.get("delta_cmd") < 0.0,
+        "delta_fb {}",
+        c.get("delta_fb")
+    );
     assert!((c.get("vx_ref") - 25.0).abs() < 1e-9);
 }
 
@@ -133,11 +179,17 @@ fn fmu_state_restores_into_another_instance_bit_exactly() {
     let mut n = 0usize;
     assert_eq!(unsafe { fmi2SerializedFMUstateSize(a.c, st, &mut n) }, 0);
     let mut bytes = vec![0 as fmi2Byte; n];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(a.c, st, bytes.as_mut_ptr(), n) }, 0);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(a.c, st, bytes.as_mut_ptr(), n) },
+        0
+    );
     assert_eq!(unsafe { fmi2FreeFMUstate(a.c, &mut st) }, 0);
     let b = Ctrl::new();
     let mut st2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(b.c, bytes.as_ptr(), n, &mut st2) }, 0);
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(b.c, bytes.as_ptr(), n, &mut st2) },
+        0
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(b.c, st2) }, 0);
     assert_eq!(unsafe { fmi2FreeFMUstate(b.c, &mut st2) }, 0);
     for i in 50..120 {

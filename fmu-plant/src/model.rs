@@ -14,8 +14,10 @@ pub struct PlantModel {
 /// The plant parameters from the FMU's parameter values.
 pub fn params_from(v: &Values) -> Result<PlantParams, String> {
     use PlantVar::*;
-    let mut p = PlantParams::default();
-    p.model = ModelKind::try_from(v.integer(Model)).map_err(|e| e.to_string())?;
+    let mut p = PlantParams {
+        model: ModelKind::try_from(v.integer(Model)).map_err(|e| e.to_string())?,
+        ..PlantParams::default()
+    };
     p.m = v.real(M);
     p.iz = v.real(Iz);
     p.lf = v.real(Lf);
@@ -108,12 +110,11 @@ impl CoSimModel for PlantModel {
     fn initialization_outputs(&mut self, values: &mut Values, _ctx: &Context<'_>) {
         // Outputs in initialization mode: the initial state of a plant built from the current
         // parameters (left at their previous values while the parameters are invalid).
-        if let Ok(p) = params_from(values) {
-            if let Ok(mut plant) = Plant::new(&p) {
-                if plant.preset_inputs(&inputs_from(values)).is_ok() {
-                    write_outputs(values, &plant.outputs());
-                }
-            }
+        if let Ok(p) = params_from(values)
+            && let Ok(mut plant) = Plant::new(&p)
+            && plant.preset_inputs(&inputs_from(values)).is_ok()
+        {
+            write_outputs(values, &plant.outputs());
         }
     }
 
@@ -125,7 +126,9 @@ impl CoSimModel for PlantModel {
         let p = params_from(values).map_err(ModelError::error)?;
         let mut plant = Plant::new(&p).map_err(|e| ModelError::error(e.to_string()))?;
         // Inputs given during initialization are the actuators' history (steady state).
-        plant.preset_inputs(&inputs_from(values)).map_err(|e| ModelError::error(e.to_string()))?;
+        plant
+            .preset_inputs(&inputs_from(values))
+            .map_err(|e| ModelError::error(e.to_string()))?;
         write_outputs(values, &plant.outputs());
         ctx.logger.log(
             fmi2::Status::Ok,

@@ -115,12 +115,12 @@ impl Scenario {
                 .and_then(|v| v.as_bool())
                 .unwrap_or(true),
         };
-        if let Some(c) = sc.get("coupling").and_then(|v| v.as_str()) {
-            if c != "gauss-seidel" {
-                return Err(format!(
-                    "[scenario] coupling = '{c}': this master runs gauss-seidel only"
-                ));
-            }
+        if let Some(c) = sc.get("coupling").and_then(|v| v.as_str())
+            && c != "gauss-seidel"
+        {
+            return Err(format!(
+                "[scenario] coupling = '{c}': this master runs gauss-seidel only"
+            ));
         }
         if !(s.step > 0.0 && s.duration > 0.0) {
             return Err(format!(

@@ -87,11 +87,11 @@ fn main() -> ExitCode {
                 traj.rows.len(),
                 t.elapsed().as_secs_f64()
             );
-            if let Some(o) = out {
-                if let Err(e) = std::fs::write(&o, traj.to_csv()) {
-                    eprintln!("pathfmu-master: writing {}: {e}", o.display());
-                    return ExitCode::FAILURE;
-                }
+            if let Some(o) = out
+                && let Err(e) = std::fs::write(&o, traj.to_csv())
+            {
+                eprintln!("pathfmu-master: writing {}: {e}", o.display());
+                return ExitCode::FAILURE;
             }
             ExitCode::SUCCESS
         }

@@ -60,6 +60,9 @@ impl std::error::Error for ModelInfoError {}
 impl ModelInfo {
     /// Builds the interface from handles: `declare(handle)` gives each handle's variable, and
     /// the value reference is set to the handle's index.
+    // The identity fields are plain data of the `fmiModelDescription` element; a builder would
+    // only rename them.
+    #[allow(clippy::too_many_arguments)]
     pub fn from_handles<H: Copy>(
         model_name: &'static str,
         model_identifier: &'static str,
@@ -122,10 +125,10 @@ impl ModelInfo {
                         return err(v, "start value outside [min, max]");
                     }
                 }
-                if let Start::Integer(x) = s {
-                    if !v.in_range(f64::from(*x)) {
-                        return err(v, "start value outside [min, max]");
-                    }
+                if let Start::Integer(x) = s
+                    && !v.in_range(f64::from(*x))
+                {
+                    return err(v, "start value outside [min, max]");
                 }
             }
             let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter)
@@ -146,15 +149,18 @@ impl ModelInfo {
             {
                 return err(v, "only Real variables can be continuous");
             }
-            if let Some(u) = v.unit {
-                if units::lookup(u).is_none() {
-                    return err(v, &format!("unit '{u}' missing from the unit table"));
-                }
+            if let Some(u) = v.unit
+                && units::lookup(u).is_none()
+            {
+                return err(v, &format!("unit '{u}' missing from the unit table"));
             }
-            if let (Some(lo), Some(hi)) = (v.min, v.max) {
-                if !(lo <= hi) {
-                    return err(v, "min > max");
-                }
+            if let (Some(lo), Some(hi)) = (v.min, v.max)
+                && !matches!(
+                    lo.partial_cmp(&hi),
+                    Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+                )
+            {
+                return err(v, "min > max");
             }
         }
         for c in &self.log_categories {

@@ -84,10 +84,10 @@ impl Xml {
 
 fn type_attrs(v: &Variable) -> Vec<(&'static str, String)> {
     let mut a = Vec::new();
-    if v.scalar_type == ScalarType::Real {
-        if let Some(u) = v.unit {
-            a.push(("unit", u.to_string()));
-        }
+    if v.scalar_type == ScalarType::Real
+        && let Some(u) = v.unit
+    {
+        a.push(("unit", u.to_string()));
     }
     if matches!(v.scalar_type, ScalarType::Real | ScalarType::Integer) {
         let f = |x: f64| {
