@@ -229,11 +229,7 @@ impl CoSimModel for ControllerModel {
         data: &[u8],
         ctx: &Context<'_>,
     ) -> Result<(), String> {
-        let mut at = 0;
-        let xs = f64s::read(data, &mut at)?;
-        if at != data.len() {
-            return Err("PathController state has trailing bytes".into());
-        }
+        let xs = f64s::read_exact(data)?;
         if !initialized {
             if !xs.is_empty() {
                 return Err("PathController state before initialization must be empty".into());

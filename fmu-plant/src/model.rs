@@ -175,11 +175,7 @@ impl CoSimModel for PlantModel {
         data: &[u8],
         _ctx: &Context<'_>,
     ) -> Result<(), String> {
-        let mut at = 0;
-        let xs = f64s::read(data, &mut at)?;
-        if at != data.len() {
-            return Err("VehiclePlant state has trailing bytes".into());
-        }
+        let xs = f64s::read_exact(data)?;
         if !initialized {
             if !xs.is_empty() {
                 return Err("VehiclePlant state before initialization must be empty".into());
