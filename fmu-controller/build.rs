@@ -1,5 +1,8 @@
-//! Links the FMU's cdylib with the FMI version script (only `fmi2*` symbols are exported) and
-//! marks it not unloadable (`-z nodelete`).
+//! Links the FMU's cdylib with the FMI version script (only `fmi2*` symbols are exported).
+//!
+//! The library is unloadable: `dlclose` of its last reference runs the unload hook of the export
+//! layer (which frees the interface the library built) and unmaps it, so importers that load and
+//! unload the FMU per run (fmpy's `simulate_fmu` extracts it anew each time) get everything back.
 fn main() {
     let dir = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
     let map = std::path::Path::new(&dir).join("../fmi2/exports.map");
@@ -8,8 +11,4 @@ fn main() {
         "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
         map.display()
     );
-    // Never unmapped by dlclose: importers (fmpy's freeLibrary, parameter sweeps) unload and
-    // reload FMUs while code of the binary may still be in use (OpenBLAS's worker threads in the
-    // controller, thread-local destructors of the Rust runtime).
-    println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
 }

@@ -12,9 +12,10 @@ Three kinds of cycle, each run ``--cycles`` times per FMU (``both`` = the first 
 - ``instantiate``: ``FMU2Slave`` load → ``fmi2Instantiate`` → ``fmi2FreeInstance`` → unload, with
   no step in between (a master that only inspects an FMU).
 
-"Unload" is fmpy's ``dlclose``; for binaries linked with ``-z nodelete`` it unmaps nothing, and a
-later load from the same path reuses the mapped copy, while ``simulate`` (a new extraction, so a
-new path, per call) maps a new copy every cycle.
+"Unload" is fmpy's ``dlclose``: it runs the FMU library's unload hook (which frees the interface
+the library built on its first instantiation) and unmaps the library, so ``simulate`` (a new
+extraction, hence a new path and a new library copy, per call) must come back to the same RSS
+as the other kinds.
 
 After every cycle Python's cyclic garbage collector runs (``gc.collect()``: fmpy's ``FMU2Slave``
 objects form reference cycles that would otherwise pile up until a rare full collection and look

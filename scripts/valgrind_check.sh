@@ -4,9 +4,9 @@
 # Runs the Rust master (pathfmu-master: loads PathController.fmu and VehiclePlant.fmu, steps them
 # Gauss-Seidel, frees and unloads them) under
 #   valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=99
-# and prints the memcheck summary. Exit status: 0 when valgrind reports no error (no invalid
-# read/write, no use of uninitialised values, no invalid free, 0 bytes definitely and indirectly
-# lost) and the master succeeded; 1 otherwise.
+# (no suppression file: valgrind's defaults only) and prints the memcheck summary. Exit status:
+# 0 when valgrind reports no error (no invalid read/write, no use of uninitialised values, no
+# invalid free, 0 bytes definitely and indirectly lost) and the master succeeded; 1 otherwise.
 #
 # usage: scripts/valgrind_check.sh [--scenario FILE] [--duration SECONDS] [--controller N]
 #                                  [--fmu-dir DIR] [--master BINARY] [--log FILE]
@@ -79,12 +79,12 @@ echo "== valgrind memcheck: $master ${args[*]}"
 set +e
 valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
   --errors-for-leak-kinds=definite,indirect --error-exitcode=99 --track-origins=yes \
-  --num-callers=30 --keep-debuginfo=yes --log-file="$log" "$master" "${args[@]}"
+  --num-callers=40 --keep-debuginfo=yes --log-file="$log" "$master" "${args[@]}"
 rc=$?
 set -e
 rows=$(($(wc -l < "$work/run.csv" 2>/dev/null || echo 1) - 1))
 echo "== master exit status $rc; $rows trajectory rows written"
-grep -E "ERROR SUMMARY|(definitely|indirectly|possibly) lost:|still reachable:|in use at exit:|All heap blocks were freed|Invalid (read|write|free)|uninitialised" "$log" \
+grep -E "ERROR SUMMARY|(definitely|indirectly|possibly) lost:|still reachable:|suppressed:|in use at exit:|All heap blocks were freed|Invalid (read|write|free)|uninitialised" "$log" \
   | sed -E 's/^==[0-9]+== //' || true
 if [ "$rc" -ne 0 ]; then
   echo "== valgrind reported errors or the master failed (status $rc); full log:"

@@ -9,13 +9,15 @@
 
 use crate::Status;
 use crate::fmu_state::{Clock, Snapshot};
+use crate::interface::Interface;
 use crate::logger::Logger;
-use crate::model::{CoSimModel, Context, Interface};
+use crate::model::{CoSimModel, Context};
 use crate::state_machine::{Function, MachineState};
 use crate::values::{Value, Values};
 use model_description::{ScalarType, Variable};
 use std::ffi::CString;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Longest string accepted by `fmi2SetString` (bytes).
 pub const MAX_STRING_LEN: usize = 1 << 16;
@@ -48,6 +50,8 @@ impl StatusKind {
 
 /// One FMU instance.
 pub struct Instance<M: CoSimModel> {
+    /// The FMU's interface (shared with the library's other instances).
+    iface: Arc<Interface>,
     /// Instance name from `fmi2Instantiate`.
     pub name: String,
     /// The instance's logger.
@@ -87,13 +91,19 @@ fn type_name(t: ScalarType) -> &'static str {
 }
 
 impl<M: CoSimModel> Instance<M> {
-    fn iface() -> &'static Interface {
-        M::interface()
+    /// The FMU's interface.
+    pub fn interface(&self) -> &Interface {
+        &self.iface
     }
 
     /// `fmi2Instantiate` after the ABI checks (type, GUID, name); `Err` is logged by the caller.
-    pub fn new(name: &str, logger: Logger, resource_dir: Option<PathBuf>) -> Result<Self, String> {
-        let values = Values::from_start(&Self::iface().info);
+    pub fn new(
+        iface: Arc<Interface>,
+        name: &str,
+        logger: Logger,
+        resource_dir: Option<PathBuf>,
+    ) -> Result<Self, String> {
+        let values = Values::from_start(&iface.info);
         let model = {
             let ctx = Context {
                 instance_name: name,
@@ -104,6 +114,7 @@ impl<M: CoSimModel> Instance<M> {
                 .inspect_err(|e| logger.error(&format!("fmi2Instantiate: {e}")))?
         };
         Ok(Instance {
+            iface,
             name: name.to_string(),
             logger,
             resource_dir,
@@ -263,7 +274,7 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(s) = self.check(Function::Reset) {
             return s;
         }
-        let values = Values::from_start(&Self::iface().info);
+        let values = Values::from_start(&self.iface.info);
         let model = match M::instantiate(&values, &self.ctx()) {
             Ok(m) => m,
             Err(e) => return self.fail(&format!("fmi2Reset: {e}")),
@@ -276,8 +287,8 @@ impl<M: CoSimModel> Instance<M> {
         Status::Ok
     }
 
-    fn variable(&self, f: Function, vr: u32, t: ScalarType) -> Result<&'static Variable, Status> {
-        match Self::iface().info.variable(vr) {
+    fn variable(&self, f: Function, vr: u32, t: ScalarType) -> Result<&Variable, Status> {
+        match self.iface.info.variable(vr) {
             None => Err(self.fail(&format!("{}: unknown value reference {vr}", f.c_name()))),
             Some(v) if v.scalar_type != t => Err(self.fail(&format!(
                 "{}: value reference {vr} ('{}') is a {}, not a {}",
@@ -412,7 +423,7 @@ impl<M: CoSimModel> Instance<M> {
                 SetValue::Boolean(b) => Value::Boolean(*b),
                 SetValue::Str(s) => Value::String((*s).to_string()),
             };
-            let var = &Self::iface().info.variables[vr as usize];
+            let var = &self.iface.info.variables[vr as usize];
             if initialized && var.causality == model_description::Causality::Parameter {
                 tunables.push(vr);
             }
@@ -425,7 +436,7 @@ impl<M: CoSimModel> Instance<M> {
             };
             if let Err(e) = self.model.tunable_changed(&self.values, vr, &ctx) {
                 self.values = before;
-                let name = &Self::iface().info.variables[vr as usize].name;
+                let name = &self.iface.info.variables[vr as usize].name;
                 return self.fail(&format!("{}: change of '{name}' rejected: {e}", f.c_name()));
             }
         }
@@ -477,7 +488,8 @@ impl<M: CoSimModel> Instance<M> {
             Ok(()) => {
                 // Never report a non-finite value with fmi2OK (the model has advanced, so this
                 // is an error of the computation, not a rejected argument).
-                let bad = Self::iface()
+                let bad = self
+                    .iface
                     .info
                     .variables
                     .iter()
@@ -534,7 +546,7 @@ impl<M: CoSimModel> Instance<M> {
         let mut model = Vec::new();
         self.model.save_state(&mut model);
         Ok(Snapshot {
-            guid: Self::iface().guid.clone(),
+            guid: self.iface.guid.clone(),
             machine: self.state,
             clock: self.clock,
             values: self.values.clone(),
@@ -547,14 +559,14 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(st) = self.check(Function::SetFMUstate) {
             return st;
         }
-        if s.guid != Self::iface().guid {
+        if s.guid != self.iface.guid {
             return self.fail(&format!(
                 "fmi2SetFMUstate: the state belongs to another FMU or version (GUID {}, expected {})",
                 s.guid,
-                Self::iface().guid
+                self.iface.guid
             ));
         }
-        if s.values.slots().len() != Self::iface().info.variables.len() {
+        if s.values.slots().len() != self.iface.info.variables.len() {
             return self.fail("fmi2SetFMUstate: the state does not match this FMU's variables");
         }
         let initialized = !matches!(

@@ -12,6 +12,7 @@
 pub mod abi;
 pub mod fmu_state;
 pub mod instance;
+pub mod interface;
 pub mod logger;
 pub mod model;
 pub mod state_machine;
@@ -19,8 +20,9 @@ pub mod uri;
 pub mod values;
 
 pub use fmi_sys::fmi2 as sys;
+pub use interface::{Interface, InterfaceCell};
 pub use logger::{Logger, STANDARD_LOG_CATEGORIES};
-pub use model::{CoSimModel, Context, Interface, ModelError};
+pub use model::{CoSimModel, Context, ModelError};
 pub use state_machine::{Function, MachineState};
 pub use values::{Value, Values};
 
@@ -79,6 +81,21 @@ macro_rules! export_fmi2 {
 
             type M = $model;
 
+            /// The interface of this loaded library, shared by its instances.
+            static INTERFACE: $crate::InterfaceCell = $crate::InterfaceCell::new();
+
+            /// Run by the dynamic loader when the library is unloaded (`dlclose` of the last
+            /// reference) or the process exits: releases the interface, so repeated
+            /// load/unload cycles of the FMU leave no memory behind.
+            #[cfg(target_os = "linux")]
+            #[used]
+            #[unsafe(link_section = ".fini_array")]
+            static FMI2_UNLOAD: extern "C" fn() = fmi2_unload;
+            #[cfg(target_os = "linux")]
+            extern "C" fn fmi2_unload() {
+                abi::unload(&INTERFACE)
+            }
+
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 abi::get_types_platform()
@@ -108,7 +125,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Component {
                 unsafe {
                     abi::instantiate::<M>(
-                        name, kind, guid, resources, functions, visible, logging_on,
+                        &INTERFACE, name, kind, guid, resources, functions, visible, logging_on,
                     )
                 }
             }

@@ -1,29 +1,11 @@
 //! What an FMU crate implements: a [`CoSimModel`] over its declaration.
 
 use crate::Status;
+pub use crate::interface::Interface;
 use crate::logger::Logger;
 use crate::values::Values;
 use model_description::ModelInfo;
 use std::path::Path;
-
-/// The static interface of an FMU with its derived GUID and XML, built once per process.
-pub struct Interface {
-    /// The declaration.
-    pub info: ModelInfo,
-    /// Interface-hash GUID (see `model_description::guid`).
-    pub guid: String,
-    /// The generated `modelDescription.xml`.
-    pub xml: String,
-}
-
-impl Interface {
-    /// Derives GUID and XML from the declaration.
-    pub fn new(info: ModelInfo) -> Self {
-        let guid = model_description::guid::interface_guid(&info);
-        let xml = model_description::xml::write(&info, &guid);
-        Interface { info, guid, xml }
-    }
-}
 
 /// What the model sees of its instance besides the values.
 pub struct Context<'a> {
@@ -77,8 +59,15 @@ impl ModelError {
 /// A Co-Simulation model. The export layer owns the [`Values`] (derived from the declaration)
 /// and calls these hooks at the matching points of the FMI call sequence.
 pub trait CoSimModel: Sized + Send + 'static {
-    /// The FMU's interface (build it once, e.g. in a `OnceLock`).
-    fn interface() -> &'static Interface;
+    /// The FMU's declaration, from which the layer derives variables, start values, XML and
+    /// GUID (once per loaded library; see [`InterfaceCell`](crate::interface::InterfaceCell)).
+    fn model_info() -> ModelInfo;
+
+    /// The interface derived from [`model_info`](Self::model_info), built anew on each call
+    /// (for tools and tests; the exported functions share one per loaded library).
+    fn interface() -> Interface {
+        Interface::new(Self::model_info())
+    }
 
     /// Creates the model at `fmi2Instantiate` and `fmi2Reset`; values are at their start values.
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String>;

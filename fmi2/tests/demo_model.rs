@@ -1,9 +1,8 @@
 //! A small demonstration model used by the export-layer tests: an integrator
 //! x' = k·u (+ optional deliberate panic), with parameters of every type.
 
-use fmi2::{CoSimModel, Context, Interface, ModelError, Values, fmu_state::f64s};
+use fmi2::{CoSimModel, Context, ModelError, Values, fmu_state::f64s};
 use model_description::{DefaultExperiment, ModelInfo, Variable};
-use std::sync::OnceLock;
 
 model_description::variables! {
     /// Demo variables.
@@ -60,33 +59,28 @@ pub struct Demo {
 }
 
 impl CoSimModel for Demo {
-    fn interface() -> &'static Interface {
-        static I: OnceLock<Interface> = OnceLock::new();
-        I.get_or_init(|| {
-            let mut cats = fmi2::STANDARD_LOG_CATEGORIES.to_vec();
-            cats.push(model_description::LogCategory {
-                name: "logDemo",
-                description: "demo",
-            });
-            Interface::new(
-                ModelInfo::from_handles(
-                    "Demo",
-                    "Demo",
-                    "Export-layer test model",
-                    "0.1",
-                    cats,
-                    DefaultExperiment {
-                        start_time: 0.0,
-                        stop_time: 1.0,
-                        tolerance: 1e-6,
-                        step_size: 0.1,
-                    },
-                    DemoVar::ALL,
-                    declare,
-                )
-                .expect("valid declaration"),
-            )
-        })
+    fn model_info() -> ModelInfo {
+        let mut cats = fmi2::STANDARD_LOG_CATEGORIES.to_vec();
+        cats.push(model_description::LogCategory {
+            name: "logDemo",
+            description: "demo",
+        });
+        ModelInfo::from_handles(
+            "Demo",
+            "Demo",
+            "Export-layer test model",
+            "0.1",
+            cats,
+            DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                tolerance: 1e-6,
+                step_size: 0.1,
+            },
+            DemoVar::ALL,
+            declare,
+        )
+        .expect("valid declaration")
     }
 
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String> {

@@ -516,6 +516,10 @@ pub fn variables() -> Vec<Variable> {
     vars
 }
 
+/// Communication step of the default experiment [s] (the controller's sample time in the paper's
+/// setup).
+pub const DEFAULT_STEP_SIZE: f64 = 0.01;
+
 /// The whole interface.
 pub fn model_info() -> ModelInfo {
     let mut cats = fmi2::STANDARD_LOG_CATEGORIES.to_vec();
@@ -528,7 +532,7 @@ pub fn model_info() -> ModelInfo {
         "Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines",
         env!("CARGO_PKG_VERSION"),
         cats,
-        DefaultExperiment { start_time: 0.0, stop_time: 12.0, tolerance: 1e-6, step_size: 0.01 },
+        DefaultExperiment { start_time: 0.0, stop_time: 12.0, tolerance: 1e-6, step_size: DEFAULT_STEP_SIZE },
         &idx,
         |i| vars[i].clone(),
     )

@@ -11,14 +11,14 @@
 //!   rebuilds the controller from the snapshot's parameters and its calculated gains (no new
 //!   synthesis), so a restored instance continues bit-identically.
 
-use crate::declaration::{CtrlVar, REAL_PARAMETERS, model_info, real_param_vr};
+use crate::declaration::{CtrlVar, DEFAULT_STEP_SIZE, REAL_PARAMETERS, model_info, real_param_vr};
 use control::gains::ScheduledGains;
 use control::lmi::{Formulation, SynthesisResult};
 use control::params::ControllerParams;
 use control::{Command, Measurement, Path, PathController};
 use fmi2::fmu_state::f64s;
-use fmi2::{CoSimModel, Context, Interface, ModelError, Status, Values};
-use std::sync::OnceLock;
+use fmi2::model_description::ModelInfo;
+use fmi2::{CoSimModel, Context, ModelError, Status, Values};
 
 /// PathController's model state.
 pub struct ControllerModel {
@@ -164,9 +164,8 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
 }
 
 impl CoSimModel for ControllerModel {
-    fn interface() -> &'static Interface {
-        static I: OnceLock<Interface> = OnceLock::new();
-        I.get_or_init(|| Interface::new(model_info()))
+    fn model_info() -> ModelInfo {
+        model_info()
     }
 
     fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
@@ -182,7 +181,7 @@ impl CoSimModel for ControllerModel {
         // Initial outputs: the command the first sample would give for the initial inputs (a
         // preview on a copy; the controller's state is untouched), so that masters reading the
         // outputs before the first doStep see a meaningful command.
-        let h = Self::interface().info.default_experiment.step_size;
+        let h = DEFAULT_STEP_SIZE;
         if let Ok(c) = ctrl.clone().step(&measurement(values), h) {
             write_command(values, &c);
         }

@@ -11,7 +11,12 @@ pub use model::PlantModel;
 
 fmi2::export_fmi2!(PlantModel);
 
+/// All Rust allocations of the FMU: the system allocator, except that the runtime's lazily
+/// created process-wide buffers live in library memory and go away with an unload.
+#[global_allocator]
+static ALLOCATOR: fmi2::abi::LibraryAllocator = fmi2::abi::LibraryAllocator;
+
 /// The generated `modelDescription.xml`.
-pub fn model_description_xml() -> &'static str {
-    &<PlantModel as fmi2::CoSimModel>::interface().xml
+pub fn model_description_xml() -> String {
+    <PlantModel as fmi2::CoSimModel>::interface().xml
 }

@@ -2,8 +2,8 @@
 
 use crate::declaration::{PlantVar, model_info};
 use fmi2::fmu_state::f64s;
-use fmi2::{CoSimModel, Context, Interface, ModelError, Values};
-use std::sync::OnceLock;
+use fmi2::model_description::ModelInfo;
+use fmi2::{CoSimModel, Context, ModelError, Values};
 use vehicle::{ModelKind, Plant, PlantInputs, PlantOutputs, PlantParams};
 
 /// VehiclePlant's model state: the plant once initialised.
@@ -98,9 +98,8 @@ pub fn write_outputs(v: &mut Values, o: &PlantOutputs) {
 }
 
 impl CoSimModel for PlantModel {
-    fn interface() -> &'static Interface {
-        static I: OnceLock<Interface> = OnceLock::new();
-        I.get_or_init(|| Interface::new(model_info()))
+    fn model_info() -> ModelInfo {
+        model_info()
     }
 
     fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {

@@ -27,14 +27,6 @@ CYCLES = int(os.environ.get("PATHFMU_SOAK_CYCLES", "100"))
 VALGRIND_SECONDS = os.environ.get("PATHFMU_VALGRIND_SECONDS", "1")
 REPO = pf.REPO_ROOT
 
-SIMULATE_LEAK_REASON = (
-    "bug: since the FMU binaries are linked with -z nodelete (commit 68f8ddb), dlclose never "
-    "unmaps them, and every simulate_fmu call extracts the FMU to a new directory, so each call "
-    "maps one more copy of the library that stays for the life of the process: RSS grows by "
-    "~0.55 MB (VehiclePlant) / ~2.1 MB (PathController) per call (and the deleted .so files keep "
-    "their disk space). Before 68f8ddb each unload leaked ~47 / ~61 KB of interface data instead")
-
-
 @pytest.fixture(scope="module")
 def infos(plant_info: pf.FmuInfo, controller_info: pf.FmuInfo) -> dict[str, pf.FmuInfo]:
     """Both FMUs by model identifier."""
@@ -58,10 +50,10 @@ def test_soak_completes_every_cycle(soaked: soak.SoakResult) -> None:
     assert soaked.cycles == CYCLES, soaked.line()
 
 
-def test_soak_rss_does_not_grow(soaked: soak.SoakResult, request: pytest.FixtureRequest) -> None:
-    """The RSS growth over the run stays within the bound of scripts/soak.py."""
-    if soaked.kind == "simulate":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=SIMULATE_LEAK_REASON))
+def test_soak_rss_does_not_grow(soaked: soak.SoakResult) -> None:
+    """The RSS growth over the run stays within the bound of scripts/soak.py: for ``simulate``
+    (a new extraction, hence a new library copy, per call) this holds only because each unload
+    really unmaps the library and frees what it allocated."""
     assert soaked.error is None, soaked.line()
     assert soaked.growth_kib <= soaked.limit_kib, soaked.line()
 
@@ -70,11 +62,54 @@ def test_soak_rss_does_not_grow(soaked: soak.SoakResult, request: pytest.Fixture
 def test_cycles_with_the_library_held_loaded_do_not_grow(infos: dict[str, pf.FmuInfo],
                                                          name: str) -> None:
     """The same FMU2Slave cycles with one extra handle keeping the library mapped: the instances
-    themselves (instantiate, initialise incl. synthesis, step, free) leave nothing behind. (Since
-    the binaries are linked with -z nodelete this is what every reload from the same path does.)"""
+    themselves (instantiate, initialise incl. synthesis, step, free) leave nothing behind, apart
+    from what the library builds once per load."""
     r = soak.soak(infos[name], "slave", CYCLES, keep_loaded=True)
     assert r.error is None, r.line()
     assert r.growth_kib <= r.limit_kib, r.line()
+
+
+def _mappings_under(directory: Path) -> list[str]:
+    """Lines of /proc/self/maps whose file lies under ``directory``."""
+    with open("/proc/self/maps", encoding="utf-8", errors="replace") as f:
+        return [line.strip() for line in f if str(directory) in line]
+
+
+def _thread_count() -> int:
+    return len(os.listdir("/proc/self/task"))
+
+
+@pytest.mark.parametrize("name", (pf.PLANT_NAME, pf.CONTROLLER_NAME))
+def test_unload_unmaps_the_library_and_leaves_no_thread(infos: dict[str, pf.FmuInfo], name: str,
+                                                          tmp_path: Path) -> None:
+    """Load → instantiate → initialise (the controller's LMI synthesis included) → step → free →
+    unload: while loaded the library is mapped from the extraction and has started no thread in
+    the importer's process (the controller links the single-threaded OpenBLAS); after fmpy's
+    unload (dlclose) nothing of it is mapped any more, and no thread is left."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    info = infos[name]
+    unzipdir = Path(extract(str(info.path), unzipdir=str(tmp_path / "fmu")))
+    threads = _thread_count()
+    assert _mappings_under(unzipdir) == []
+    fmu = FMU2Slave(guid=info.md.guid, unzipDirectory=str(unzipdir),
+                    modelIdentifier=info.md.coSimulation.modelIdentifier, instanceName="unload")
+    fmu.instantiate(loggingOn=False)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    ins = soak.inputs_of(info)
+    fmu.setReal([info.variables[n].valueReference for n in ins], list(ins.values()))
+    fmu.exitInitializationMode()
+    for k in range(5):
+        fmu.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+    loaded = _mappings_under(unzipdir)
+    assert any(line.endswith(".so") for line in loaded), loaded
+    assert _thread_count() == threads
+    fmu.terminate()
+    fmu.freeInstance()  # fmpy: fmi2FreeInstance, then dlclose
+    assert _mappings_under(unzipdir) == []
+    assert _thread_count() == threads
 
 
 def test_rss_measure_sees_a_deliberate_leak(plant_info: pf.FmuInfo) -> None:
@@ -129,12 +164,17 @@ def _master() -> Path | None:
 
 
 def parse_memcheck(text: str) -> dict[str, int]:
-    """The numbers of a memcheck summary: errors, bytes definitely/indirectly/possibly lost, the
+    """The numbers of a memcheck summary: errors, bytes definitely/indirectly/possibly lost and
+    suppressed, the
     number of definite/indirect loss records (each counts as one error with
     ``--errors-for-leak-kinds=definite,indirect``), and counts of invalid reads/writes/frees and
     uninitialised-value reports."""
     def bytes_of(kind: str) -> int:
         m = re.search(rf"{kind} lost: ([\d,]+) bytes", text)
+        return int(m.group(1).replace(",", "")) if m else 0
+
+    def bytes_of_suppressed() -> int:
+        m = re.search(r"suppressed: ([\d,]+) bytes", text)
         return int(m.group(1).replace(",", "")) if m else 0
 
     m = re.search(r"ERROR SUMMARY: ([\d,]+) errors", text)
@@ -145,6 +185,7 @@ def parse_memcheck(text: str) -> dict[str, int]:
         "definitely": bytes_of("definitely"),
         "indirectly": bytes_of("indirectly"),
         "possibly": bytes_of("possibly"),
+        "suppressed": bytes_of_suppressed(),
         "leak_records": len(re.findall(r"are (?:definitely|indirectly) lost in loss record", text)),
         "invalid": len(re.findall(r"Invalid (?:read|write|free)", text)),
         "uninitialised": len(re.findall(r"uninitialised", text)),
@@ -157,17 +198,18 @@ def test_parse_memcheck_reads_a_summary() -> None:
              "==1== All heap blocks were freed -- no leaks are possible\n"
              "==1== ERROR SUMMARY: 0 errors from 0 contexts (suppressed: 0 from 0)\n")
     assert parse_memcheck(clean) == {"errors": 0, "definitely": 0, "indirectly": 0, "possibly": 0,
-                                     "leak_records": 0, "invalid": 0, "uninitialised": 0,
+                                     "suppressed": 0, "leak_records": 0, "invalid": 0, "uninitialised": 0,
                                      "all_freed": 1}
     leaky = ("==1== Invalid read of size 8\n"
              "==1== 1,024 bytes in 2 blocks are definitely lost in loss record 2 of 2\n"
              "==1== 48 bytes in 1 blocks are indirectly lost in loss record 1 of 2\n"
              "==1==    definitely lost: 1,024 bytes in 2 blocks\n"
              "==1==    indirectly lost: 48 bytes in 1 blocks\n"
+             "==1==         suppressed: 1,024 bytes in 1 blocks\n"
              "==1== ERROR SUMMARY: 3 errors from 3 contexts (suppressed: 0 from 0)\n")
     r = parse_memcheck(leaky)
-    assert (r["errors"], r["definitely"], r["indirectly"], r["invalid"], r["leak_records"]) == \
-        (3, 1024, 48, 1, 2)
+    assert (r["errors"], r["definitely"], r["indirectly"], r["invalid"], r["leak_records"],
+            r["suppressed"]) == (3, 1024, 48, 1, 2, 1024)
     with pytest.raises(ValueError):
         parse_memcheck("no summary")
 
@@ -205,7 +247,9 @@ def test_valgrind_finds_no_invalid_access_and_the_run_completes(
 
 
 def test_valgrind_finds_no_leak(memcheck: tuple[dict[str, int], str, str]) -> None:
-    """0 bytes definitely and indirectly lost, hence no error at all."""
+    """0 bytes definitely and indirectly lost, hence no error at all, and nothing hidden by a
+    suppression (valgrind_check.sh uses none; valgrind's defaults must not hide pathfmu's)."""
     summary, text, _ = memcheck
     assert summary["definitely"] == 0 and summary["indirectly"] == 0, text
     assert summary["errors"] == 0, text
+    assert summary["suppressed"] == 0, text
