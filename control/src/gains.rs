@@ -34,7 +34,11 @@ impl ScheduledGains {
     /// The (vx, 1/vx) coordinates of vertex `i` (0-based) in the order of eq. (19).
     pub fn vertex(&self, i: usize) -> (f64, f64) {
         let v = if i < 2 { self.vx_min } else { self.vx_max };
-        let w = if i.is_multiple_of(2) { 1.0 / self.vx_min } else { 1.0 / self.vx_max };
+        let w = if i.is_multiple_of(2) {
+            1.0 / self.vx_min
+        } else {
+            1.0 / self.vx_max
+        };
         (v, w)
     }
 
@@ -74,7 +78,11 @@ impl ScheduledGains {
 
     /// δ_fb = Σ h_i(vx) K_i x (eq. 36).
     pub fn feedback(&self, vx: f64, x: &[f64; NX]) -> f64 {
-        self.gain(vx).iter().zip(x.iter()).map(|(g, xi)| g * xi).sum()
+        self.gain(vx)
+            .iter()
+            .zip(x.iter())
+            .map(|(g, xi)| g * xi)
+            .sum()
     }
 }
 
@@ -86,7 +94,12 @@ mod tests {
         ScheduledGains {
             vx_min: 5.0,
             vx_max: 30.0,
-            k: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]],
+            k: [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+            ],
         }
     }
 
