@@ -9,9 +9,11 @@ form the Rust code solves, so the Schur-complement manipulations are checked as 
     python scripts/lmi_cvxpy.py [--params JSON_OR_FILE] [--step2]   -> prints a JSON result
     python scripts/lmi_cvxpy.py --bench [--repeat N]                 -> timing table vs Rust
 
-Parameters (JSON object, all optional; same keys and defaults as control/examples/lmi_json.rs):
-m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
-w_weights (5), z_weights (3), u_weight, tie_stiffness.
+Parameters (JSON object, all optional; same keys as control/examples/lmi_json.rs): controller
+(1 or 2), m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
+w_weights (5), z_weights (3), u_weight, tie_stiffness. The design defaults are the FMU's: the start
+values that PathController declares (modelDescription/golden/PathController.xml, generated from
+the Rust ControllerParams defaults); controller 2 fixes m = m_nom and Iz = Iz_nom as the FMU does.
 """
 import argparse
 import itertools
@@ -20,24 +22,49 @@ import os
 import subprocess
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 import numpy as np
 
-DEFAULTS = dict(
-    m_min=1200.0, m_max=1600.0, iz_min=1081.0, iz_max=1900.0, lf=1.04, lr=1.87,
-    cf0=1.6e5, cr0=1.04e5, c_unc=0.3, vx_min=5.0, vx_max=30.0, gamma_factor=2.5,
+MARGIN = 1e-7
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MODEL_DESCRIPTION = os.path.join(REPO, "modelDescription", "golden", "PathController.xml")
+# Key here (and in lmi_json) -> PathController parameter whose start value is the default.
+FMU_PARAMETERS = dict(
+    m_min="m_min", m_max="m_max", iz_min="Iz_min", iz_max="Iz_max", lf="lf", lr="lr",
+    cf0="Cf0", cr0="Cr0", c_unc="C_unc", vx_min="vx_min", vx_max="vx_max",
+    gamma_factor="gamma_factor", m_nom="m_nom", iz_nom="Iz_nom",
+)
+# Library defaults of SynthesisOptions (not FMU parameters).
+OPTION_DEFAULTS = dict(
     w_weights=[1.0, 0.0, 1.0, 1.0, 0.0], z_weights=[1.0, 1.0, 0.1], u_weight=1.0,
     tie_stiffness=False,
 )
-MARGIN = 1e-7
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fmu_defaults(path=MODEL_DESCRIPTION):
+    """The design parameters' start values as PathController declares them."""
+    root = ET.parse(path).getroot()
+    start = {v.get("name"): v.find("Real").get("start")
+             for v in root.iter("ScalarVariable") if v.find("Real") is not None}
+    return {key: float(start[name]) for key, name in FMU_PARAMETERS.items()}
 
 
 def load_params(arg):
-    p = dict(DEFAULTS)
+    """Defaults (the FMU's controller-1 design) updated by a JSON object or file; key
+    `controller` = 2 selects the FMU's controller-2 design (m = m_nom, Iz = Iz_nom) before the
+    other keys apply."""
+    given = {}
     if arg:
         text = open(arg).read() if os.path.isfile(arg) else arg
-        p.update(json.loads(text))
+        given = json.loads(text)
+    p = fmu_defaults() | dict(OPTION_DEFAULTS)
+    controller = given.pop("controller", 1)
+    if controller == 2:
+        p.update(m_min=p["m_nom"], m_max=p["m_nom"], iz_min=p["iz_nom"], iz_max=p["iz_nom"])
+    elif controller != 1:
+        raise ValueError(f"controller = {controller} must be 1 or 2")
+    p.update(given)
     return p
 
 
@@ -154,7 +181,7 @@ def rust_example():
 
 
 def bench(repeat):
-    p = dict(DEFAULTS)
+    p = load_params(None)
     py1, py2 = [], []
     for _ in range(repeat):
         r = solve(p, step2=True)

@@ -1,5 +1,6 @@
-//! Synthesis time of the default design (issue 4, Performance: ≤ 20 ms, ≥ 10× faster than
-//! cvxpy + Clarabel on the same LMIs; compare with `python scripts/lmi_cvxpy.py --bench`).
+//! Synthesis time of the FMU's default designs of controllers 1 and 2 (issue 4, Performance:
+//! ≤ 20 ms, ≥ 10× faster than cvxpy + Clarabel on the same LMIs; compare with
+//! `python scripts/lmi_cvxpy.py --bench`).
 // `criterion_group!` generates an undocumented `pub fn`.
 #![allow(missing_docs)]
 
@@ -12,13 +13,7 @@ fn bench_synthesis(c: &mut Criterion) {
     c.bench_function("synthesize_default_vertex_exact", |b| {
         b.iter(|| synthesize(std::hint::black_box(&model), &opts).expect("synthesis"))
     });
-    let c2 = DesignModel {
-        m_min: 1400.0,
-        m_max: 1400.0,
-        iz_min: 1500.0,
-        iz_max: 1500.0,
-        ..model
-    };
+    let c2 = DesignModel::controller2();
     c.bench_function("synthesize_controller2_vertex_exact", |b| {
         b.iter(|| synthesize(std::hint::black_box(&c2), &opts).expect("synthesis"))
     });

@@ -1,13 +1,17 @@
 //! Runs the LMI synthesis for design parameters given as a flat JSON object and prints γ*, γ
 //! and the gains as JSON (used by tests/python/test_lmi_crosscheck.py).
 //!
-//! Usage: `cargo run -p control --example lmi_json -- '{"m_min": 1200, ...}' [--step1-only]`
-//! Keys (all optional, defaults of `DesignModel::default()` and `SynthesisOptions::default()`):
-//! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max, gamma_factor,
-//! w_weights (5 numbers), z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1),
-//! lmi_margin, tol, verbose (0/1), repeat (time n syntheses; prints time_min_s and time_median_s).
+//! Usage: `cargo run -p control --example lmi_json -- '{"m_min": 1200, ...}'`
+//! Keys (all optional): controller (1 or 2: the FMU's default design of that controller,
+//! `ControllerParams::default().design_model(..)`; default 1), then overrides of that design:
+//! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max; options (defaults of
+//! `ControllerParams::default().synthesis_options()`): gamma_factor, w_weights (5 numbers),
+//! z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1), lmi_margin, tol, verbose (0/1);
+//! repeat (time n syntheses; prints time_min_s and time_median_s).
+//! The output echoes the design model and gamma_factor actually used under `"design"`.
 
-use control::lmi::{DesignModel, Formulation, SynthesisOptions, synthesize};
+use control::lmi::{Formulation, synthesize};
+use control::{ControllerKind, ControllerParams};
 
 /// Minimal parser for a flat JSON object of numbers and arrays of numbers.
 fn parse(s: &str) -> Result<Vec<(String, Vec<f64>)>, String> {
@@ -57,12 +61,26 @@ fn main() {
         eprintln!("lmi_json: bad JSON: {e}");
         std::process::exit(2)
     });
-    let mut m = DesignModel::default();
-    let mut o = SynthesisOptions::default();
+    let defaults = ControllerParams::default();
+    let kind = match kv
+        .iter()
+        .find(|(k, _)| k == "controller")
+        .map(|(_, v)| v[0])
+    {
+        None | Some(1.0) => ControllerKind::Integrated,
+        Some(2.0) => ControllerKind::Comparison,
+        Some(c) => {
+            eprintln!("lmi_json: controller = {c} must be 1 or 2");
+            std::process::exit(2)
+        }
+    };
+    let mut m = defaults.design_model(kind);
+    let mut o = defaults.synthesis_options();
     let mut repeat = 1usize;
     for (k, v) in &kv {
         let x = v[0];
         match k.as_str() {
+            "controller" => {}
             "m_min" => m.m_min = x,
             "m_max" => m.m_max = x,
             "iz_min" => m.iz_min = x,
@@ -108,6 +126,21 @@ fn main() {
     } else {
         (times[0], times[times.len() / 2])
     };
+    let design = format!(
+        "{{\"m_min\": {:e}, \"m_max\": {:e}, \"iz_min\": {:e}, \"iz_max\": {:e}, \"lf\": {:e}, \"lr\": {:e}, \"cf0\": {:e}, \"cr0\": {:e}, \"c_unc\": {:e}, \"vx_min\": {:e}, \"vx_max\": {:e}, \"gamma_factor\": {:e}}}",
+        m.m_min,
+        m.m_max,
+        m.iz_min,
+        m.iz_max,
+        m.lf,
+        m.lr,
+        m.cf0,
+        m.cr0,
+        m.c_unc,
+        m.vx_min,
+        m.vx_max,
+        o.gamma_factor
+    );
     match result {
         Ok(r) => {
             let k: Vec<String> = r
@@ -117,7 +150,7 @@ fn main() {
                 .map(|row| format!("[{}]", row.map(|v| format!("{v:.10e}")).join(", ")))
                 .collect();
             println!(
-                "{{\"ok\": true, \"time_min_s\": {t_min:.6}, \"time_median_s\": {t_med:.6}, \"gamma_star\": {:.10e}, \"gamma\": {:.10e}, \"status\": \"{}\", \"iterations\": {}, \"solve_time_s\": {:.6}, \"lmi_max_eig\": {:.6e}, \"closed_loop_max_re\": {:.6e}, \"actuator_max_re\": {:.6e}, \"K\": [{}]}}",
+                "{{\"ok\": true, \"design\": {design}, \"time_min_s\": {t_min:.6}, \"time_median_s\": {t_med:.6}, \"gamma_star\": {:.10e}, \"gamma\": {:.10e}, \"status\": \"{}\", \"iterations\": {}, \"solve_time_s\": {:.6}, \"lmi_max_eig\": {:.6e}, \"closed_loop_max_re\": {:.6e}, \"actuator_max_re\": {:.6e}, \"K\": [{}]}}",
                 r.gamma_star,
                 r.gamma,
                 r.status,
@@ -131,7 +164,7 @@ fn main() {
         }
         Err(e) => {
             println!(
-                "{{\"ok\": false, \"error\": \"{}\"}}",
+                "{{\"ok\": false, \"design\": {design}, \"error\": \"{}\"}}",
                 e.to_string().replace('"', "'")
             );
         }

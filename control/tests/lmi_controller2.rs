@@ -1,21 +1,29 @@
 //! Controller 2 of the paper: the same synthesis with m and Iz fixed at nominal values (only
-//! cornering-stiffness uncertainty): degenerate intervals must work.
+//! cornering-stiffness uncertainty): degenerate intervals must work. The design is the FMU's
+//! (`ControllerParams::default()` with `controller = 2`).
 
 use control::lmi::{DesignModel, SynthesisOptions, synthesize};
 
 fn controller2() -> DesignModel {
-    DesignModel {
-        m_min: 1200.0,
-        m_max: 1200.0,
-        iz_min: 1081.0,
-        iz_max: 1081.0,
-        ..Default::default()
-    }
+    DesignModel::controller2()
 }
 
 #[test]
 fn degenerate_mass_and_inertia_intervals_synthesise() {
     let r = synthesize(&controller2(), &SynthesisOptions::default()).expect("controller 2");
+    // docs/controller.md §3.8: γ* and the γ certified after relaxing f to 2.5·1.25³ for the
+    // actuator; |x − reference| ≤ 1e-4·reference (references given to 5 digits).
+    for (what, x, reference) in [("γ*", r.gamma_star, 1.2884), ("γ", r.gamma, 6.2911)] {
+        assert!(
+            (x - reference).abs() <= 1e-4 * reference,
+            "{what} = {x}, expected {reference}"
+        );
+    }
+    assert!(
+        (r.gamma / r.gamma_star - 2.5 * 1.25f64.powi(3)).abs() < 1e-9,
+        "f = {}",
+        r.gamma / r.gamma_star
+    );
     assert_eq!(
         r.verification.lmi_count, 16,
         "4 speed vertices × 4 stiffness corners"

@@ -1,5 +1,6 @@
-//! Reference synthesis (default design, VertexExact, errata 11–13): verified, sane gains,
-//! closed loop stable on an independent frozen grid and with the plant's steering actuator.
+//! Reference synthesis (the FMU's default design of controller 1, VertexExact, errata 11–13):
+//! verified, sane gains, closed loop stable on an independent frozen grid and with the plant's
+//! steering actuator.
 
 use control::lmi::{
     ActuatorModel, DesignModel, Params, SynthesisError, SynthesisOptions, actuator_margin,
@@ -14,16 +15,24 @@ fn max_re(m: DMatrix<f64>) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// |x − reference| ≤ 1e-4·|reference|: the solver stops at 1e-7 gaps, and the references are
+/// given to 5 significant digits.
+fn assert_close(what: &str, x: f64, reference: f64) {
+    assert!(
+        (x - reference).abs() <= 1e-4 * reference.abs(),
+        "{what} = {x}, expected {reference}"
+    );
+}
+
 #[test]
 fn default_design_is_verified_with_sane_gains() {
+    // The FMU's controller-1 design (`ControllerParams::default()`).
     let model = DesignModel::default();
     let r = synthesize(&model, &SynthesisOptions::default()).expect("default synthesis");
-    // γ* of the re-weighted problem (cross-checked against cvxpy in tests/python).
-    assert!(
-        r.gamma_star > 1.0 && r.gamma_star < 5.0,
-        "γ* = {}",
-        r.gamma_star
-    );
+    // γ* of the re-weighted problem (cross-checked against cvxpy in tests/python) and the
+    // certified γ = 2.5·γ* (docs/controller.md §3.8).
+    assert_close("γ*", r.gamma_star, 2.4606);
+    assert_close("γ", r.gamma, 6.1515);
     // The default f = 2.5 passes the actuator check without relaxation.
     assert!(
         (r.gamma / r.gamma_star - 2.5).abs() < 1e-12,

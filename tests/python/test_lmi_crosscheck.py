@@ -1,5 +1,7 @@
 """Cross-check of the Rust LMI synthesis (control/src/lmi, VertexExact) against an independent
-cvxpy + Clarabel formulation (scripts/lmi_cvxpy.py): the same γ* within a relative 1e-3.
+cvxpy + Clarabel formulation (scripts/lmi_cvxpy.py): the same γ* within a relative 1e-3, for the
+FMU's default designs of controllers 1 and 2 and two variants of them. Each case checks first
+that both sides got the same design parameters (the Rust example echoes its own).
 
 The Rust side solves the reduced 8x8 form (γ² moved onto the output block, zero-weight
 disturbance columns dropped, problem scaling, errata 13); the Python side solves the full
@@ -44,7 +46,7 @@ def run_rust(exe, params):
 
 CASES = {
     "default": {},
-    "controller2": {"m_min": 1200.0, "m_max": 1200.0, "iz_min": 1081.0, "iz_max": 1081.0},
+    "controller2": {"controller": 2},
     "tied_stiffness_narrow_speed": {"tie_stiffness": True, "vx_min": 10.0, "vx_max": 25.0},
     "other_vehicle": {"m_min": 1500.0, "m_max": 2100.0, "iz_min": 2200.0, "iz_max": 3300.0,
                       "lf": 1.3, "lr": 1.6, "cf0": 1.2e5, "cr0": 1.3e5, "c_unc": 0.2},
@@ -56,7 +58,10 @@ def test_gamma_star_agrees_with_cvxpy(name, lmi_cvxpy, rust_exe):
     params = CASES[name]
     rs = run_rust(rust_exe, params)
     assert rs["ok"], rs
-    py = lmi_cvxpy.solve(lmi_cvxpy.load_params(json.dumps(params)))
+    p = lmi_cvxpy.load_params(json.dumps(params))
+    # Both sides solve the same design: the FMU's defaults with the case's overrides.
+    assert {k: p[k] for k in rs["design"]} == rs["design"], (p, rs["design"])
+    py = lmi_cvxpy.solve(p)
     # Unscaled physical units (deliberately, to stay independent) can end "optimal_inaccurate".
     assert py["status"] in ("optimal", "optimal_inaccurate"), py
     assert abs(rs["gamma_star"] - py["gamma_star"]) <= GAMMA_RTOL * py["gamma_star"], (rs["gamma_star"], py["gamma_star"])
@@ -66,7 +71,9 @@ def test_gamma_star_agrees_with_cvxpy(name, lmi_cvxpy, rust_exe):
 
 def test_default_gains_agree_with_cvxpy_step2(lmi_cvxpy, rust_exe):
     rs = run_rust(rust_exe, {})
-    py = lmi_cvxpy.solve(lmi_cvxpy.load_params(None), step2=True)
+    p = lmi_cvxpy.load_params(None)
+    assert {k: p[k] for k in rs["design"]} == rs["design"], (p, rs["design"])
+    py = lmi_cvxpy.solve(p, step2=True)
     assert py["step2_status"] == "optimal", py
     k_rs, k_py = np.array(rs["K"]), np.array(py["K"])
     scale = np.abs(k_py).max()

@@ -5,6 +5,7 @@
 use nalgebra::{DMatrix, SMatrix};
 
 use super::SynthesisError;
+use crate::params::{ControllerKind, ControllerParams};
 
 /// Error-model state dimension: x = [e_y, Δψ, v_y, r] (eq. 13).
 pub const NX: usize = 4;
@@ -44,22 +45,21 @@ pub struct DesignModel {
 }
 
 impl Default for DesignModel {
-    /// A C-class passenger car (L = 2.91 m) with the paper's uncertainty ranges: m ∈ [1200, 1600] kg,
-    /// Iz ∈ [1081, 1900] kg·m², ±30 % cornering stiffness, vx ∈ [5, 30] m/s.
+    /// The FMU's own design, controller 1: [`ControllerParams::default`] through
+    /// [`ControllerParams::design_model`] (the C-class plant's lf, lr, Cf0, Cr0 with the paper's
+    /// ranges m ∈ [1200, 1600] kg, Iz ∈ [1081, 1900] kg·m², ±30 % cornering stiffness,
+    /// vx ∈ [5, 30] m/s). The design values have no second set of defaults here.
     fn default() -> Self {
-        Self {
-            m_min: 1200.0,
-            m_max: 1600.0,
-            iz_min: 1081.0,
-            iz_max: 1900.0,
-            lf: 1.04,
-            lr: 1.87,
-            cf0: 1.6e5,
-            cr0: 1.04e5,
-            c_unc: 0.3,
-            vx_min: 5.0,
-            vx_max: 30.0,
-        }
+        ControllerParams::default().design_model(ControllerKind::Integrated)
+    }
+}
+
+impl DesignModel {
+    /// The FMU's default design of controller 2 (the paper's comparison): m = m_nom and
+    /// Iz = Iz_nom fixed, only the cornering stiffnesses uncertain
+    /// ([`ControllerParams::design_model`] with [`ControllerKind::Comparison`]).
+    pub fn controller2() -> Self {
+        ControllerParams::default().design_model(ControllerKind::Comparison)
     }
 }
 

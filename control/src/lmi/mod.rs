@@ -20,7 +20,7 @@
 //!   feedforward (Sect. 3.1), and together they largely cancel; treating them as independent
 //!   unknown disturbances only makes γ* large and the gains large;
 //! * weight v_y lightly (`z_weights = [1, 1, 0.1]`) and add a control-effort output 1·δ_fb
-//!   (`u_weight = 1`). γ* ≈ 2.39 for the default design. Like any H∞ state-feedback optimum it
+//!   (`u_weight = 1`). γ* ≈ 2.46 for the FMU's defaults. Like any H∞ state-feedback optimum it
 //!   is approached with Q tending to singular, so the step-1 gains are huge (10³–10⁴) and unused;
 //! * step 2 (γ = f·γ*, minimum gain energy) with `gamma_factor = 2.5`. With f = 1.3 the gains
 //!   have |K_Δψ| ≈ 3.5 rad/rad and the loop with the plant's 0.1 s steering lag + 0.05 s dead time
