@@ -410,12 +410,13 @@ impl ControllerParams {
             p.vx_max > p.vx_min,
             &format!("must be > vx_min = {}", p.vx_min),
         )?;
-        check(
-            "gamma_factor",
-            p.gamma_factor,
-            p.gamma_factor >= 1.0,
-            "must be ≥ 1",
-        )?;
+        if let Err(requirement) = p.synthesis_options().check_gamma_factor() {
+            return Err(ParamError {
+                name: "gamma_factor",
+                value: p.gamma_factor,
+                requirement,
+            });
+        }
         check(
             "t_preview",
             p.t_preview,
@@ -659,6 +660,42 @@ mod tests {
             .validate()
             .unwrap_err();
         assert_eq!(e.name, "Fx_min");
+    }
+
+    #[test]
+    fn gamma_factor_is_checked_once_with_the_synthesis_rule() {
+        let d = ControllerParams::default();
+        for f in [1.0, 0.5, 25.0, f64::NAN] {
+            let p = ControllerParams {
+                gamma_factor: f,
+                ..d
+            };
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.name, "gamma_factor");
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "parameter gamma_factor = {f}: must be > 1 and ≤ max_gamma_factor = 20 \
+                     (γ = gamma_factor·γ*, errata 12)"
+                )
+            );
+            // The synthesis applies the same rule with the same words.
+            let s = crate::lmi::synthesize(
+                &p.design_model(ControllerKind::Integrated),
+                &p.synthesis_options(),
+            )
+            .unwrap_err()
+            .to_string();
+            assert!(s.ends_with(&e.requirement), "{s}");
+        }
+        for f in [1.01, 2.5, 20.0] {
+            ControllerParams {
+                gamma_factor: f,
+                ..d
+            }
+            .validate()
+            .unwrap();
+        }
     }
 
     #[test]

@@ -81,7 +81,26 @@ fn bad_options_are_rejected() {
             gamma_factor: 1.0,
             ..Default::default()
         },
-        "gamma_factor",
+        "gamma_factor = 1 must be > 1 and ≤ max_gamma_factor = 20",
+    );
+    expect_invalid(
+        d,
+        SynthesisOptions {
+            gamma_factor: 8.0,
+            max_gamma_factor: 5.0,
+            ..Default::default()
+        },
+        "gamma_factor = 8 must be > 1 and ≤ max_gamma_factor = 5",
+    );
+    // Without the relaxation there is no upper limit.
+    expect_invalid(
+        d,
+        SynthesisOptions {
+            gamma_factor: f64::INFINITY,
+            relax_for_actuator: false,
+            ..Default::default()
+        },
+        "gamma_factor = inf must be > 1 (",
     );
     expect_invalid(
         d,

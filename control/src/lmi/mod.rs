@@ -100,7 +100,8 @@ impl Default for ActuatorModel {
 pub struct SynthesisOptions {
     /// LMI formulation.
     pub formulation: Formulation,
-    /// f in γ = f·γ* for the gain-energy step (errata 12) [-], > 1.
+    /// f in γ = f·γ* for the gain-energy step (errata 12) [-]; the rule is
+    /// [`SynthesisOptions::check_gamma_factor`].
     pub gamma_factor: f64,
     /// Maximum interior-point iterations per solve.
     pub max_iter: u32,
@@ -231,8 +232,11 @@ impl std::error::Error for SynthesisError {}
 impl SynthesisOptions {
     fn validate(&self) -> Result<(), SynthesisError> {
         let bad = |m: String| Err(SynthesisError::InvalidParameters(m));
-        if !(self.gamma_factor.is_finite() && self.gamma_factor > 1.0) {
-            return bad(format!("gamma_factor = {} must be > 1", self.gamma_factor));
+        if let Err(requirement) = self.check_gamma_factor() {
+            return bad(format!(
+                "gamma_factor = {} {requirement}",
+                self.gamma_factor
+            ));
         }
         if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1e-2) {
             return bad(format!("tol = {} must be in (0, 1e-2)", self.tol));
@@ -257,14 +261,6 @@ impl SynthesisOptions {
                 self.z_weights, self.u_weight, self.w_weights
             ));
         }
-        if self.relax_for_actuator
-            && (self.max_gamma_factor.is_nan() || self.max_gamma_factor < self.gamma_factor)
-        {
-            return bad(format!(
-                "max_gamma_factor = {} must be ≥ gamma_factor = {}",
-                self.max_gamma_factor, self.gamma_factor
-            ));
-        }
         if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
             return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
         }
@@ -279,6 +275,25 @@ impl SynthesisOptions {
             ));
         }
         Ok(())
+    }
+
+    /// The one check of `gamma_factor` (used by the synthesis and by
+    /// [`crate::ControllerParams::validate`]): f must be finite and > 1 (γ = f·γ* strictly above
+    /// the optimum, where step 2 is strictly feasible), and with `relax_for_actuator` at most
+    /// `max_gamma_factor`, the largest f the relaxation may reach. `Err` holds the requirement
+    /// ("must be …") for the caller's message.
+    pub fn check_gamma_factor(&self) -> Result<(), String> {
+        let f = self.gamma_factor;
+        let ok =
+            f.is_finite() && f > 1.0 && (!self.relax_for_actuator || f <= self.max_gamma_factor);
+        match (ok, self.relax_for_actuator) {
+            (true, _) => Ok(()),
+            (false, true) => Err(format!(
+                "must be > 1 and ≤ max_gamma_factor = {} (γ = gamma_factor·γ*, errata 12)",
+                self.max_gamma_factor
+            )),
+            (false, false) => Err("must be > 1 (γ = gamma_factor·γ*, errata 12)".into()),
+        }
     }
 
     pub(crate) fn settings(&self) -> SolveSettings {
