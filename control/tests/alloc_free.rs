@@ -5,9 +5,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use control::gains::ScheduledGains;
-use control::path::dlc;
-use control::{ControllerParams, Measurement, PathController};
+use control::Measurement;
+
+mod support;
 
 struct Counting;
 
@@ -48,32 +48,8 @@ fn step_save_restore_do_not_allocate() {
     let n0 = allocs();
     std::hint::black_box(Vec::<u64>::with_capacity(8));
     assert!(allocs() > n0);
-    let gains = ScheduledGains {
-        vx_min: 5.0,
-        vx_max: 30.0,
-        k: [[-0.05, -0.6, -0.01, -0.05]; 4],
-    };
     for kind in 1..=4 {
-        let p = ControllerParams {
-            controller: kind,
-            ..ControllerParams::default()
-        };
-        let mut c = PathController::new(p, dlc(), Some(gains)).unwrap();
-        let path = c.path().clone();
-        let meas: Vec<Measurement> = (0..400)
-            .map(|i| {
-                let s = 50.0 + 0.25 * i as f64;
-                let (x, y) = path.point_at(s);
-                Measurement {
-                    x,
-                    y: y + 0.2,
-                    psi: path.heading_at(s),
-                    vx: 24.0,
-                    vy: 0.1,
-                    r: 0.02,
-                }
-            })
-            .collect();
+        let (mut c, meas) = support::dlc_setup(kind, 400);
         let mut saved = Vec::with_capacity(64);
         let before = allocs();
         // The first step (global projection, forward pass of the speed profile) included.

@@ -1,0 +1,42 @@
+//! Closed-loop step setup shared by `tests/alloc_free.rs` and `benches/controller.rs` (included
+//! there with `#[path]`): a controller on the `dlc` path and measurements of a vehicle moving
+//! along it with a small offset.
+
+use control::gains::ScheduledGains;
+use control::path::dlc;
+use control::{ControllerParams, Measurement, PathController};
+
+/// Fixed vertex gains for controllers 1 and 2 (no synthesis; the gains do not change the step's
+/// cost or its allocations).
+pub const TEST_GAINS: ScheduledGains = ScheduledGains {
+    vx_min: 5.0,
+    vx_max: 30.0,
+    k: [[-0.05, -0.6, -0.01, -0.05]; 4],
+};
+
+/// Controller `kind` (1..=4, FMU defaults otherwise) on the `dlc` path with [`TEST_GAINS`], and
+/// `n` measurements 0.25 m apart from s = 50 m on: 0.1 m left of the path, 0.01 rad heading
+/// error, vx = 24.8 m/s, vy = 0.1 m/s, r = 0.05 rad/s.
+pub fn dlc_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
+    let p = ControllerParams {
+        controller: kind,
+        ..ControllerParams::default()
+    };
+    let ctrl = PathController::new(p, dlc(), Some(TEST_GAINS)).unwrap();
+    let path = ctrl.path();
+    let meas = (0..n)
+        .map(|i| {
+            let s = 50.0 + 0.25 * i as f64;
+            let (x, y) = path.point_at(s);
+            Measurement {
+                x,
+                y: y + 0.1,
+                psi: path.heading_at(s) + 0.01,
+                vx: 24.8,
+                vy: 0.1,
+                r: 0.05,
+            }
+        })
+        .collect();
+    (ctrl, meas)
+}
