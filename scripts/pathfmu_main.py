@@ -20,7 +20,7 @@ from typing import Sequence
 
 import pathfmu_fmu as pf
 import pathfmu_report as report
-from pathfmu_run import ProgressBar, RunRecord, apply_sets, run_scenario, write_outputs
+from pathfmu_run import RunRecord, apply_sets, progress_bar, run_scenario, write_outputs
 from pathfmu_scenario import ScenarioError, resolve_scenario
 
 
@@ -50,7 +50,7 @@ def run_sensitivity(results: Path, scenarios: Sequence[str], progress: bool = Tr
             base = apply_sets(resolve_scenario(name), sets)
             for c in controllers:
                 sc = base.with_overrides(controller=c)
-                bar = ProgressBar(f"{key}: {name} ctrl{c}") if progress else None
+                bar = progress_bar(f"{key}: {name} ctrl{c}", "auto" if progress else "off")
                 rec = run_scenario(sc, progress=bar, plant_info=plant_info, controller_info=controller_info)
                 write_outputs(rec, out)
 
@@ -89,7 +89,7 @@ def run_all(results: Path, scenarios: Sequence[str], controllers: Sequence[int] 
         base = resolve_scenario(name)
         for c in chosen:
             sc = base.with_overrides(controller=c)
-            bar = ProgressBar(f"{name} ctrl{c}") if progress else None
+            bar = progress_bar(f"{name} ctrl{c}", "auto" if progress else "off")
             rec = run_scenario(sc, progress=bar, plant_info=plant_info, controller_info=controller_info)
             write_outputs(rec, results)
             if rec.result.error:
@@ -104,7 +104,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--results", type=Path, default=pf.REPO_ROOT / "results", help="output directory (default %(default)s)")
     parser.add_argument("--scenarios", nargs="+", default=["dlc", "ramp"], help="scenarios to run (default dlc ramp)")
     parser.add_argument("--controllers", nargs="+", type=int, help="controllers (default: all the FMU offers among 1-4)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+    parser.add_argument("--no-progress", action="store_true",
+                        help="no progress bars (default: bars on stderr when it is a terminal)")
     parser.add_argument("--no-sensitivity", action="store_true",
                         help="skip the single-change variants of the report's sensitivity table")
     args = parser.parse_args(argv)

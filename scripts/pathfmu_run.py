@@ -62,6 +62,20 @@ class ProgressBar:
         self.stream.flush()
 
 
+def progress_bar(label: str, mode: str = "auto", stream: TextIO | None = None) -> ProgressBar | None:
+    """The progress bar of one run, or None for no bar.
+
+    ``mode`` is "on" (always, e.g. to force it into a log), "off" (never) or "auto": only when
+    the stream it is drawn on (default stderr) is a terminal, so redirected or captured output
+    gets no carriage-return updates."""
+    stream = sys.stderr if stream is None else stream
+    if mode not in ("auto", "on", "off"):
+        raise ValueError(f"progress mode {mode!r} must be auto, on or off")
+    isatty = getattr(stream, "isatty", None)
+    show = mode == "on" or (mode == "auto" and callable(isatty) and isatty())
+    return ProgressBar(label, stream=stream) if show else None
+
+
 @dataclass
 class RunRecord:
     """Everything one run produced."""
@@ -272,8 +286,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         scenario = apply_sets(resolve_scenario(args.scenario), args.sets)
         scenario = scenario.with_overrides(controller=args.controller, step=args.step, duration=args.duration,
                                            coupling=args.coupling, corridor=args.corridor)
-        show = args.progress == "on" or (args.progress == "auto" and sys.stderr.isatty())
-        bar = ProgressBar(f"{scenario.name} ctrl{scenario.controller}") if show else None
+        bar = progress_bar(f"{scenario.name} ctrl{scenario.controller}", args.progress)
         record = run_scenario(scenario, fmu_dir=args.fmu_dir, progress=bar)
     except (ScenarioError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
