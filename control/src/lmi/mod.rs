@@ -43,6 +43,28 @@
 //!   wall. The target of ≤ 20 ms is **not** met: the time is clarabel's direct KKT
 //!   factorisation and its per-cone eigen-decompositions (profiled), not problem assembly or
 //!   verification. See `benches/synthesis.rs` and `scripts/lmi_cvxpy.py --bench`.
+//! * Speed-ups measured and **not** adopted (FMU defaults, release build, CPU time of the
+//!   `lmi_json` example with `"repeat": 10`, two runs each: controller 1 0.30–0.42 s,
+//!   controller 2 0.18–0.21 s per synthesis today; `perf`: QDLDL solves 19 %, factorisation
+//!   18 %, KKT mat-vec of the iterative refinement 13 %, `dsterf` 4 %). The criterion was the
+//!   same solution: γ* and K within 1e-4 relative of today's values.
+//!   - Step 1 with the output block Ẑ_i = CQ̂ + DĤ_i, which is the same for all corners of a
+//!     speed vertex, lifted into one slack X_i ⪰ Ẑ_iᵀẐ_i/(γ² − ε) per speed vertex (an exact
+//!     reformulation: 4×4 corner cones instead of 8×8): controller 1 0.22–0.24 s instead of
+//!     0.30–0.32 s CPU, γ* within 1.2e-7; but step 2 then ends `Solved` where today it stalls
+//!     at `AlmostSolved` one iteration earlier (gap 7e-7), which moves the smallest gain
+//!     entries by up to 3e-3 (controller 2: γ* 1.5e-4, K up to 3e-2). Today's gains are not
+//!     converged to 1e-4 themselves: `tol` 1e-8 alone moves controller 2's γ* by 5e-5 and its
+//!     K by up to 3e-2, static regularisation off moves its γ* by 3.8e-3.
+//!   - The same lifting in step 2: with clarabel's static regularisation the primal residual
+//!     stalls at ≈ 1e-7 and the rebuilt LMIs fail (+4e-7); without it controller 1 converges
+//!     but controller 2 ends in `NumericalError`.
+//!   - Two of controller 1's 16 corners are redundant: the LMI is affine in
+//!     (Cf/m, Cr/m, Cf/Iz, Cr/Iz), and (Cf−, Cr−, m_min, Iz_min) and (Cf+, Cr+, m_max, Iz_max)
+//!     lie in the convex hull of the other 14 corners' images (checked with an LP), because
+//!     Cf± and Cr± share the relative spread C_unc. Not used: at most 12 % fewer cones, and
+//!     dropping constraints changes the central path, hence the last digits of K, like the
+//!     lifting.
 
 mod blas_threads;
 mod design_model;
