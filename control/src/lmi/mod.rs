@@ -20,7 +20,7 @@
 //!   feedforward (Sect. 3.1), and together they largely cancel; treating them as independent
 //!   unknown disturbances only makes γ* large and the gains large;
 //! * weight v_y lightly (`z_weights = [1, 1, 0.1]`) and add a control-effort output 1·δ_fb
-//!   (`u_weight = 1`). γ* ≈ 2.39 for the default design. Like any H∞ state-feedback optimum it
+//!   (`u_weight = 1`). γ* ≈ 2.46 for the FMU's defaults. Like any H∞ state-feedback optimum it
 //!   is approached with Q tending to singular, so the step-1 gains are huge (10³–10⁴) and unused;
 //! * step 2 (γ = f·γ*, minimum gain energy) with `gamma_factor = 2.5`. With f = 1.3 the gains
 //!   have |K_Δψ| ≈ 3.5 rad/rad and the loop with the plant's 0.1 s steering lag + 0.05 s dead time
@@ -43,6 +43,28 @@
 //!   wall. The target of ≤ 20 ms is **not** met: the time is clarabel's direct KKT
 //!   factorisation and its per-cone eigen-decompositions (profiled), not problem assembly or
 //!   verification. See `benches/synthesis.rs` and `scripts/lmi_cvxpy.py --bench`.
+//! * Speed-ups measured and **not** adopted (FMU defaults, release build, CPU time of the
+//!   `lmi_json` example with `"repeat": 10`, two runs each: controller 1 0.30–0.42 s,
+//!   controller 2 0.18–0.21 s per synthesis today; `perf`: QDLDL solves 19 %, factorisation
+//!   18 %, KKT mat-vec of the iterative refinement 13 %, `dsterf` 4 %). The criterion was the
+//!   same solution: γ* and K within 1e-4 relative of today's values.
+//!   - Step 1 with the output block Ẑ_i = CQ̂ + DĤ_i, which is the same for all corners of a
+//!     speed vertex, lifted into one slack X_i ⪰ Ẑ_iᵀẐ_i/(γ² − ε) per speed vertex (an exact
+//!     reformulation: 4×4 corner cones instead of 8×8): controller 1 0.22–0.24 s instead of
+//!     0.30–0.32 s CPU, γ* within 1.2e-7; but step 2 then ends `Solved` where today it stalls
+//!     at `AlmostSolved` one iteration earlier (gap 7e-7), which moves the smallest gain
+//!     entries by up to 3e-3 (controller 2: γ* 1.5e-4, K up to 3e-2). Today's gains are not
+//!     converged to 1e-4 themselves: `tol` 1e-8 alone moves controller 2's γ* by 5e-5 and its
+//!     K by up to 3e-2, static regularisation off moves its γ* by 3.8e-3.
+//!   - The same lifting in step 2: with clarabel's static regularisation the primal residual
+//!     stalls at ≈ 1e-7 and the rebuilt LMIs fail (+4e-7); without it controller 1 converges
+//!     but controller 2 ends in `NumericalError`.
+//!   - Two of controller 1's 16 corners are redundant: the LMI is affine in
+//!     (Cf/m, Cr/m, Cf/Iz, Cr/Iz), and (Cf−, Cr−, m_min, Iz_min) and (Cf+, Cr+, m_max, Iz_max)
+//!     lie in the convex hull of the other 14 corners' images (checked with an LP), because
+//!     Cf± and Cr± share the relative spread C_unc. Not used: at most 12 % fewer cones, and
+//!     dropping constraints changes the central path, hence the last digits of K, like the
+//!     lifting.
 
 mod blas_threads;
 mod design_model;
@@ -100,7 +122,8 @@ impl Default for ActuatorModel {
 pub struct SynthesisOptions {
     /// LMI formulation.
     pub formulation: Formulation,
-    /// f in γ = f·γ* for the gain-energy step (errata 12) [-], > 1.
+    /// f in γ = f·γ* for the gain-energy step (errata 12) [-]; the rule is
+    /// [`SynthesisOptions::check_gamma_factor`].
     pub gamma_factor: f64,
     /// Maximum interior-point iterations per solve.
     pub max_iter: u32,
@@ -231,8 +254,11 @@ impl std::error::Error for SynthesisError {}
 impl SynthesisOptions {
     fn validate(&self) -> Result<(), SynthesisError> {
         let bad = |m: String| Err(SynthesisError::InvalidParameters(m));
-        if !(self.gamma_factor.is_finite() && self.gamma_factor > 1.0) {
-            return bad(format!("gamma_factor = {} must be > 1", self.gamma_factor));
+        if let Err(requirement) = self.check_gamma_factor() {
+            return bad(format!(
+                "gamma_factor = {} {requirement}",
+                self.gamma_factor
+            ));
         }
         if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1e-2) {
             return bad(format!("tol = {} must be in (0, 1e-2)", self.tol));
@@ -257,14 +283,6 @@ impl SynthesisOptions {
                 self.z_weights, self.u_weight, self.w_weights
             ));
         }
-        if self.relax_for_actuator
-            && (self.max_gamma_factor.is_nan() || self.max_gamma_factor < self.gamma_factor)
-        {
-            return bad(format!(
-                "max_gamma_factor = {} must be ≥ gamma_factor = {}",
-                self.max_gamma_factor, self.gamma_factor
-            ));
-        }
         if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
             return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
         }
@@ -279,6 +297,25 @@ impl SynthesisOptions {
             ));
         }
         Ok(())
+    }
+
+    /// The one check of `gamma_factor` (used by the synthesis and by
+    /// [`crate::ControllerParams::validate`]): f must be finite and > 1 (γ = f·γ* strictly above
+    /// the optimum, where step 2 is strictly feasible), and with `relax_for_actuator` at most
+    /// `max_gamma_factor`, the largest f the relaxation may reach. `Err` holds the requirement
+    /// ("must be …") for the caller's message.
+    pub fn check_gamma_factor(&self) -> Result<(), String> {
+        let f = self.gamma_factor;
+        let ok =
+            f.is_finite() && f > 1.0 && (!self.relax_for_actuator || f <= self.max_gamma_factor);
+        match (ok, self.relax_for_actuator) {
+            (true, _) => Ok(()),
+            (false, true) => Err(format!(
+                "must be > 1 and ≤ max_gamma_factor = {} (γ = gamma_factor·γ*, errata 12)",
+                self.max_gamma_factor
+            )),
+            (false, false) => Err("must be > 1 (γ = gamma_factor·γ*, errata 12)".into()),
+        }
     }
 
     pub(crate) fn settings(&self) -> SolveSettings {
