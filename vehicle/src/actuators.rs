@@ -131,7 +131,11 @@ impl Lag {
         // Without lag and within the rate limit the output jumps to the command at the start of
         // the substep, so its mean over the substep is the command itself; otherwise the output
         // moves continuously and the trapezoid of its end values is the mean.
-        let mean = if self.tau == 0.0 && y_new == target { u } else { 0.5 * (self.y + y_new) };
+        let mean = if self.tau == 0.0 && y_new == target {
+            u
+        } else {
+            0.5 * (self.y + y_new)
+        };
         self.y = y_new;
         mean
     }

@@ -147,13 +147,26 @@ fn time_advances_by_the_step_and_substeps_are_equal() {
 fn preset_inputs_gives_a_steady_actuator_history() {
     use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};
     for model in [ModelKind::SingleTrack, ModelKind::TwoTrack] {
-        let p = PlantParams { model, vx0: 0.0, ..PlantParams::default() };
+        let p = PlantParams {
+            model,
+            vx0: 0.0,
+            ..PlantParams::default()
+        };
         let grade: f64 = 0.1;
-        let hold = PlantInputs { delta_cmd: 0.05, fx_cmd: 0.0, mu: 1.0, grade };
+        let hold = PlantInputs {
+            delta_cmd: 0.05,
+            fx_cmd: 0.0,
+            mu: 1.0,
+            grade,
+        };
         let mut plant = Plant::new(&p).unwrap();
         plant.preset_inputs(&hold).unwrap();
         // The steering is at its command from the first instant (no dead time, no lag).
-        assert!((plant.outputs().delta - 0.05).abs() < 1e-12, "{model:?}: delta {}", plant.outputs().delta);
+        assert!(
+            (plant.outputs().delta - 0.05).abs() < 1e-12,
+            "{model:?}: delta {}",
+            plant.outputs().delta
+        );
         plant.step(&hold, 0.01).unwrap();
         assert!((plant.outputs().delta - 0.05).abs() < 1e-12);
         // After the first step presetting is refused with a clear error.
