@@ -125,39 +125,49 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let pos = wheel_positions(p);
     let (sd, cd) = (u.sin_delta, u.cos_delta);
     let mut dx = State::zeros();
+    let tyre = &p.tyre;
+    // Contact-point velocities in wheel axes, slip velocity, speed; the steer of the front pair.
+    let steer = |i: usize| if i < 2 { (sd, cd) } else { (0.0, 1.0) };
+    let vw: [(f64, f64); 4] = std::array::from_fn(|i| {
+        let (xi, yi) = pos[i];
+        let (s, c) = steer(i);
+        let vxb = vx - r * yi;
+        let vyb = vy + r * xi;
+        (vxb * c + vyb * s, -vxb * s + vyb * c)
+    });
+    let vsx: [f64; 4] = std::array::from_fn(|i| vw[i].0 - x[I_OMEGA + i] * p.r_wheel);
+    let speed = vw.map(|(vxw, _)| vxw.abs());
+    // All four tyres side by side (see `TyreParams::forces_and_secants_n`).
+    let lt = tyre.load_terms_n(&fz);
+    let mut kappa_in = [0.0; 4];
+    let mut tan_in = [0.0; 4];
+    for i in 0..4 {
+        let (kap, tan_a) = (x[I_KAPPA + i], x[I_ALPHA + i]);
+        (kappa_in[i], tan_in[i]) = if speed[i] < p.v_low {
+            let w = 0.5 * (1.0 + (PI * speed[i] / p.v_low).cos());
+            (
+                kap - w * p.c_low * vsx[i] / lt[i].kx.max(1.0),
+                tan_a - w * p.c_low * vw[i].1 / lt[i].ky.max(1.0),
+            )
+        } else {
+            (kap, tan_a)
+        };
+    }
+    let forces = tyre.forces_and_secants_n(&lt, &kappa_in, &tan_in, u.mu);
     let mut fxw = [0.0; 4];
     let mut fyw = [0.0; 4];
     let mut fxb = [0.0; 4];
     let mut fyb = [0.0; 4];
     let mut mz = [0.0; 4];
-    let tyre = &p.tyre;
     for i in 0..4 {
         let (xi, yi) = pos[i];
-        let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
-        let vxb = vx - r * yi;
-        let vyb = vy + r * xi;
-        let vxw = vxb * c + vyb * s;
-        let vyw = -vxb * s + vyb * c;
+        let (s, c) = steer(i);
         let omega = x[I_OMEGA + i];
-        let kap = x[I_KAPPA + i];
-        let tan_a = x[I_ALPHA + i];
-        let lt = tyre.load_terms(fz[i]);
-        let vsx = vxw - omega * p.r_wheel;
-        let speed = vxw.abs();
-        let (kappa_in, tan_in) = if speed < p.v_low {
-            let w = 0.5 * (1.0 + (PI * speed / p.v_low).cos());
-            (
-                kap - w * p.c_low * vsx / lt.kx.max(1.0),
-                tan_a - w * p.c_low * vyw / lt.ky.max(1.0),
-            )
-        } else {
-            (kap, tan_a)
-        };
-        let (f, gx, gy) = tyre.forces_and_secants(&lt, kappa_in, tan_in, u.mu);
-        let sigma_k = (lt.sigma_kappa * gx).max(SIGMA_MIN);
-        let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);
-        dx[I_KAPPA + i] = (-vsx - speed * kap) / sigma_k;
-        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / sigma_a;
+        let (f, gx, gy) = forces[i];
+        let sigma_k = (lt[i].sigma_kappa * gx).max(SIGMA_MIN);
+        let sigma_a = (lt[i].sigma_alpha * gy).max(SIGMA_MIN);
+        dx[I_KAPPA + i] = (-vsx[i] - speed[i] * x[I_KAPPA + i]) / sigma_k;
+        dx[I_ALPHA + i] = (-vw[i].1 - speed[i] * x[I_ALPHA + i]) / sigma_a;
         let t_brake = if torques.brake[i] > 0.0 {
             torques.brake[i] * smooth_sign(omega, p.brake_omega_eps)
         } else {

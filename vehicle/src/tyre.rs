@@ -188,31 +188,42 @@ impl TyreParams {
 
     /// Load-dependent terms at vertical load `fz` \[N\] (clamped at ≥ 0).
     pub fn load_terms(&self, fz: f64) -> LoadTerms {
-        let fz = fz.max(0.0);
+        self.load_terms_n(&[fz])[0]
+    }
+
+    /// [`TyreParams::load_terms`] of `N` wheels at once: the same arithmetic, but the
+    /// exponentials of all wheels are evaluated one after the other, so that the processor
+    /// overlaps these independent calls instead of waiting for each result.
+    pub fn load_terms_n<const N: usize>(&self, fz: &[f64; N]) -> [LoadTerms; N] {
         let fz0 = self.fz0();
-        let fzn = fz / fz0;
-        let dfz = fzn - 1.0;
-        // Kxκ = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz) λKx.
-        let kx = fz * (self.pkx1 + self.pkx2 * dfz) * (self.pkx3 * dfz).exp() * self.lkx;
-        // γ = 0: Kyα = pKy1 Fz0' sin(2 atan(Fz / (pKy2 Fz0'))) λKy, with
-        // sin(2 atan q) = 2q / (1 + q²).
-        let q = fzn / self.pky2;
-        let ky = (self.pky1 * fz0 * 2.0 * q / (1.0 + q * q) * self.lky).abs();
-        // Relaxation lengths (MF 5.2 transient): σκ = Fz (pTx1 + pTx2 dfz) exp(−pTx3 dfz) R0/Fz0,
-        // σα = pTy1 sin(2 atan(Fz / (pTy2 Fz0'))) R0.
-        let sigma_kappa =
-            (fzn * (self.ptx1 + self.ptx2 * dfz) * (-self.ptx3 * dfz).exp() * self.r0)
-                .max(SIGMA_MIN);
-        let qa = fzn / self.pty2;
-        let sigma_alpha = (self.pty1 * 2.0 * qa / (1.0 + qa * qa) * self.r0).max(SIGMA_MIN);
-        LoadTerms {
-            fz,
-            dfz,
-            kx,
-            ky,
-            sigma_kappa,
-            sigma_alpha,
-        }
+        let fz = fz.map(|f| f.max(0.0));
+        let fzn = fz.map(|f| f / fz0);
+        let dfz = fzn.map(|f| f - 1.0);
+        let exp_kx = dfz.map(|d| (self.pkx3 * d).exp());
+        let exp_tx = dfz.map(|d| (-self.ptx3 * d).exp());
+        std::array::from_fn(|i| {
+            let (fz, fzn, dfz) = (fz[i], fzn[i], dfz[i]);
+            // Kxκ = Fz (pKx1 + pKx2 dfz) exp(pKx3 dfz) λKx.
+            let kx = fz * (self.pkx1 + self.pkx2 * dfz) * exp_kx[i] * self.lkx;
+            // γ = 0: Kyα = pKy1 Fz0' sin(2 atan(Fz / (pKy2 Fz0'))) λKy, with
+            // sin(2 atan q) = 2q / (1 + q²).
+            let q = fzn / self.pky2;
+            let ky = (self.pky1 * fz0 * 2.0 * q / (1.0 + q * q) * self.lky).abs();
+            // Relaxation lengths (MF 5.2 transient): σκ = Fz (pTx1 + pTx2 dfz) exp(−pTx3 dfz) R0/Fz0,
+            // σα = pTy1 sin(2 atan(Fz / (pTy2 Fz0'))) R0.
+            let sigma_kappa =
+                (fzn * (self.ptx1 + self.ptx2 * dfz) * exp_tx[i] * self.r0).max(SIGMA_MIN);
+            let qa = fzn / self.pty2;
+            let sigma_alpha = (self.pty1 * 2.0 * qa / (1.0 + qa * qa) * self.r0).max(SIGMA_MIN);
+            LoadTerms {
+                fz,
+                dfz,
+                kx,
+                ky,
+                sigma_kappa,
+                sigma_alpha,
+            }
+        })
     }
 
     /// Cornering stiffness Kyα at zero slip and load `fz` \[N/rad\] (positive).
@@ -237,18 +248,43 @@ impl TyreParams {
         (self.pdy1 + self.pdy2 * lt.dfz) * self.lmuy * mu * lt.fz
     }
 
-    /// Pure longitudinal force Fx0(κ) \[N\] (no shifts).
-    pub fn fx_pure(&self, lt: &LoadTerms, kappa: f64, mu: f64) -> f64 {
-        if lt.fz < FZ_MIN {
-            return 0.0;
-        }
+    /// Magic Formula coefficients of the pure longitudinal force Fx0(κ) (no shifts).
+    fn fx_curve(&self, lt: &LoadTerms, kappa: f64, mu: f64) -> Curve {
         let cx = self.pcx1;
         let dx = (self.pdx1 + self.pdx2 * lt.dfz) * self.lmux * mu * lt.fz;
         let ex = ((self.pex1 + self.pex2 * lt.dfz + self.pex3 * lt.dfz * lt.dfz)
             * (1.0 - self.pex4 * kappa.signum()))
         .min(1.0);
         let bx = lt.kx / (cx * dx);
-        magic(bx, cx, dx, ex, kappa)
+        Curve {
+            bx: bx * kappa,
+            c: cx,
+            e: ex,
+            d: dx,
+        }
+    }
+
+    /// Magic Formula coefficients of the pure lateral force Fy0(tan α) (zero camber, no shifts).
+    fn fy_curve(&self, lt: &LoadTerms, tan_alpha: f64, mu: f64) -> Curve {
+        let cy = self.pcy1;
+        let dy = (self.pdy1 + self.pdy2 * lt.dfz) * self.lmuy * mu * lt.fz;
+        let ey = (self.pey1 + self.pey2 * lt.dfz).min(1.0);
+        // ISO: α* = −tan α(paper); By = Kyα(ISO, < 0)/(Cy Dy). Fy = −MF(|By|, α*) = MF(|By|, tanα).
+        let by = lt.ky / (cy * dy);
+        Curve {
+            bx: by * tan_alpha,
+            c: cy,
+            e: ey,
+            d: dy,
+        }
+    }
+
+    /// Pure longitudinal force Fx0(κ) \[N\] (no shifts).
+    pub fn fx_pure(&self, lt: &LoadTerms, kappa: f64, mu: f64) -> f64 {
+        if lt.fz < FZ_MIN {
+            return 0.0;
+        }
+        self.fx_curve(lt, kappa, mu).sin_value()
     }
 
     /// Pure lateral force Fy0 \[N\] for `tan_alpha` = tan α in the convention of paper eq. (4)
@@ -257,12 +293,7 @@ impl TyreParams {
         if lt.fz < FZ_MIN {
             return 0.0;
         }
-        let cy = self.pcy1;
-        let dy = (self.pdy1 + self.pdy2 * lt.dfz) * self.lmuy * mu * lt.fz;
-        let ey = (self.pey1 + self.pey2 * lt.dfz).min(1.0);
-        // ISO: α* = −tan α(paper); By = Kyα(ISO, < 0)/(Cy Dy). Fy = −MF(|By|, α*) = MF(|By|, tanα).
-        let by = lt.ky / (cy * dy);
-        magic(by, cy, dy, ey, tan_alpha)
+        self.fy_curve(lt, tan_alpha, mu).sin_value()
     }
 
     /// Combined-slip forces (no shifts): Fx = Gxα Fx0, Fy = Gyκ Fy0.
@@ -284,52 +315,110 @@ impl TyreParams {
         tan_alpha: f64,
         mu: f64,
     ) -> (TyreForces, f64, f64) {
-        if lt.fz < FZ_MIN {
-            return (TyreForces::default(), 1.0, 1.0);
-        }
-        let fx0 = self.fx_pure(lt, kappa, mu);
-        let fy0 = self.fy_pure(lt, tan_alpha, mu);
-        // Bxα = rBx1 cos(atan(rBx2 κ)), cos(atan z) = 1/√(1+z²).
-        let z = self.rbx2 * kappa;
-        let bxa = self.rbx1 / (1.0 + z * z).sqrt();
-        let exa = (self.rex1 + self.rex2 * lt.dfz).min(1.0);
-        let gxa = weight(bxa, self.rcx1, exa, tan_alpha);
-        let w = self.rby2 * tan_alpha;
-        let byk = self.rby1 / (1.0 + w * w).sqrt();
-        let eyk = (self.rey1 + self.rey2 * lt.dfz).min(1.0);
-        let gyk = weight(byk, self.rcy1, eyk, kappa);
-        let secant = |f: f64, k: f64, s: f64| {
-            let lin = k * s;
-            if lin.abs() < 1e-9 * lt.fz {
-                1.0
-            } else {
-                (f / lin).clamp(0.0, 1.0)
+        self.forces_and_secants_n(&[*lt], &[kappa], &[tan_alpha], mu)[0]
+    }
+
+    /// [`TyreParams::forces_and_secants`] of `N` wheels at once, with the same arithmetic.
+    ///
+    /// Each wheel needs four Magic Formula curves (Fx0, Fy0, Gxα, Gyκ), each a chain of
+    /// atan → atan → sin/cos. Evaluated wheel by wheel, every call waits for the previous one;
+    /// here all inner `atan`s are evaluated first, then all outer ones, then the sines and
+    /// cosines, so that the processor overlaps independent calls.
+    pub fn forces_and_secants_n<const N: usize>(
+        &self,
+        lt: &[LoadTerms; N],
+        kappa: &[f64; N],
+        tan_alpha: &[f64; N],
+        mu: f64,
+    ) -> [(TyreForces, f64, f64); N] {
+        // Curves per wheel: [Fx0(κ), Fy0(tan α), Gxα(tan α), Gyκ(κ)].
+        let curves: [[Curve; 4]; N] = std::array::from_fn(|i| {
+            let (lt, kappa, tan_alpha) = (&lt[i], kappa[i], tan_alpha[i]);
+            // Bxα = rBx1 cos(atan(rBx2 κ)), cos(atan z) = 1/√(1+z²).
+            let z = self.rbx2 * kappa;
+            let bxa = self.rbx1 / (1.0 + z * z).sqrt();
+            let exa = (self.rex1 + self.rex2 * lt.dfz).min(1.0);
+            let w = self.rby2 * tan_alpha;
+            let byk = self.rby1 / (1.0 + w * w).sqrt();
+            let eyk = (self.rey1 + self.rey2 * lt.dfz).min(1.0);
+            [
+                self.fx_curve(lt, kappa, mu),
+                self.fy_curve(lt, tan_alpha, mu),
+                Curve::weight(bxa, self.rcx1, exa, tan_alpha),
+                Curve::weight(byk, self.rcy1, eyk, kappa),
+            ]
+        });
+        let inner = curves.map(|w| w.map(|c| c.bx.atan()));
+        let angle: [[f64; 4]; N] =
+            std::array::from_fn(|i| std::array::from_fn(|j| curves[i][j].angle(inner[i][j])));
+        let sin = angle.map(|a| [a[0].sin(), a[1].sin()]);
+        let cos = angle.map(|a| [a[2].cos(), a[3].cos()]);
+        std::array::from_fn(|i| {
+            let lt = &lt[i];
+            if lt.fz < FZ_MIN {
+                return (TyreForces::default(), 1.0, 1.0);
             }
-        };
-        (
-            TyreForces {
-                fx: gxa * fx0,
-                fy: gyk * fy0,
-            },
-            secant(fx0, lt.kx, kappa),
-            secant(fy0, lt.ky, tan_alpha),
-        )
+            let fx0 = curves[i][0].d * sin[i][0];
+            let fy0 = curves[i][1].d * sin[i][1];
+            let gxa = cos[i][0].max(0.0);
+            let gyk = cos[i][1].max(0.0);
+            let secant = |f: f64, k: f64, s: f64| {
+                let lin = k * s;
+                if lin.abs() < 1e-9 * lt.fz {
+                    1.0
+                } else {
+                    (f / lin).clamp(0.0, 1.0)
+                }
+            };
+            (
+                TyreForces {
+                    fx: gxa * fx0,
+                    fy: gyk * fy0,
+                },
+                secant(fx0, lt.kx, kappa[i]),
+                secant(fy0, lt.ky, tan_alpha[i]),
+            )
+        })
     }
 }
 
-/// The Magic Formula y = D sin(C atan(B x − E (B x − atan(B x)))) (Pacejka Ch. 4).
-#[inline]
-fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
+/// One Magic Formula curve at one slip value x, y = D sin(C atan(B x − E (B x − atan(B x))))
+/// (Pacejka Ch. 4), split into its stages so that several curves can be evaluated side by side.
+///
+/// The combined-slip weighting functions (Gxα, Gyκ, zero shift) use the same form with cos
+/// instead of sin and D = 1, kept ≥ 0.
+#[derive(Debug, Clone, Copy)]
+struct Curve {
+    /// B x.
+    bx: f64,
+    /// C.
+    c: f64,
+    /// E.
+    e: f64,
+    /// D (unused by the weighting functions).
+    d: f64,
 }
 
-/// Combined-slip weighting function G = cos(C atan(B x − E (B x − atan(B x)))) with zero shift
-/// (Gxα, Gyκ), kept ≥ 0.
-#[inline]
-fn weight(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    (c * (bx - e * (bx - bx.atan())).atan()).cos().max(0.0)
+impl Curve {
+    fn weight(b: f64, c: f64, e: f64, x: f64) -> Curve {
+        Curve {
+            bx: b * x,
+            c,
+            e,
+            d: 1.0,
+        }
+    }
+
+    /// C atan(B x − E (B x − atan(B x))), given `inner` = atan(B x).
+    #[inline]
+    fn angle(&self, inner: f64) -> f64 {
+        self.c * (self.bx - self.e * (self.bx - inner)).atan()
+    }
+
+    /// D sin(angle), all stages at once.
+    fn sin_value(&self) -> f64 {
+        self.d * self.angle(self.bx.atan()).sin()
+    }
 }
 
 #[cfg(test)]
