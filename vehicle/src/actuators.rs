@@ -121,8 +121,23 @@ pub struct Lag {
 impl Lag {
     /// Advances the lag by `h` with the command `u` held; returns the mean output over the step.
     pub fn advance(&mut self, u: f64, h: f64) -> f64 {
+        self.advance_with_decay(u, h, self.decay(h))
+    }
+
+    /// The factor exp(−h/τ) of the exact discretisation for a substep `h` (0 without lag).
+    pub fn decay(&self, h: f64) -> f64 {
+        if self.tau > 0.0 {
+            (-h / self.tau).exp()
+        } else {
+            0.0
+        }
+    }
+
+    /// [`Lag::advance`] with `decay` = [`Lag::decay`]`(h)` evaluated by the caller, once for
+    /// many substeps of the same size.
+    pub fn advance_with_decay(&mut self, u: f64, h: f64, decay: f64) -> f64 {
         let target = if self.tau > 0.0 {
-            u + (self.y - u) * (-h / self.tau).exp()
+            u + (self.y - u) * decay
         } else {
             u
         };

@@ -362,26 +362,29 @@ impl Plant {
         let core_backup = self.core.clone();
         self.act_backup.copy_from(&self.act);
         let steer_cmd = u.delta_cmd.clamp(-self.p.steer_max, self.p.steer_max);
+        // Terms that are the same for all substeps of this step.
+        let steer_decay = self.act.steer.decay(hs);
+        let fx_decay = self.act.fx.decay(hs);
+        let p = &self.p;
+        let single_road = single_track::Held::new(p, 0.0, 0.0, u.mu, u.grade);
+        let two_road = two_track::Held::new(p, 0.0, 0.0, u.mu, u.grade);
         for i in 0..n {
             let t = t0 + i as f64 * hs;
             let a = &mut self.act;
             a.steer_delay.record_through(t, steer_cmd);
             a.fx_delay.record_through(t, u.fx_cmd);
-            let delta = a.steer.advance(a.steer_delay.output(t, steer_cmd), hs);
-            let fx = a.fx.advance(a.fx_delay.output(t, u.fx_cmd), hs);
-            let p = &self.p;
+            let delta =
+                a.steer
+                    .advance_with_decay(a.steer_delay.output(t, steer_cmd), hs, steer_decay);
+            let fx =
+                a.fx.advance_with_decay(a.fx_delay.output(t, u.fx_cmd), hs, fx_decay);
             match &mut self.core {
                 Core::Single(x) => {
-                    let held = single_track::Held {
-                        delta,
-                        fx,
-                        mu: u.mu,
-                        grade: u.grade,
-                    };
+                    let held = single_road.with_actuators(delta, fx);
                     *x = rk4(x, hs, |s| single_track::eval(p, s, &held).dx);
                 }
                 Core::Two(x) => {
-                    let held = two_track::Held::new(p, delta, fx, u.mu, u.grade);
+                    let held = two_road.with_actuators(delta, fx);
                     *x = rk4(x, hs, |s| two_track::eval(p, s, &held).dx);
                 }
             }
@@ -432,16 +435,8 @@ impl Plant {
         };
         match &self.core {
             Core::Single(x) => {
-                let e = single_track::eval(
-                    p,
-                    x,
-                    &single_track::Held {
-                        delta,
-                        fx: fx_act,
-                        mu,
-                        grade,
-                    },
-                );
+                let e =
+                    single_track::eval(p, x, &single_track::Held::new(p, delta, fx_act, mu, grade));
                 o.ax = e.dx[3] - o.r * vy;
                 o.ay = e.dx[4] + o.r * vx;
                 let [fzf, fzr] = e.fz_axle;

@@ -29,7 +29,7 @@ pub const N: usize = 6;
 /// State vector \[X, Y, ψ, vx, vy, r\].
 pub type State = SVector<f64, N>;
 
-/// Inputs held over one substep.
+/// Inputs held over one substep, with the grade terms evaluated once.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Held {
     /// Road-wheel steering angle after the actuator \[rad\].
@@ -38,8 +38,28 @@ pub struct Held {
     pub fx: f64,
     /// Road friction coefficient \[-\].
     pub mu: f64,
-    /// Road grade \[rad\].
-    pub grade: f64,
+    /// Normal force m g cos(grade) \[N\].
+    pub normal: f64,
+    /// Grade force −m g sin(grade) \[N\].
+    pub grade_force: f64,
+}
+
+impl Held {
+    /// Held inputs from the actuator outputs and road inputs (`grade` \[rad\]).
+    pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
+        Held {
+            delta,
+            fx,
+            mu,
+            normal: normal_force(p, grade),
+            grade_force: grade_force(p, grade),
+        }
+    }
+
+    /// The same road inputs with other actuator outputs.
+    pub fn with_actuators(&self, delta: f64, fx: f64) -> Held {
+        Held { delta, fx, ..*self }
+    }
 }
 
 /// Derivative and the intermediate quantities the outputs need.
@@ -66,7 +86,7 @@ pub fn initial_state(p: &PlantParams) -> State {
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
-    let normal = normal_force(p, u.grade);
+    let normal = u.normal;
     let (fzf, fzr) = static_axle_loads(p, normal);
     let vden = vx.abs().max(p.v_low);
     let alpha_f = (u.delta * vx.abs() - (vy + p.lf * r)) / vden;
@@ -81,7 +101,7 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
         fx
     };
     let f_roll = -p.f_roll * normal * smooth_sign(vx, p.v_roll);
-    let fx_total = fx + f_roll + aero_drag(p, vx) + grade_force(p, u.grade);
+    let fx_total = fx + f_roll + aero_drag(p, vx) + u.grade_force;
     let (xd, yd) = pose_rates(psi, vx, vy);
     let dx = State::from([
         xd,

@@ -76,6 +76,18 @@ impl Held {
             grade_force: grade_force(p, grade),
         }
     }
+
+    /// The same road inputs with other actuator outputs (front road-wheel angle `delta`,
+    /// force `fx`).
+    pub fn with_actuators(&self, delta: f64, fx: f64) -> Held {
+        let (sin_delta, cos_delta) = delta.sin_cos();
+        Held {
+            sin_delta,
+            cos_delta,
+            fx,
+            ..*self
+        }
+    }
 }
 
 /// Derivative and the per-wheel quantities the outputs need.
