@@ -15,10 +15,22 @@ use crate::params::PlantParams;
 /// forces in body axes \[N\].
 #[inline]
 pub fn wheel_loads(p: &PlantParams, normal: f64, fx_lag: f64, fy_lag: f64) -> [f64; 4] {
+    wheel_loads_from_static(p, static_axle_loads(p, normal), fx_lag, fy_lag)
+}
+
+/// [`wheel_loads`] from the static axle loads `(front, rear)` = [`static_axle_loads`] \[N\],
+/// for callers that hold the normal force over many evaluations.
+#[inline]
+pub fn wheel_loads_from_static(
+    p: &PlantParams,
+    (front_static, rear_static): (f64, f64),
+    fx_lag: f64,
+    fy_lag: f64,
+) -> [f64; 4] {
     let l = p.wheelbase();
     let dlong = p.h_cg * fx_lag / l;
-    let front = normal * p.lr / l - dlong;
-    let rear = normal * p.lf / l + dlong;
+    let front = front_static - dlong;
+    let rear = rear_static + dlong;
     let dfl = p.roll_share_f * p.h_cg * fy_lag / p.track_f;
     let drl = (1.0 - p.roll_share_f) * p.h_cg * fy_lag / p.track_r;
     [

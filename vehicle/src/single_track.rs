@@ -42,17 +42,21 @@ pub struct Held {
     pub normal: f64,
     /// Grade force −m g sin(grade) \[N\].
     pub grade_force: f64,
+    /// Static axle loads (front, rear) under `normal` \[N\].
+    pub axle_static: (f64, f64),
 }
 
 impl Held {
     /// Held inputs from the actuator outputs and road inputs (`grade` \[rad\]).
     pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
+        let normal = normal_force(p, grade);
         Held {
             delta,
             fx,
             mu,
-            normal: normal_force(p, grade),
+            normal,
             grade_force: grade_force(p, grade),
+            axle_static: static_axle_loads(p, normal),
         }
     }
 
@@ -87,7 +91,7 @@ pub fn initial_state(p: &PlantParams) -> State {
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
     let normal = u.normal;
-    let (fzf, fzr) = static_axle_loads(p, normal);
+    let (fzf, fzr) = u.axle_static;
     let vden = vx.abs().max(p.v_low);
     let alpha_f = (u.delta * vx.abs() - (vy + p.lf * r)) / vden;
     let alpha_r = -(vy - p.lr * r) / vden;

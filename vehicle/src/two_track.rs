@@ -24,7 +24,7 @@
 
 use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_sign};
 use crate::drivetrain::wheel_torques;
-use crate::load_transfer::wheel_loads;
+use crate::load_transfer::{static_axle_loads, wheel_loads_from_static};
 use crate::params::PlantParams;
 use crate::tyre::SIGMA_MIN;
 use nalgebra::SVector;
@@ -61,19 +61,23 @@ pub struct Held {
     pub normal: f64,
     /// Grade force −m g sin(grade) \[N\].
     pub grade_force: f64,
+    /// Static axle loads (front, rear) under `normal` \[N\].
+    pub axle_static: (f64, f64),
 }
 
 impl Held {
     /// Held inputs from the actuator outputs and road inputs.
     pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
         let (sin_delta, cos_delta) = delta.sin_cos();
+        let normal = normal_force(p, grade);
         Held {
             sin_delta,
             cos_delta,
             fx,
             mu,
-            normal: normal_force(p, grade),
+            normal,
             grade_force: grade_force(p, grade),
+            axle_static: static_axle_loads(p, normal),
         }
     }
 
@@ -131,8 +135,7 @@ pub fn initial_state(p: &PlantParams) -> State {
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
-    let normal = u.normal;
-    let fz = wheel_loads(p, normal, x[I_FX_LAG], x[I_FY_LAG]);
+    let fz = wheel_loads_from_static(p, u.axle_static, x[I_FX_LAG], x[I_FY_LAG]);
     let torques = wheel_torques(p, u.fx, &fz);
     let pos = wheel_positions(p);
     let (sd, cd) = (u.sin_delta, u.cos_delta);
@@ -149,6 +152,8 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     });
     let vsx: [f64; 4] = std::array::from_fn(|i| vw[i].0 - x[I_OMEGA + i] * p.r_wheel);
     let speed = vw.map(|(vxw, _)| vxw.abs());
+    // Independent of the tyres: here its sin/cos overlaps with their exponentials.
+    let (xd, yd) = pose_rates(psi, vx, vy);
     // All four tyres side by side (see `TyreParams::forces_and_secants_n`).
     let lt = tyre.load_terms_n(&fz);
     let mut kappa_in = [0.0; 4];
@@ -197,7 +202,6 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let sum_fx = (fxb[0] + fxb[1]) + (fxb[2] + fxb[3]);
     let sum_fy = (fyb[0] + fyb[1]) + (fyb[2] + fyb[3]);
     let sum_mz = (mz[0] + mz[1]) + (mz[2] + mz[3]);
-    let (xd, yd) = pose_rates(psi, vx, vy);
     dx[0] = xd;
     dx[1] = yd;
     dx[2] = r;
