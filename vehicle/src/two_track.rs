@@ -24,7 +24,7 @@
 
 use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_sign};
 use crate::drivetrain::wheel_torques;
-use crate::load_transfer::wheel_loads;
+use crate::load_transfer::{static_axle_loads, wheel_loads_from_static};
 use crate::params::PlantParams;
 use crate::tyre::SIGMA_MIN;
 use nalgebra::SVector;
@@ -61,19 +61,35 @@ pub struct Held {
     pub normal: f64,
     /// Grade force −m g sin(grade) \[N\].
     pub grade_force: f64,
+    /// Static axle loads (front, rear) under `normal` \[N\].
+    pub axle_static: (f64, f64),
 }
 
 impl Held {
     /// Held inputs from the actuator outputs and road inputs.
     pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
         let (sin_delta, cos_delta) = delta.sin_cos();
+        let normal = normal_force(p, grade);
         Held {
             sin_delta,
             cos_delta,
             fx,
             mu,
-            normal: normal_force(p, grade),
+            normal,
             grade_force: grade_force(p, grade),
+            axle_static: static_axle_loads(p, normal),
+        }
+    }
+
+    /// The same road inputs with other actuator outputs (front road-wheel angle `delta`,
+    /// force `fx`).
+    pub fn with_actuators(&self, delta: f64, fx: f64) -> Held {
+        let (sin_delta, cos_delta) = delta.sin_cos();
+        Held {
+            sin_delta,
+            cos_delta,
+            fx,
+            ..*self
         }
     }
 }
@@ -119,45 +135,56 @@ pub fn initial_state(p: &PlantParams) -> State {
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
-    let normal = u.normal;
-    let fz = wheel_loads(p, normal, x[I_FX_LAG], x[I_FY_LAG]);
+    let fz = wheel_loads_from_static(p, u.axle_static, x[I_FX_LAG], x[I_FY_LAG]);
     let torques = wheel_torques(p, u.fx, &fz);
     let pos = wheel_positions(p);
     let (sd, cd) = (u.sin_delta, u.cos_delta);
     let mut dx = State::zeros();
+    let tyre = &p.tyre;
+    // Contact-point velocities in wheel axes, slip velocity, speed; the steer of the front pair.
+    let steer = |i: usize| if i < 2 { (sd, cd) } else { (0.0, 1.0) };
+    let vw: [(f64, f64); 4] = std::array::from_fn(|i| {
+        let (xi, yi) = pos[i];
+        let (s, c) = steer(i);
+        let vxb = vx - r * yi;
+        let vyb = vy + r * xi;
+        (vxb * c + vyb * s, -vxb * s + vyb * c)
+    });
+    let vsx: [f64; 4] = std::array::from_fn(|i| vw[i].0 - x[I_OMEGA + i] * p.r_wheel);
+    let speed = vw.map(|(vxw, _)| vxw.abs());
+    // Independent of the tyres: here its sin/cos overlaps with their exponentials.
+    let (xd, yd) = pose_rates(psi, vx, vy);
+    // All four tyres side by side (see `TyreParams::forces_and_secants_n`).
+    let lt = tyre.load_terms_n(&fz);
+    let mut kappa_in = [0.0; 4];
+    let mut tan_in = [0.0; 4];
+    for i in 0..4 {
+        let (kap, tan_a) = (x[I_KAPPA + i], x[I_ALPHA + i]);
+        (kappa_in[i], tan_in[i]) = if speed[i] < p.v_low {
+            let w = 0.5 * (1.0 + (PI * speed[i] / p.v_low).cos());
+            (
+                kap - w * p.c_low * vsx[i] / lt[i].kx.max(1.0),
+                tan_a - w * p.c_low * vw[i].1 / lt[i].ky.max(1.0),
+            )
+        } else {
+            (kap, tan_a)
+        };
+    }
+    let forces = tyre.forces_and_secants_n(&lt, &kappa_in, &tan_in, u.mu);
     let mut fxw = [0.0; 4];
     let mut fyw = [0.0; 4];
     let mut fxb = [0.0; 4];
     let mut fyb = [0.0; 4];
     let mut mz = [0.0; 4];
-    let tyre = &p.tyre;
     for i in 0..4 {
         let (xi, yi) = pos[i];
-        let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
-        let vxb = vx - r * yi;
-        let vyb = vy + r * xi;
-        let vxw = vxb * c + vyb * s;
-        let vyw = -vxb * s + vyb * c;
+        let (s, c) = steer(i);
         let omega = x[I_OMEGA + i];
-        let kap = x[I_KAPPA + i];
-        let tan_a = x[I_ALPHA + i];
-        let lt = tyre.load_terms(fz[i]);
-        let vsx = vxw - omega * p.r_wheel;
-        let speed = vxw.abs();
-        let (kappa_in, tan_in) = if speed < p.v_low {
-            let w = 0.5 * (1.0 + (PI * speed / p.v_low).cos());
-            (
-                kap - w * p.c_low * vsx / lt.kx.max(1.0),
-                tan_a - w * p.c_low * vyw / lt.ky.max(1.0),
-            )
-        } else {
-            (kap, tan_a)
-        };
-        let (f, gx, gy) = tyre.forces_and_secants(&lt, kappa_in, tan_in, u.mu);
-        let sigma_k = (lt.sigma_kappa * gx).max(SIGMA_MIN);
-        let sigma_a = (lt.sigma_alpha * gy).max(SIGMA_MIN);
-        dx[I_KAPPA + i] = (-vsx - speed * kap) / sigma_k;
-        dx[I_ALPHA + i] = (-vyw - speed * tan_a) / sigma_a;
+        let (f, gx, gy) = forces[i];
+        let sigma_k = (lt[i].sigma_kappa * gx).max(SIGMA_MIN);
+        let sigma_a = (lt[i].sigma_alpha * gy).max(SIGMA_MIN);
+        dx[I_KAPPA + i] = (-vsx[i] - speed[i] * x[I_KAPPA + i]) / sigma_k;
+        dx[I_ALPHA + i] = (-vw[i].1 - speed[i] * x[I_ALPHA + i]) / sigma_a;
         let t_brake = if torques.brake[i] > 0.0 {
             torques.brake[i] * smooth_sign(omega, p.brake_omega_eps)
         } else {
@@ -175,7 +202,6 @@ pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let sum_fx = (fxb[0] + fxb[1]) + (fxb[2] + fxb[3]);
     let sum_fy = (fyb[0] + fyb[1]) + (fyb[2] + fyb[3]);
     let sum_mz = (mz[0] + mz[1]) + (mz[2] + mz[3]);
-    let (xd, yd) = pose_rates(psi, vx, vy);
     dx[0] = xd;
     dx[1] = yd;
     dx[2] = r;
