@@ -17,7 +17,8 @@
 //! Search order for OpenBLAS: the serial build (`openblas-serial/`, apt `libopenblas-serial-dev`,
 //! no thread pool inside an FMU) if installed, else the pthread build (`openblas-pthread/`, apt
 //! `libopenblas-pthread-dev`, the default of `libopenblas-dev`). With the pthread build the
-//! synthesis pins OpenBLAS to one thread at run time (`src/lmi/blas_threads.rs`).
+//! synthesis pins OpenBLAS to one thread at run time; with either build it lets one solve run at
+//! a time (`src/lmi/blas.rs`: the serial build is not safe for concurrent callers).
 //! `PATHFMU_OPENBLAS_DIR` overrides the directory. Set `PATHFMU_BLAS_DYNAMIC=1` to link the
 //! shared libraries instead (not self-contained; for machines without the static archives).
 

@@ -36,7 +36,7 @@
 //!   13×13 matrices of eq. (25) in physical units.
 //! * Only the input is scaled (ũ = δ·max|B1|); a state scaling was measured to be harmful here.
 //! * Clarabel settings: tolerance 1e-7, chordal decomposition off (it slowed the solve), one
-//!   thread, OpenBLAS pinned to one thread (`blas_threads.rs`).
+//!   thread, OpenBLAS pinned to one thread and one caller at a time (`blas.rs`).
 //! * Cost (measured on the shared 2-core development machine): the default design takes two
 //!   solves of ~34 iterations, 64 PSD cones of size 8, ≈ 0.3 s CPU per synthesis (≈ 0.3 s wall
 //!   at load 4, up to ≈ 1 s wall at load 12); cvxpy + Clarabel on the same LMIs took 2.5–4 s
@@ -66,7 +66,7 @@
 //!     dropping constraints changes the central path, hence the last digits of K, like the
 //!     lifting.
 
-mod blas_threads;
+mod blas;
 mod design_model;
 mod solve;
 mod svec;

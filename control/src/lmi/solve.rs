@@ -74,7 +74,6 @@ pub(crate) struct SolveSettings {
 impl Sdp {
     /// Assembles the conic problem and solves it with clarabel.
     pub fn solve(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
-        super::blas_threads::single_thread();
         let m: usize = self.lmis.iter().map(|l| svec_len(l.dim)).sum();
         let (mut I, mut J, mut V) = (Vec::new(), Vec::new(), Vec::new());
         let mut b = Vec::with_capacity(m);
@@ -108,14 +107,16 @@ impl Sdp {
             .max_threads(1)
             .build()
             .map_err(|e| format!("clarabel settings: {e:?}"))?;
-        let mut solver = DefaultSolver::new(&P, &self.c, &A, &b, &cones, settings)
-            .map_err(|e| format!("clarabel setup: {e:?}"))?;
-        solver.solve();
-        let sol = &solver.solution;
-        Ok(SdpSolution {
-            x: sol.x.clone(),
-            status: sol.status,
-            iterations: sol.iterations,
+        super::blas::exclusive(|| {
+            let mut solver = DefaultSolver::new(&P, &self.c, &A, &b, &cones, settings)
+                .map_err(|e| format!("clarabel setup: {e:?}"))?;
+            solver.solve();
+            let sol = &solver.solution;
+            Ok(SdpSolution {
+                x: sol.x.clone(),
+                status: sol.status,
+                iterations: sol.iterations,
+            })
         })
     }
 }
