@@ -27,13 +27,17 @@ y(t_{k-1}), as in the runner's ``coupling = "jacobi"``. They differ in initializ
   car brakes out of the manoeuvre), so :func:`run_fmpy_ssp` by default runs fmpy.ssp's own
   pieces with one transfer of the outputs after initialization (see there); the unchanged
   ``simulate_ssp`` stays available (``initial_transfer=False``) to show the effect. It sets no
-  String variables: :func:`fmpy_parameter_set` turns the SSD's bindings into its parameter set
-  and checks that the String bindings it has to leave out equal the FMU's start values.
+  String variables (its ``set_value`` raises for them): :func:`fmpy_parameter_set` turns the
+  SSD's other bindings into its parameter set; for ``simulate_ssp`` it checks that the String
+  bindings it has to leave out equal the FMU's start values (true for the DLC's ``path`` "dlc",
+  not for the ramp's "ramp": the unchanged ``simulate_ssp`` cannot run the ramp), and
+  :func:`run_fmpy_ssp`'s loop sets them with fmi2SetString where fmpy.ssp sets the others.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import tempfile
 import zipfile
@@ -195,25 +199,34 @@ def build_ssp(name: str = "dlc", fmu_dir: Path | None = None, out_dir: Path | No
 
 # --- fmpy.ssp -------------------------------------------------------------------------------
 
-def fmpy_parameter_set(ssp: Path) -> Any:
+def string_bindings(source: Path) -> list[Binding]:
+    """The SSD's String bindings: the ones fmpy.ssp (0.3.32) cannot set."""
+    return [b for b in bindings(source) if b.type == "String"]
+
+
+def fmpy_parameter_set(ssp: Path, check_strings: bool = True) -> Any:
     """The SSD's bindings as the ``fmpy.ssp.ssd.ParameterSet`` that ``simulate_ssp`` applies.
 
     fmpy.ssp names parameters ``<component>.<variable>`` and can set Real, Integer and Boolean
-    variables only. A String binding is left out if it equals the FMU's declared start value
-    (then leaving it out changes nothing); otherwise :class:`SspError`.
+    variables only, so String bindings are left out. With ``check_strings`` (for
+    ``simulate_ssp``, which has no other way to set them) each must equal the FMU's declared
+    start value (then leaving it out changes nothing), otherwise :class:`SspError`; without it
+    the caller sets them itself (:func:`run_fmpy_ssp`'s loop).
     """
     from fmpy import read_model_description
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
-    sources = component_sources(ssp)
     starts: dict[str, dict[str, Any]] = {}
-    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp) as zf:
-        for comp, src in sources.items():
-            fmu = Path(zf.extract(src, tmp))
-            starts[comp] = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
+    if check_strings:
+        with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(ssp) as zf:
+            for comp, src in component_sources(ssp).items():
+                fmu = Path(zf.extract(src, tmp))
+                starts[comp] = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
     pset = ParameterSet(name="bindings")
     for b in bindings(ssp):
         if b.type == "String":
+            if not check_strings:
+                continue
             declared = starts[b.component].get(b.name)
             if declared != b.value:
                 raise SspError(f"fmpy.ssp cannot set String {b.component}.{b.name} = {b.value!r} "
@@ -251,12 +264,14 @@ def run_fmpy_ssp(ssp: Path, stop_time: float | None = None, initial_transfer: bo
     ``initial_transfer=False`` calls ``fmpy.ssp.simulation.simulate_ssp`` unchanged: every
     connector starts at 0.0, so the first step runs the controller on X = ... = r = 0 and the
     plant on zero commands. ``initial_transfer=True`` (default) runs the same fmpy.ssp pieces —
-    ``read_ssd``, ``get_connections``, ``instantiate_fmu`` (parameter set applied before
-    fmi2EnterInitializationMode), ``do_step``, ``free_fmu`` — in a loop that differs from
-    ``simulate_ssp`` in two points only: after initialization every output connector takes its
-    component's output and the connections are applied once (what libcosim and the runner do),
-    and t_k = t0 + k·h is computed, not accumulated. Both are Jacobi: every component steps from
-    t_k with the connector values of the previous transfer.
+    ``read_ssd``, ``get_connections``, ``instantiate_fmu``'s steps with its ``set_parameters``
+    (parameter set applied before fmi2EnterInitializationMode), ``do_step``, ``free_fmu`` — in
+    a loop that differs from ``simulate_ssp`` in three points only: after initialization every
+    output connector takes its component's output and the connections are applied once (what
+    libcosim and the runner do); t_k = t0 + k·h is computed, not accumulated; and the String
+    bindings (``path``) are set with fmi2SetString right after ``set_parameters``
+    (:func:`_instantiate_fmu2`, ``instantiate_fmu``'s FMI 2.0 branch plus that call). Both are
+    Jacobi: every component steps from t_k with the connector values of the previous transfer.
 
     fmpy.ssp's row k holds the connector values *after* the step t_k → t_k + h, i.e. y(t_{k+1})
     and the controller outputs that drive the plant on [t_{k+1}, t_{k+2}): it is labelled
@@ -265,13 +280,16 @@ def run_fmpy_ssp(ssp: Path, stop_time: float | None = None, initial_transfer: bo
     exp = experiment(ssp)
     stop = exp.stop if stop_time is None else stop_time
     n = int(round((stop - exp.start) / exp.step))
-    pset = fmpy_parameter_set(ssp)
     plant_out = connectors(ssp, PLANT, "output")
     if initial_transfer:
-        raw = _fmpy_ssp_loop(ssp, exp.start, exp.step, n, pset)
+        strings: dict[str, dict[str, str]] = {}
+        for b in string_bindings(ssp):
+            strings.setdefault(b.component, {})[b.name] = b.value
+        raw = _fmpy_ssp_loop(ssp, exp.start, exp.step, n, fmpy_parameter_set(ssp, check_strings=False), strings)
     else:
         from fmpy.ssp.simulation import simulate_ssp
 
+        pset = fmpy_parameter_set(ssp)
         # simulate_ssp accumulates time and loops while time < stop: stopping half a step early
         # makes it take exactly n steps.
         raw = simulate_ssp(str(ssp), start_time=exp.start, stop_time=exp.start + (n - 0.5) * exp.step,
@@ -280,10 +298,45 @@ def run_fmpy_ssp(ssp: Path, stop_time: float | None = None, initial_transfer: bo
     return _relabel(rows, exp.start, exp.step)
 
 
-def _fmpy_ssp_loop(ssp: Path, t0: float, h: float, n: int, pset: Any) -> dict[str, np.ndarray]:
-    """fmpy.ssp's components and connections, with outputs transferred after initialization."""
+def _instantiate_fmu2(component: Any, ssp_unzipdir: str, start_time: float, parameter_set: Any,
+                      strings: Mapping[str, str]) -> None:
+    """``fmpy.ssp.simulation.instantiate_fmu`` (0.3.32) for an FMI 2.0 FMU, plus String values.
+
+    The same calls in the same order — extract, read the model description, instantiate,
+    fmi2SetupExperiment(start), fmpy.ssp's ``set_parameters`` — then fmi2SetString for
+    ``strings`` (variable name → value; fmpy.ssp's ``set_value`` raises for String), then
+    fmi2EnterInitializationMode / fmi2ExitInitializationMode.
+    """
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.ssp.simulation import set_parameters
+
+    fmu_filename = os.path.join(ssp_unzipdir, component.source)
+    component.unzipdir = extract(fmu_filename)
+    md = read_model_description(fmu_filename, validate=False)
+    if md.fmiVersion != "2.0" or md.coSimulation is None:
+        raise SspError(f"{component.source}: an FMI 2.0 co-simulation FMU is needed, "
+                       f"got FMI {md.fmiVersion}, co-simulation {md.coSimulation is not None}")
+    component.variables = {v.name: v for v in md.modelVariables}
+    component.fmu = FMU2Slave(guid=md.guid, unzipDirectory=component.unzipdir,
+                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=component.name)
+    component.fmu.instantiate()
+    component.fmu.setupExperiment(startTime=start_time)
+    set_parameters(component, parameter_set)
+    if strings:
+        component.fmu.setString([component.variables[k].valueReference for k in strings], list(strings.values()))
+    component.fmu.enterInitializationMode()
+    component.fmu.exitInitializationMode()
+
+
+def _fmpy_ssp_loop(ssp: Path, t0: float, h: float, n: int, pset: Any,
+                   strings: Mapping[str, Mapping[str, str]]) -> dict[str, np.ndarray]:
+    """fmpy.ssp's components and connections, with outputs transferred after initialization.
+
+    ``strings``: component → {variable: value}, the String bindings set at instantiation.
+    """
     from fmpy import extract
-    from fmpy.ssp.simulation import add_path, do_step, free_fmu, get_value, instantiate_fmu
+    from fmpy.ssp.simulation import add_path, do_step, free_fmu, get_value
     from fmpy.ssp.ssd import find_components, find_connectors, get_connections, read_ssd
 
     ssd = read_ssd(str(ssp))
@@ -296,7 +349,7 @@ def _fmpy_ssp_loop(ssp: Path, t0: float, h: float, n: int, pset: Any) -> dict[st
         for connector in all_connectors:
             connector.value = 0.0
         for comp in components:
-            instantiate_fmu(comp, unzipdir, t0, t0 + n * h, pset)
+            _instantiate_fmu2(comp, unzipdir, t0, pset, strings.get(comp.name, {}))
         for comp in components:
             for connector in comp.connectors:
                 if connector.kind == "output":
@@ -339,7 +392,7 @@ class LibcosimRun:
     """A libcosim run: trajectories (runner convention) and the parameter values it reported."""
 
     data: np.ndarray
-    parameters: dict[str, float | int]
+    parameters: dict[str, float | int | str]
     completed_steps: int
 
 
@@ -350,7 +403,7 @@ def run_libcosim(ssp: Path, stop_time: float | None = None,
     libcosim reads the SSD itself (components, connections, parameter bindings, and the step
     size from the ``osp:FixedStepAlgorithm`` annotation). After each step a last-value observer
     gives y(t_{k+1}) and the controller outputs that drive the next step: row k is labelled
-    t0 + (k+1)·h. ``report_parameters`` lists (component, variable) values (Real or Integer) to read back
+    t0 + (k+1)·h. ``report_parameters`` lists (component, variable) values (Real, Integer or String) to read back
     after the run, e.g. to check that the bindings were applied (libcosim only logs a warning
     when a binding does not match a variable).
     """
@@ -393,9 +446,12 @@ def run_libcosim(ssp: Path, stop_time: float | None = None,
                     rows[_column_name(comp, c, plant_out)].append(float(v))
     if done == 0:
         raise SspError("libcosim failed in its first step (initialization or fmi2DoStep)")
-    params = {}
+    params: dict[str, float | int | str] = {}
     for comp, name in report_parameters:
         ref, kind = refs[comp][name]
+        if kind == CosimVariableType.STRING.value:
+            params[f"{comp}.{name}"] = observer.last_string_values(index[comp], [ref])[0].decode()
+            continue
         read = observer.last_real_values if kind == real_type else observer.last_integer_values
         params[f"{comp}.{name}"] = read(index[comp], [ref])[0]
     execution.stop()
