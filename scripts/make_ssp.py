@@ -5,6 +5,7 @@ The .ssd is reviewed and kept in git; the .fmu files are build products (``cargo
 so the archive is too. Run with the project's venv::
 
     .venv/bin/python scripts/make_ssp.py              # target/ssp/dlc.ssp from target/fmu/*.fmu
+    .venv/bin/python scripts/make_ssp.py ramp         # target/ssp/ramp.ssp
     .venv/bin/python scripts/make_ssp.py --fmu-dir DIR --out DIR
 """
 
