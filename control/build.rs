@@ -72,7 +72,7 @@ fn main() {
     let blas_dir = first_existing(&blas_dirs, "libopenblas.a").unwrap_or_else(|| {
         panic!(
             "control/build.rs: no static libopenblas.a in {blas_dirs:?}; install the Debian \
-             package libopenblas-dev (or libopenblas-serial-dev), set PATHFMU_OPENBLAS_DIR, or \
+             package libopenblas-serial-dev (or libopenblas-dev), set PATHFMU_OPENBLAS_DIR, or \
              set PATHFMU_BLAS_DYNAMIC=1"
         )
     });
