@@ -289,7 +289,7 @@ pub mod f64s {
         }
     }
 
-    /// Reads `data` as exactly one sequence written by [`write`] (a model state that is nothing
+    /// Reads `data` as exactly one sequence written by [`write()`] (a model state that is nothing
     /// but its f64s); trailing bytes are an error.
     pub fn read_exact(data: &[u8]) -> Result<Vec<f64>, String> {
         let mut at = 0;
@@ -300,7 +300,7 @@ pub mod f64s {
         Ok(xs)
     }
 
-    /// Reads a sequence written by [`write`] starting at `*at`, advancing `*at`.
+    /// Reads a sequence written by [`write()`] starting at `*at`, advancing `*at`.
     pub fn read(data: &[u8], at: &mut usize) -> Result<Vec<f64>, String> {
         let head_end = at.checked_add(8).ok_or("model state length overflow")?;
         let n_bytes = data.get(*at..head_end).ok_or("model state truncated")?;

@@ -6,8 +6,15 @@
 //! - [`instance`]: the safe implementation of every FMI function for a [`CoSimModel`].
 //! - [`fmu_state`]: FMU state snapshots and their versioned, pointer-free byte format.
 //! - [`uri`]: `fmuResourceLocation` parsing.
+//! - [`interface`]: the interface (declaration, GUID, XML) a loaded library shares between its
+//!   instances, released when the library is unloaded.
 //! - [`abi`]: the only module with `unsafe`: pointer checks, slices, `catch_unwind` at every
-//!   exported function. [`export_fmi2!`] generates the 34 `#[no_mangle]` functions of an FMU.
+//!   exported function, and the FMU's global allocator (`abi::LibraryAllocator`: the runtime's
+//!   lazily built buffers live in library memory). [`export_fmi2!`] generates the 34
+//!   `#[no_mangle]` functions of an FMU and its unload hook.
+//!
+//! An FMU built on this layer can be loaded and unloaded any number of times (fmpy's
+//! `simulate_fmu` loads a fresh copy per call): an unload leaves no memory and no thread behind.
 
 pub mod abi;
 pub mod fmu_state;

@@ -1,8 +1,9 @@
 //! The C ABI: the only module of pathfmu's FMI layer with `unsafe`.
 //!
-//! Every exported function goes through [`guard`] / [`guard_ptr`]: null checks, conversion of
-//! C arrays and strings into Rust slices and `&str`, and `catch_unwind` so that no panic ever
-//! crosses into the importer (a panic becomes `fmi2Fatal`, logged, and the instance then refuses
+//! Every exported function goes through [`guard`] (`fmi2Instantiate` and `fmi2FreeInstance`, which
+//! have no instance yet or any more, do the same themselves): null checks, conversion of C arrays
+//! and strings into Rust slices and `&str`, and `catch_unwind` so that no panic ever crosses into
+//! the importer (a panic becomes `fmi2Fatal`, logged, and the instance then refuses
 //! everything but `fmi2FreeInstance`). [`crate::export_fmi2!`] generates the 34 `#[no_mangle]`
 //! functions of an FMU crate, each a one-line forward to the generic function here, and checks
 //! every signature against the bindgen types of `fmi-sys` at compile time.
