@@ -8,8 +8,7 @@ use fmu_controller::*;
 use std::ffi::CString;
 
 fn vr(name: &str) -> u32 {
-    <ControllerModel as fmi2::CoSimModel>::interface()
-        .info
+    fmu_controller::declaration::model_info()
         .by_name(name)
         .unwrap_or_else(|| panic!("no {name}"))
         .value_reference

@@ -9,8 +9,7 @@ use fmu_plant::*;
 use std::ffi::CString;
 
 fn vr(name: &str) -> u32 {
-    <PlantModel as fmi2::CoSimModel>::interface()
-        .info
+    fmu_plant::declaration::model_info()
         .by_name(name)
         .expect("declared")
         .value_reference

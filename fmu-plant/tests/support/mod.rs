@@ -24,9 +24,7 @@ fn callbacks() -> Box<fmi2CallbackFunctions> {
 
 /// Value reference of a variable by name.
 pub fn vr(name: &str) -> u32 {
-    let iface = <PlantModel as fmi2::CoSimModel>::interface();
-    iface
-        .info
+    fmu_plant::declaration::model_info()
         .by_name(name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
