@@ -82,6 +82,31 @@ impl ModelInfo {
                 v
             })
             .collect();
+        Self::new(
+            model_name,
+            model_identifier,
+            description,
+            version,
+            log_categories,
+            default_experiment,
+            variables,
+        )
+    }
+
+    /// Builds the interface from variables whose value references are already set (e.g. from
+    /// [`ParamTable::variables`](crate::param_table::ParamTable::variables)); they must equal
+    /// each variable's index, as [`ModelInfo::validate`] checks.
+    // As `from_handles`: the identity fields are plain data.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        model_name: &'static str,
+        model_identifier: &'static str,
+        description: &'static str,
+        version: &'static str,
+        log_categories: Vec<LogCategory>,
+        default_experiment: DefaultExperiment,
+        variables: Vec<Variable>,
+    ) -> Result<Self, ModelInfoError> {
         let info = ModelInfo {
             model_name,
             model_identifier,

@@ -1,7 +1,10 @@
 //! FMU interface declarations and the artefacts derived from them.
 //!
 //! An FMU crate declares its variables once, as an enum of handles (see [`variables!`]) plus one
-//! [`Variable`] per handle. From that single declaration this crate derives:
+//! [`Variable`] per handle, and its parameters as tables over the fields of its parameter struct
+//! (see [`param_table`] and [`param!`]: one entry per parameter, from which the variable, its
+//! start value, the value→struct mapping and the range check derive). From that single
+//! declaration this crate derives:
 //! - the `modelDescription.xml` ([`xml::model_description`]), valid against the FMI 2.0 XSD;
 //! - the GUID, a hash of the interface ([`guid::interface_guid`]), so a changed interface changes it;
 //! - the `.fmu` archive layout ([`package::pack_fmu`]).
@@ -13,11 +16,13 @@
 pub mod guid;
 pub mod info;
 pub mod package;
+pub mod param_table;
 pub mod units;
 pub mod variable;
 pub mod xml;
 
 pub use info::{DefaultExperiment, LogCategory, ModelInfo, ModelInfoError};
+pub use param_table::{Param, ParamTable, ParamValue, ParameterError};
 pub use variable::{Causality, Initial, ScalarType, Start, Variability, Variable};
 
 /// Declares the variable handles of an FMU: a `#[repr(u32)]` enum whose discriminant is the
