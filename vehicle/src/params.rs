@@ -1,4 +1,5 @@
-//! Plant parameters: one documented struct, C-Class hatchback defaults, validation.
+//! Plant parameters: one documented struct, C-Class hatchback defaults, validation, and the
+//! parameters the selected model ignores.
 //!
 //! Sources named in the field docs:
 //! - **CarSim C-Class**: the CarSim "C-Class Hatchback" data set as cited across open sources
@@ -9,6 +10,9 @@
 
 use crate::tyre::TyreParams;
 use std::fmt;
+
+mod ignored;
+pub use ignored::IgnoredParam;
 
 /// Standard gravity \[m/s²\].
 pub const G: f64 = 9.80665;
@@ -36,6 +40,13 @@ impl TryFrom<i32> for ModelKind {
                 allowed: "1 (single-track, paper eq. 1-4) or 2 (two-track, MF 5.2 tyres)",
             }),
         }
+    }
+}
+
+impl From<ModelKind> for i32 {
+    /// The `model` code: 1 = single-track, 2 = two-track.
+    fn from(m: ModelKind) -> i32 {
+        m as i32
     }
 }
 
@@ -79,10 +90,12 @@ pub struct PlantParams {
     /// `lr`: CG to rear axle \[m\]. Default 1.85 (CarSim C-Class, wheelbase 2.91 m).
     pub lr: f64,
     /// `Cf`: front axle cornering stiffness for `model = 1` \[N/rad\]. Default 160000 (= 2 Kyα of
-    /// the default PAC2002 tyre at the static front wheel load, 159 988 rounded).
+    /// the default PAC2002 tyre at the static front wheel load, 159 988 rounded). `model = 2`
+    /// ignores it (see [`PlantParams::ignored`]): its tyres' cornering stiffness scales with
+    /// `tyre_lky`.
     pub cf: f64,
     /// `Cr`: rear axle cornering stiffness for `model = 1` \[N/rad\]. Default 103500 (= 2 Kyα at
-    /// the static rear wheel load, 103 539 rounded).
+    /// the static rear wheel load, 103 539 rounded). `model = 2` ignores it, as `Cf`.
     pub cr: f64,
     /// `X0`: initial ground x position of the CG \[m\]. Default 0.
     pub x0: f64,
@@ -93,7 +106,7 @@ pub struct PlantParams {
     /// `vx0`: initial longitudinal speed \[m/s\] (wheels rolling freely at vx0). Default 20.
     pub vx0: f64,
     /// `dt_max`: largest RK4 substep \[s\]; also the sample period of the dead-time buffers.
-    /// Default 1e-3 (issue 3: ≤ 1 ms).
+    /// Default 1e-3 (issue 3: ≤ 1 ms); in [1e-5, 0.01].
     pub dt_max: f64,
     /// `track_f`: front track width \[m\]. Default 1.675 (CarSim C-Class).
     pub track_f: f64,
@@ -235,8 +248,8 @@ impl PlantParams {
         check(
             "dt_max",
             self.dt_max,
-            self.dt_max >= 1e-6 && self.dt_max <= 0.01,
-            "in [1e-6, 0.01] s",
+            (1e-5..=0.01).contains(&self.dt_max),
+            "in [1e-5, 0.01] s",
         )?;
         pos("track_f", self.track_f)?;
         pos("track_r", self.track_r)?;
@@ -276,8 +289,8 @@ impl PlantParams {
         check(
             "steer_max",
             self.steer_max,
-            self.steer_max > 0.0 && self.steer_max < 1.2,
-            "in (0, 1.2) rad",
+            self.steer_max > 0.0 && self.steer_max <= 1.2,
+            "in (0, 1.2] rad",
         )?;
         check(
             "fx_delay",
@@ -360,5 +373,13 @@ mod tests {
         );
         let e = ModelKind::try_from(7).unwrap_err();
         assert!(e.to_string().contains("`model` = 7"), "{e}");
+    }
+
+    #[test]
+    fn model_codes_round_trip() {
+        for m in [ModelKind::SingleTrack, ModelKind::TwoTrack] {
+            assert_eq!(ModelKind::try_from(i32::from(m)), Ok(m));
+        }
+        assert_eq!(i32::from(ModelKind::SingleTrack), 1);
     }
 }
