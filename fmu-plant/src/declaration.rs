@@ -2,14 +2,20 @@
 //! dispatch, `modelDescription.xml` and GUID are all derived.
 //!
 //! Axes and signs follow ISO 8855: x forward, y left, z up, yaw counter-clockwise; the road-wheel
-//! angle is positive to the left. Start values of the parameters are `PlantParams::default()`
-//! (see `docs/plant.md` for each default's source). Variable names and units are a contract.
+//! angle is positive to the left. Inputs and outputs are the handles of [`PlantVar`]; the
+//! parameters are one table, [`PARAMETERS`], over the fields of `vehicle::PlantParams`: each
+//! entry gives the FMU name, unit, declared range and description, the start value is the
+//! field's `PlantParams::default()` (see `docs/plant.md` for each default's source), and the
+//! values reach the struct through the same entry (`crate::model::params_from`). Variable names,
+//! units and value references are a contract.
 
-use model_description::{DefaultExperiment, LogCategory, ModelInfo, Variable};
+use model_description::param_table::ParamTable;
+use model_description::{DefaultExperiment, LogCategory, ModelInfo, Variable, param};
 use vehicle::PlantParams;
 
 model_description::variables! {
-    /// Handles of VehiclePlant's variables; the discriminant is the value reference.
+    /// Handles of VehiclePlant's inputs and outputs; the discriminant is the value reference.
+    /// The parameters follow them ([`PARAMETERS`]).
     pub enum PlantVar {
         // inputs
         DeltaCmd, FxCmd, Mu, Grade,
@@ -20,13 +26,54 @@ model_description::variables! {
         AlphaFl, AlphaFr, AlphaRl, AlphaRr,
         UtilFl, UtilFr, UtilRl, UtilRr, UtilMax,
         OmegaFl, OmegaFr, OmegaRl, OmegaRr,
-        // parameters
-        Model, M, Iz, Lf, Lr, Cf, Cr, X0, Y0, Psi0, Vx0, DtMax,
-        TrackF, TrackR, HCg, RWheel, Iw, RhoAir, CdA, FRoll, VRoll, TauLoad, RollShareF, DriveShareF,
-        SteerDelay, SteerTau, SteerRateMax, SteerMax, FxDelay, FxTau, BrakeOmegaEps, VLow, CLow,
-        TyreLmux, TyreLmuy, TyreLkx, TyreLky,
     }
 }
+
+/// VehiclePlant's parameters, in value-reference order after the last [`PlantVar`]. Declared
+/// ranges are the ranges initialization accepts (each bound is accepted, tested); the one rule
+/// across parameters is `tau_load >= dt_max`.
+pub const PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
+    PlantVar::ALL.len() as u32,
+    &[
+        param!(Integer "model" => model, [1, 2], "Vehicle model: 1 = single-track with linear tyres (paper eq. 1-4), 2 = two-track with MF 5.2 combined-slip tyres"),
+        param!(Real "m" => m, "kg", [200.0, 10000.0], "Total vehicle mass (CarSim C-Class 1412 kg; the paper's runs use 1410 kg)"),
+        param!(Real "Iz" => iz, "kg.m2", [100.0, 20000.0], "Yaw moment of inertia of the whole vehicle (C-Class sprung 1536.7 plus unsprung masses)"),
+        param!(Real "lf" => lf, "m", [0.2, 5.0], "Distance from the centre of gravity to the front axle"),
+        param!(Real "lr" => lr, "m", [0.2, 5.0], "Distance from the centre of gravity to the rear axle"),
+        param!(Real "Cf" => cf, "N/rad", [1000.0, 1.0e6], "Front axle cornering stiffness of the single-track model (model = 1, paper eq. 4); model 2 ignores it (warning at initialization): scale its tyres' cornering stiffness with tyre_lky"),
+        param!(Real "Cr" => cr, "N/rad", [1000.0, 1.0e6], "Rear axle cornering stiffness of the single-track model (model = 1, paper eq. 4); model 2 ignores it (warning at initialization): scale its tyres' cornering stiffness with tyre_lky"),
+        param!(Real "X0" => x0, "m", [-1.0e6, 1.0e6], "Initial ground x position"),
+        param!(Real "Y0" => y0, "m", [-1.0e6, 1.0e6], "Initial ground y position"),
+        param!(Real "psi0" => psi0, "rad", [-10.0, 10.0], "Initial yaw angle"),
+        param!(Real "vx0" => vx0, "m/s", [0.0, 80.0], "Initial longitudinal speed (wheels rolling freely)"),
+        param!(Real "dt_max" => dt_max, "s", [1.0e-5, 0.01], "Largest internal RK4 substep; each doStep uses ceil(h/dt_max) equal substeps"),
+        param!(Real "track_f" => track_f, "m", [0.5, 3.0], "Front track width (model 2)"),
+        param!(Real "track_r" => track_r, "m", [0.5, 3.0], "Rear track width (model 2)"),
+        param!(Real "h_cg" => h_cg, "m", [0.0, 2.0], "Height of the centre of gravity (load transfer, model 2)"),
+        param!(Real "r_wheel" => r_wheel, "m", [0.1, 1.0], "Effective wheel rolling radius"),
+        param!(Real "Iw" => iw, "kg.m2", [0.05, 20.0], "Spin inertia of one wheel (model 2)"),
+        param!(Real "rho_air" => rho_air, "kg/m3", [0.0, 2.0], "Air density"),
+        param!(Real "CdA" => cd_a, "m2", [0.0, 10.0], "Drag coefficient times frontal area (aero drag 0.5 rho CdA v|v|)"),
+        param!(Real "f_roll" => f_roll, "1", [0.0, 0.1], "Rolling resistance coefficient"),
+        param!(Real "v_roll" => v_roll, "m/s", [0.01, 5.0], "Speed scale of the smooth sign of rolling resistance"),
+        param!(Real "tau_load" => tau_load, "s", [0.001, 2.0], "First-order lag of the load transfer (stands in for roll/pitch dynamics, model 2); must be >= dt_max"),
+        param!(Real "roll_share_f" => roll_share_f, "1", [0.0, 1.0], "Front share of the lateral load transfer (model 2)"),
+        param!(Real "drive_share_f" => drive_share_f, "1", [0.0, 1.0], "Front share of the drive torque (1 = front-wheel drive; model 2)"),
+        param!(Real "steer_delay" => steer_delay, "s", [0.0, 1.0], "Steering actuator dead time"),
+        param!(Real "steer_tau" => steer_tau, "s", [0.0, 2.0], "Steering actuator first-order lag"),
+        param!(Real "steer_rate_max" => steer_rate_max, "rad/s", [0.01, 10.0], "Road-wheel steering rate limit (30 deg/s)"),
+        param!(Real "steer_max" => steer_max, "rad", [0.01, 1.2], "Road-wheel angle limit"),
+        param!(Real "fx_delay" => fx_delay, "s", [0.0, 1.0], "Dead time of the longitudinal force command"),
+        param!(Real "fx_tau" => fx_tau, "s", [0.0, 2.0], "First-order lag of the longitudinal force command"),
+        param!(Real "brake_omega_eps" => brake_omega_eps, "rad/s", [0.01, 100.0], "Wheel speed scale eps of the smooth brake sign: brake torque Tb tanh(omega/eps) (model 2), brake force Fx tanh(vx/(eps r_wheel)) (model 1)"),
+        param!(Real "v_low" => v_low, "m/s", [0.01, 5.0], "Below this speed the low-speed tyre treatment blends in (no 1/v singularity)"),
+        param!(Real "c_low" => c_low, "N.s/m", [0.0, 1.0e5], "Tyre slip-velocity damping at standstill (model 2)"),
+        param!(Real "tyre_lmux" => tyre.lmux, "1", [0.1, 3.0], "MF 5.2 scale factor LMUX of the longitudinal friction (multiplied by the input mu; model 2)"),
+        param!(Real "tyre_lmuy" => tyre.lmuy, "1", [0.1, 3.0], "MF 5.2 scale factor LMUY of the lateral friction (multiplied by the input mu; model 2)"),
+        param!(Real "tyre_lkx" => tyre.lkx, "1", [0.1, 5.0], "MF 5.2 scale factor LKX of the longitudinal slip stiffness (model 2)"),
+        param!(Real "tyre_lky" => tyre.lky, "1", [0.1, 5.0], "MF 5.2 scale factor LKY of the cornering stiffness (model 2)"),
+    ],
+);
 
 const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
 const WHEEL_NAMES: [&str; 4] = ["front left", "front right", "rear left", "rear right"];
@@ -35,11 +82,9 @@ fn wheel(v: PlantVar, first: PlantVar) -> usize {
     (v.vr() - first.vr()) as usize
 }
 
-/// The variable declared for a handle.
+/// The variable declared for an input or output handle.
 pub fn declare(v: PlantVar) -> Variable {
     use PlantVar::*;
-    let d = PlantParams::default();
-    let t = &d.tyre;
     match v {
         DeltaCmd => Variable::input("delta_cmd", 0.0, "rad", "Commanded front road-wheel angle, + left (before the steering actuator)").range(-1.0, 1.0),
         FxCmd => Variable::input("Fx_cmd", 0.0, "N", "Commanded total longitudinal force, + drive, - brake (before the powertrain/brake actuator)").range(-60000.0, 60000.0),
@@ -77,43 +122,6 @@ pub fn declare(v: PlantVar) -> Variable {
             let i = wheel(v, OmegaFl);
             Variable::output(&format!("omega_{}", WHEELS[i]), "rad/s", &format!("Spin speed of the {} wheel", WHEEL_NAMES[i]))
         }
-        Model => Variable::parameter_integer("model", d.model as i32, "Vehicle model: 1 = single-track with linear tyres (paper eq. 1-4), 2 = two-track with MF 5.2 combined-slip tyres").range(1.0, 2.0),
-        M => Variable::parameter("m", d.m, "kg", "Total vehicle mass (CarSim C-Class 1412 kg; the paper's runs use 1410 kg)").range(200.0, 10000.0),
-        Iz => Variable::parameter("Iz", d.iz, "kg.m2", "Yaw moment of inertia of the whole vehicle (C-Class sprung 1536.7 plus unsprung masses)").range(100.0, 20000.0),
-        Lf => Variable::parameter("lf", d.lf, "m", "Distance from the centre of gravity to the front axle").range(0.2, 5.0),
-        Lr => Variable::parameter("lr", d.lr, "m", "Distance from the centre of gravity to the rear axle").range(0.2, 5.0),
-        Cf => Variable::parameter("Cf", d.cf, "N/rad", "Front axle cornering stiffness of the single-track model (model = 1, paper eq. 4)").range(1000.0, 1.0e6),
-        Cr => Variable::parameter("Cr", d.cr, "N/rad", "Rear axle cornering stiffness of the single-track model (model = 1, paper eq. 4)").range(1000.0, 1.0e6),
-        X0 => Variable::parameter("X0", d.x0, "m", "Initial ground x position").range(-1.0e6, 1.0e6),
-        Y0 => Variable::parameter("Y0", d.y0, "m", "Initial ground y position").range(-1.0e6, 1.0e6),
-        Psi0 => Variable::parameter("psi0", d.psi0, "rad", "Initial yaw angle").range(-10.0, 10.0),
-        Vx0 => Variable::parameter("vx0", d.vx0, "m/s", "Initial longitudinal speed (wheels rolling freely)").range(0.0, 80.0),
-        DtMax => Variable::parameter("dt_max", d.dt_max, "s", "Largest internal RK4 substep; each doStep uses ceil(h/dt_max) equal substeps").range(1.0e-5, 0.01),
-        TrackF => Variable::parameter("track_f", d.track_f, "m", "Front track width (model 2)").range(0.5, 3.0),
-        TrackR => Variable::parameter("track_r", d.track_r, "m", "Rear track width (model 2)").range(0.5, 3.0),
-        HCg => Variable::parameter("h_cg", d.h_cg, "m", "Height of the centre of gravity (load transfer)").range(0.0, 2.0),
-        RWheel => Variable::parameter("r_wheel", d.r_wheel, "m", "Effective wheel rolling radius").range(0.1, 1.0),
-        Iw => Variable::parameter("Iw", d.iw, "kg.m2", "Spin inertia of one wheel (model 2)").range(0.05, 20.0),
-        RhoAir => Variable::parameter("rho_air", d.rho_air, "kg/m3", "Air density").range(0.0, 2.0),
-        CdA => Variable::parameter("CdA", d.cd_a, "m2", "Drag coefficient times frontal area (aero drag 0.5 rho CdA v|v|)").range(0.0, 10.0),
-        FRoll => Variable::parameter("f_roll", d.f_roll, "1", "Rolling resistance coefficient").range(0.0, 0.1),
-        VRoll => Variable::parameter("v_roll", d.v_roll, "m/s", "Speed scale of the smooth sign of rolling resistance").range(0.01, 5.0),
-        TauLoad => Variable::parameter("tau_load", d.tau_load, "s", "First-order lag of the load transfer (stands in for roll/pitch dynamics), >= dt_max").range(0.001, 2.0),
-        RollShareF => Variable::parameter("roll_share_f", d.roll_share_f, "1", "Front share of the lateral load transfer").range(0.0, 1.0),
-        DriveShareF => Variable::parameter("drive_share_f", d.drive_share_f, "1", "Front share of the drive torque (1 = front-wheel drive)").range(0.0, 1.0),
-        SteerDelay => Variable::parameter("steer_delay", d.steer_delay, "s", "Steering actuator dead time").range(0.0, 1.0),
-        SteerTau => Variable::parameter("steer_tau", d.steer_tau, "s", "Steering actuator first-order lag").range(0.0, 2.0),
-        SteerRateMax => Variable::parameter("steer_rate_max", d.steer_rate_max, "rad/s", "Road-wheel steering rate limit (30 deg/s)").range(0.01, 10.0),
-        SteerMax => Variable::parameter("steer_max", d.steer_max, "rad", "Road-wheel angle limit").range(0.01, 1.2),
-        FxDelay => Variable::parameter("fx_delay", d.fx_delay, "s", "Dead time of the longitudinal force command").range(0.0, 1.0),
-        FxTau => Variable::parameter("fx_tau", d.fx_tau, "s", "First-order lag of the longitudinal force command").range(0.0, 2.0),
-        BrakeOmegaEps => Variable::parameter("brake_omega_eps", d.brake_omega_eps, "rad/s", "Wheel speed scale of the smooth brake-torque sign (model 2)").range(0.01, 100.0),
-        VLow => Variable::parameter("v_low", d.v_low, "m/s", "Below this speed the low-speed tyre treatment blends in (no 1/v singularity)").range(0.01, 5.0),
-        CLow => Variable::parameter("c_low", d.c_low, "N.s/m", "Tyre slip-velocity damping at standstill (model 2)").range(0.0, 1.0e5),
-        TyreLmux => Variable::parameter("tyre_lmux", t.lmux, "1", "MF 5.2 scale factor LMUX of the longitudinal friction (multiplied by the input mu)").range(0.1, 3.0),
-        TyreLmuy => Variable::parameter("tyre_lmuy", t.lmuy, "1", "MF 5.2 scale factor LMUY of the lateral friction (multiplied by the input mu)").range(0.1, 3.0),
-        TyreLkx => Variable::parameter("tyre_lkx", t.lkx, "1", "MF 5.2 scale factor LKX of the longitudinal slip stiffness").range(0.1, 5.0),
-        TyreLky => Variable::parameter("tyre_lky", t.lky, "1", "MF 5.2 scale factor LKY of the cornering stiffness (model 2)").range(0.1, 5.0),
     }
 }
 
@@ -124,15 +132,23 @@ pub fn model_info() -> ModelInfo {
         name: "logPlant",
         description: "Plant parameter summary at initialization",
     });
-    ModelInfo::from_handles(
+    let variables = PlantVar::ALL
+        .iter()
+        .map(|&v| {
+            let mut var = declare(v);
+            var.value_reference = v.vr();
+            var
+        })
+        .chain(PARAMETERS.variables(&PlantParams::default()))
+        .collect();
+    ModelInfo::new(
         "VehiclePlant",
         "VehiclePlant",
         "Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators",
         env!("CARGO_PKG_VERSION"),
         cats,
         DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 0.01 },
-        PlantVar::ALL,
-        declare,
+        variables,
     )
     .expect("VehiclePlant's declaration is valid (checked by the declaration test)")
 }

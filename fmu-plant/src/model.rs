@@ -1,61 +1,40 @@
 //! The FMI model over `vehicle::Plant`: parameters and inputs from the values, outputs back.
+//!
+//! At `fmi2ExitInitializationMode` each parameter set away from its default that the selected
+//! model does not use (`vehicle::PlantParams::ignored`, e.g. `Cf`, `Cr` with `model = 2`) is
+//! reported as a warning (category `logStatusWarning`) naming what to use instead.
 
-use crate::declaration::{PlantVar, model_info};
+use crate::declaration::{PARAMETERS, PlantVar, model_info};
 use fmi2::fmu_state::f64s;
-use fmi2::model_description::ModelInfo;
-use fmi2::{CoSimModel, Context, ModelError, Values};
-use vehicle::{ModelKind, Plant, PlantInputs, PlantOutputs, PlantParams};
+use fmi2::model_description::{ModelInfo, ParamValue};
+use fmi2::{CoSimModel, Context, ModelError, Value, Values};
+use vehicle::{Plant, PlantInputs, PlantOutputs, PlantParams};
 
 /// VehiclePlant's model state: the plant once initialised.
 pub struct PlantModel {
     plant: Option<Plant>,
 }
 
-/// The plant parameters from the FMU's parameter values.
+/// The plant parameters from the FMU's parameter values: every entry of [`PARAMETERS`] writes
+/// its field (value checked against its declared range), then the cross-parameter rules of
+/// `PlantParams::validate`.
 pub fn params_from(v: &Values) -> Result<PlantParams, String> {
-    use PlantVar::*;
-    let mut p = PlantParams {
-        model: ModelKind::try_from(v.integer(Model)).map_err(|e| e.to_string())?,
-        ..PlantParams::default()
-    };
-    p.m = v.real(M);
-    p.iz = v.real(Iz);
-    p.lf = v.real(Lf);
-    p.lr = v.real(Lr);
-    p.cf = v.real(Cf);
-    p.cr = v.real(Cr);
-    p.x0 = v.real(X0);
-    p.y0 = v.real(Y0);
-    p.psi0 = v.real(Psi0);
-    p.vx0 = v.real(Vx0);
-    p.dt_max = v.real(DtMax);
-    p.track_f = v.real(TrackF);
-    p.track_r = v.real(TrackR);
-    p.h_cg = v.real(HCg);
-    p.r_wheel = v.real(RWheel);
-    p.iw = v.real(Iw);
-    p.rho_air = v.real(RhoAir);
-    p.cd_a = v.real(CdA);
-    p.f_roll = v.real(FRoll);
-    p.v_roll = v.real(VRoll);
-    p.tau_load = v.real(TauLoad);
-    p.roll_share_f = v.real(RollShareF);
-    p.drive_share_f = v.real(DriveShareF);
-    p.steer_delay = v.real(SteerDelay);
-    p.steer_tau = v.real(SteerTau);
-    p.steer_rate_max = v.real(SteerRateMax);
-    p.steer_max = v.real(SteerMax);
-    p.fx_delay = v.real(FxDelay);
-    p.fx_tau = v.real(FxTau);
-    p.brake_omega_eps = v.real(BrakeOmegaEps);
-    p.v_low = v.real(VLow);
-    p.c_low = v.real(CLow);
-    p.tyre.lmux = v.real(TyreLmux);
-    p.tyre.lmuy = v.real(TyreLmuy);
-    p.tyre.lkx = v.real(TyreLkx);
-    p.tyre.lky = v.real(TyreLky);
+    let mut p = PlantParams::default();
+    PARAMETERS
+        .apply(&mut p, |vr| v.get(vr).map(param_value))
+        .map_err(|e| e.to_string())?;
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
+}
+
+/// An instance value as a parameter-table value.
+fn param_value(v: &Value) -> ParamValue<'_> {
+    match v {
+        Value::Real(x) => ParamValue::Real(*x),
+        Value::Integer(x) => ParamValue::Integer(*x),
+        Value::Boolean(x) => ParamValue::Boolean(*x),
+        Value::String(x) => ParamValue::String(x),
+    }
 }
 
 fn inputs_from(v: &Values) -> PlantInputs {
@@ -129,6 +108,9 @@ impl CoSimModel for PlantModel {
             .preset_inputs(&inputs_from(values))
             .map_err(|e| ModelError::error(e.to_string()))?;
         write_outputs(values, &plant.outputs());
+        for ignored in p.ignored() {
+            ctx.logger.warning(&format!("VehiclePlant: {ignored}"));
+        }
         ctx.logger.log(
             fmi2::Status::Ok,
             "logPlant",

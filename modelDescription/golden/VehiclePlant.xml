@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{494e18d3-0d89-b87e-4b80-a2d7e12db2e7}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{2115b1ca-7c9d-b514-3042-210b2d340651}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehiclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -219,11 +219,11 @@
       <Real unit="m" min="0.2" max="5" start="1.85"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="Cf" valueReference="41" description="Front axle cornering stiffness of the single-track model (model = 1, paper eq. 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cf" valueReference="41" description="Front axle cornering stiffness of the single-track model (model = 1, paper eq. 4); model 2 ignores it (warning at initialization): scale its tyres&apos; cornering stiffness with tyre_lky" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" min="1000" max="1000000" start="160000"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="Cr" valueReference="42" description="Rear axle cornering stiffness of the single-track model (model = 1, paper eq. 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cr" valueReference="42" description="Rear axle cornering stiffness of the single-track model (model = 1, paper eq. 4); model 2 ignores it (warning at initialization): scale its tyres&apos; cornering stiffness with tyre_lky" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" min="1000" max="1000000" start="103500"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -255,7 +255,7 @@
       <Real unit="m" min="0.5" max="3" start="1.675"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="h_cg" valueReference="50" description="Height of the centre of gravity (load transfer)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_cg" valueReference="50" description="Height of the centre of gravity (load transfer, model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="2" start="0.54"/>
     </ScalarVariable>
     <!-- index 52 -->
@@ -283,15 +283,15 @@
       <Real unit="m/s" min="0.01" max="5" start="0.1"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="tau_load" valueReference="57" description="First-order lag of the load transfer (stands in for roll/pitch dynamics), &gt;= dt_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_load" valueReference="57" description="First-order lag of the load transfer (stands in for roll/pitch dynamics, model 2); must be &gt;= dt_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="2" start="0.1"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="roll_share_f" valueReference="58" description="Front share of the lateral load transfer" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="roll_share_f" valueReference="58" description="Front share of the lateral load transfer (model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.55"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="drive_share_f" valueReference="59" description="Front share of the drive torque (1 = front-wheel drive)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drive_share_f" valueReference="59" description="Front share of the drive torque (1 = front-wheel drive; model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 61 -->
@@ -319,7 +319,7 @@
       <Real unit="s" min="0" max="2" start="0.1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="brake_omega_eps" valueReference="66" description="Wheel speed scale of the smooth brake-torque sign (model 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="brake_omega_eps" valueReference="66" description="Wheel speed scale eps of the smooth brake sign: brake torque Tb tanh(omega/eps) (model 2), brake force Fx tanh(vx/(eps r_wheel)) (model 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.01" max="100" start="2"/>
     </ScalarVariable>
     <!-- index 68 -->
@@ -331,15 +331,15 @@
       <Real unit="N.s/m" min="0" max="100000" start="3000"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="tyre_lmux" valueReference="69" description="MF 5.2 scale factor LMUX of the longitudinal friction (multiplied by the input mu)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_lmux" valueReference="69" description="MF 5.2 scale factor LMUX of the longitudinal friction (multiplied by the input mu; model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="tyre_lmuy" valueReference="70" description="MF 5.2 scale factor LMUY of the lateral friction (multiplied by the input mu)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_lmuy" valueReference="70" description="MF 5.2 scale factor LMUY of the lateral friction (multiplied by the input mu; model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="tyre_lkx" valueReference="71" description="MF 5.2 scale factor LKX of the longitudinal slip stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre_lkx" valueReference="71" description="MF 5.2 scale factor LKX of the longitudinal slip stiffness (model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 73 -->
