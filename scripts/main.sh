@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo xtask fmu
-.venv/bin/python scripts/pathfmu_main.py "$@"
+.venv/bin/pathfmu main "$@"

@@ -3,7 +3,10 @@
 #   apt: libclang-dev (bindgen for fmi-sys), libopenblas-serial-dev + libgfortran-12-dev (static
 #        single-threaded BLAS/LAPACK linked into the controller FMU: no thread pool inside an
 #        importer's process), libxml2-utils (xmllint), binutils (nm), valgrind (memcheck test);
-#   .venv: the pinned Python tools of requirements.txt (fmpy, pytest, numpy, scipy, matplotlib, cvxpy).
+#   .venv: the pinned Python tools of requirements.txt (fmpy, pytest, numpy, scipy, matplotlib, cvxpy,
+#          setuptools), then the pathfmu package itself (python/pathfmu, pyproject.toml) installed
+#          editable (`pip install -e .`, offline: no index, the build backend from requirements.txt),
+#          which puts the `pathfmu` command into .venv/bin.
 # Idempotent: does nothing that is already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,4 +29,25 @@ if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; th
   python3 -m venv .venv
   .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
   echo "$want" > "$stamp"
+fi
+
+# The pathfmu package, editable: .venv imports python/pathfmu of this checkout. Reinstalled when
+# pyproject.toml or requirements.txt change or when .venv's pathfmu is not this checkout's.
+here="$(pwd -P)"
+pkg_stamp=.venv/.pathfmu.sha256
+pkg_want=$(cat pyproject.toml requirements.txt | sha256sum | cut -d' ' -f1)
+pkg_here() {
+  .venv/bin/python -c 'import pathlib, sys, pathfmu; sys.exit(pathlib.Path(pathfmu.__file__).resolve().parent != pathlib.Path(sys.argv[1]) / "python" / "pathfmu")' "$here" 2>/dev/null
+}
+if [ ! -x .venv/bin/pathfmu ] || [ "$(cat "$pkg_stamp" 2>/dev/null)" != "$pkg_want" ] || ! pkg_here; then
+  if [ -L .venv ] && ! pkg_here; then
+    # a venv shared by several checkouts imports one checkout's python/pathfmu: never repoint it
+    echo "setup: .venv is a link to $(readlink -f .venv), a venv outside this checkout; the pathfmu" >&2
+    echo "setup: package is installed editable per checkout, so this one needs its own .venv:" >&2
+    echo "setup: rm .venv && bash scripts/setup.sh" >&2
+    exit 1
+  fi
+  echo "setup: installing the pathfmu package into .venv (editable, offline)"
+  .venv/bin/pip install -q --disable-pip-version-check --no-build-isolation --no-index -e .
+  echo "$pkg_want" > "$pkg_stamp"
 fi

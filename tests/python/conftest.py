@@ -1,4 +1,4 @@
-"""Shared fixtures: the scripts directory on sys.path and the packaged FMUs.
+"""Shared fixtures: the packaged FMUs (the tests import the installed ``pathfmu`` package).
 
 FMU fixtures skip (with the reason) only when the .fmu file does not exist; CI builds the FMUs
 with ``cargo xtask fmu`` before running this suite, so there they always run.
@@ -6,17 +6,11 @@ with ``cargo xtask fmu`` before running this suite, so there they always run.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import pytest
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-SCRIPTS = REPO_ROOT / "scripts"
-if str(SCRIPTS) not in sys.path:
-    sys.path.insert(0, str(SCRIPTS))
-
-import pathfmu_fmu as pf  # noqa: E402
+from pathfmu import fmu as pf
 
 REFERENCE_DIR = Path(__file__).resolve().parent / "reference"
 

@@ -33,7 +33,7 @@ from fmpy import extract
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2String, fmi2ValueReference
 
-import pathfmu_fmu as pf
+from pathfmu import fmu as pf
 
 H = 0.01
 N_STEPS = 10

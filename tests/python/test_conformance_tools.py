@@ -30,7 +30,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-import pathfmu_fmu as pf
+from pathfmu import fmu as pf
 
 FMUS = (pf.PLANT_NAME, pf.CONTROLLER_NAME)
 XSD = Path(fmpy.__file__).resolve().parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
@@ -204,7 +204,7 @@ def _reference_gauss_seidel(directory: Path, n: int) -> dict[str, np.ndarray]:
     Initialization (what fmucontainer does, and warns about): the controller first, with its
     inputs at their start values; then the plant, with the controller's initial outputs as its
     command inputs (they preset the actuator histories) and the road inputs at their start
-    values. (pathfmu_cosim initialises the plant first, with zero commands, so it is not the
+    values. (pathfmu.cosim initialises the plant first, with zero commands, so it is not the
     same run.) Each step: the controller gets y(t_k) and steps, then the plant gets u_k and steps.
     """
     plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME, directory))
@@ -249,7 +249,7 @@ def test_sequential_container_reproduces_a_gauss_seidel_loop(sequential_containe
 def test_parallel_container_runs_and_follows_the_path(plant_fmu: Path, controller_fmu: Path,
                                                       tmp_path: Path) -> None:
     """The default (parallel, i.e. Jacobi) container also runs in fmpy and stays on the path; it
-    is not bit-identical to pathfmu_cosim's Jacobi loop because fmucontainer initialises the
+    is not bit-identical to pathfmu.cosim's Jacobi loop because fmucontainer initialises the
     controller before the plant's outputs reach it (it warns about the loop)."""
     container = _container(plant_fmu, controller_fmu, tmp_path, "loop_parallel", sequential=False)
     result = _simulate(container)

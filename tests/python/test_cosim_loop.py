@@ -14,8 +14,8 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import pytest
 
-import pathfmu_cosim as cosim
-from pathfmu_scenario import Scenario
+from pathfmu import cosim
+from pathfmu.scenario import Scenario
 
 PLANT_OUT = ("X", "Y", "psi", "vx", "vy", "r")
 CTRL_OUT = ("delta_cmd", "Fx_cmd", "seen_vx")

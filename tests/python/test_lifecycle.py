@@ -11,7 +11,7 @@ from fmpy import extract
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-import pathfmu_fmu as pf
+from pathfmu import fmu as pf
 
 H = 0.01
 STRAIGHT = {"X": 0.0, "Y": 0.0, "psi": 0.0, "vx": 20.0, "vy": 0.0, "r": 0.0}

@@ -1,5 +1,5 @@
 """Cross-check of the Rust LMI synthesis (control/src/lmi, VertexExact) against an independent
-cvxpy + Clarabel formulation (scripts/lmi_cvxpy.py): the same γ* within a relative 1e-3, for the
+cvxpy + Clarabel formulation (pathfmu.lmi_cvxpy): the same γ* within a relative 1e-3, for the
 FMU's default designs of controllers 1 and 2 and two variants of them. Each case checks first
 that both sides got the same design parameters (the Rust example echoes its own).
 
@@ -9,23 +9,18 @@ disturbance columns dropped, problem scaling, errata 13); the Python side solves
 Tolerance: both solvers stop at ~1e-8 gaps, but the Rust LMIs are strict by a margin in scaled
 units and the problem's γ-optimum is flat (errata 12); observed differences are ~2e-5 relative.
 """
-import importlib.util
+import importlib
 import json
-import os
 import subprocess
 
 import numpy as np
 import pytest
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 GAMMA_RTOL = 1e-3
 
 
 def _load_script():
-    spec = importlib.util.spec_from_file_location("lmi_cvxpy", os.path.join(REPO, "scripts", "lmi_cvxpy.py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return importlib.import_module("pathfmu.lmi_cvxpy")
 
 
 @pytest.fixture(scope="session")

@@ -1,5 +1,5 @@
 """Two FMI masters, one result: the Rust master (`pathfmu-master`, the `fmi` crate's importer)
-and the fmpy low-level loop (`scripts/pathfmu_run.py`) run the same scenario files with the same
+and the fmpy low-level loop (`pathfmu run`) run the same scenario files with the same
 Gauss-Seidel call order on the same binaries, so their trajectories must agree to the last bit."""
 
 from __future__ import annotations
@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -36,7 +37,7 @@ def test_rust_master_agrees_with_fmpy(tmp_path: Path, plant_fmu: Path, controlle
     toml = REPO / "scripts" / "scenarios" / f"{scenario}.toml"
     rust_csv = tmp_path / "rust.csv"
     subprocess.run([str(_master_binary()), str(toml), "--fmu-dir", str(fmu_dir), "--controller", str(controller), "--out", str(rust_csv)], check=True, capture_output=True, text=True)
-    subprocess.run([str(REPO / ".venv" / "bin" / "python"), str(REPO / "scripts" / "pathfmu_run.py"), str(toml), "--controller", str(controller), "--fmu-dir", str(fmu_dir), "--out", str(tmp_path / "py"), "--progress", "off"], check=True, capture_output=True, text=True)
+    subprocess.run([str(Path(sys.executable).with_name("pathfmu")), "run", str(toml), "--controller", str(controller), "--fmu-dir", str(fmu_dir), "--out", str(tmp_path / "py"), "--progress", "off"], check=True, capture_output=True, text=True)
     py_csv = next((tmp_path / "py").glob("*.csv"))
     rust, py = _read(rust_csv), _read(py_csv)
     assert len(rust["time"]) == len(py["time"]), "same number of communication points"

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from pathfmu_metrics import compute_metrics, max_rate, rms
+from pathfmu.metrics import compute_metrics, max_rate, rms
 
 COLUMNS = ("time", "vx", "vx_ref", "e_y", "e_psi", "beta", "util_max", "delta", "delta_cmd", "ax", "s")
 

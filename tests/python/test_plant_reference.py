@@ -1,7 +1,7 @@
 """VehiclePlant through fmpy.simulate_fmu (Co-Simulation) against reviewed reference CSVs.
 
-Manoeuvre and band are defined once in scripts/pathfmu_reference.py; regenerate the CSVs with
-scripts/make_reference.py --plant after an intended model change, and review them.
+Manoeuvre and band are defined once in pathfmu.reference; regenerate the CSVs with
+`python -m pathfmu.make_reference --plant` after an intended model change, and review them.
 """
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 from fmpy.util import read_csv
 
-import pathfmu_fmu as pf
-import pathfmu_reference as ref
-from make_reference import single_track_yaw_rate
+from pathfmu import fmu as pf
+from pathfmu import reference as ref
+from pathfmu.make_reference import single_track_yaw_rate
 
 
 _RUNS: dict[int, np.ndarray] = {}
@@ -34,7 +34,7 @@ def step_steer(request: pytest.FixtureRequest, plant_fmu: Path) -> tuple[int, np
 
 def _reference(model: int) -> np.ndarray:
     path = ref.plant_reference_path(model)
-    assert path.is_file(), f"{path} missing: run scripts/make_reference.py --plant and review it"
+    assert path.is_file(), f"{path} missing: run `python -m pathfmu.make_reference --plant` and review it"
     return read_csv(str(path))
 
 

@@ -6,7 +6,7 @@ import io
 
 import pytest
 
-from pathfmu_run import ProgressBar, progress_bar
+from pathfmu.progress import ProgressBar, progress_bar
 
 
 class _Tty(io.StringIO):

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from fmpy.util import write_csv
 
-import pathfmu_report as report
-from pathfmu_metrics import compute_metrics
-from pathfmu_scenario import resolve_scenario
+from pathfmu import report
+from pathfmu.metrics import compute_metrics
+from pathfmu.scenario import resolve_scenario
 
 COLS = ("X", "Y", "psi", "vx", "vy", "r", "ax", "ay", "delta", "beta", "util_max", "delta_cmd",
         "Fx_cmd", "e_y", "e_psi", "s", "kappa", "vx_ref", "delta_ffw", "delta_fb", "m_hat", "w5_hat")

@@ -7,8 +7,9 @@ from pathlib import Path
 
 import pytest
 
-import pathfmu_run
-from pathfmu_scenario import (
+import pathfmu.run as pathfmu_run
+from pathfmu import cli
+from pathfmu.scenario import (
     Scenario,
     ScenarioError,
     load_scenario,
@@ -113,7 +114,7 @@ def test_set_rejects_malformed(item: str) -> None:
 
 def test_cli_help_states_coupling(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as exc:
-        pathfmu_run.main(["--help"])
+        cli.main(["run", "--help"])
     assert exc.value.code == 0
     out = capsys.readouterr().out
     assert "gauss-seidel" in out and "jacobi" in out and "delay" in out

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 from fmpy.util import read_csv
 
-import pathfmu_fmu as pf
-import pathfmu_reference as ref
-from pathfmu_run import RunRecord, run_scenario
-from pathfmu_scenario import resolve_scenario
+from pathfmu import fmu as pf
+from pathfmu import reference as ref
+from pathfmu.run import RunRecord, run_scenario
+from pathfmu.scenario import resolve_scenario
 
 _CACHE: dict[tuple[str, int], RunRecord] = {}
 
@@ -94,7 +94,7 @@ def test_physical_sanity(run, name: str, controller: int) -> None:  # noqa: ANN0
 @pytest.mark.parametrize("name, controller", ref.REFERENCE_SCENARIOS)
 def test_reference_trajectory(run, name: str, controller: int) -> None:  # noqa: ANN001
     path = ref.scenario_reference_path(name, controller)
-    assert path.is_file(), f"{path} missing: run scripts/make_reference.py --scenarios and review it"
+    assert path.is_file(), f"{path} missing: run `python -m pathfmu.make_reference --scenarios` and review it"
     report = ref.band_violations(run(name, controller).result.data, read_csv(str(path)), ref.SCENARIO_BAND)
     bad = {k: v for k, v in report.items() if v["outside"]}
     assert not bad, f"{name} ctrl{controller} outside the reference band: {bad}"
@@ -127,9 +127,9 @@ def test_user_scenario_file_with_csv_path(tmp_path, plant_fmu, controller_fmu) -
             "road": {"mu": 0.9}, "plant": {"m": 1500.0, "vx0": 15.0},
             "controller": {"path": "paths/bend.csv", "v_cruise": 15.0, "mu_est": 0.9}}
     (tmp_path / "bend.json").write_text(json.dumps(spec))
-    import pathfmu_run
+    from pathfmu import cli
 
-    code = pathfmu_run.main([str(tmp_path / "bend.json"), "--out", str(tmp_path / "out"), "--progress", "off",
+    code = cli.main(["run", str(tmp_path / "bend.json"), "--out", str(tmp_path / "out"), "--progress", "off",
                              "--fmu-dir", str(plant_fmu.parent)])
     assert code == 0
     summary = json.loads((tmp_path / "out" / "bend_ctrl1.json").read_text())

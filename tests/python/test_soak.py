@@ -2,10 +2,10 @@
 watching the RSS, and valgrind memcheck of a coupled scenario through both FMUs.
 
 Counts: ``PATHFMU_SOAK_CYCLES`` cycles per FMU and kind (default 100, what CI runs; the documented
-full run is ``scripts/soak.py --cycles 1000``, see docs/reliability.md), and
+full run is ``pathfmu soak --cycles 1000``, see docs/reliability.md), and
 ``PATHFMU_VALGRIND_SECONDS`` simulated seconds of the double lane change under valgrind (default
 1; the full run is ``bash scripts/valgrind_check.sh``). The growth measure and its bounds are
-those of ``scripts/soak.py`` (median RSS of the last tenth of the cycles minus that of the second
+those of ``pathfmu.soak`` (median RSS of the last tenth of the cycles minus that of the second
 tenth, after a ``gc.collect()`` per cycle).
 """
 
@@ -20,8 +20,8 @@ from pathlib import Path
 
 import pytest
 
-import pathfmu_fmu as pf
-import soak
+from pathfmu import fmu as pf
+from pathfmu import soak
 
 CYCLES = int(os.environ.get("PATHFMU_SOAK_CYCLES", "100"))
 VALGRIND_SECONDS = os.environ.get("PATHFMU_VALGRIND_SECONDS", "1")
@@ -51,7 +51,7 @@ def test_soak_completes_every_cycle(soaked: soak.SoakResult) -> None:
 
 
 def test_soak_rss_does_not_grow(soaked: soak.SoakResult) -> None:
-    """The RSS growth over the run stays within the bound of scripts/soak.py: for ``simulate``
+    """The RSS growth over the run stays within the bound of pathfmu.soak: for ``simulate``
     (a new extraction, hence a new library copy, per call) this holds only because each unload
     really unmaps the library and frees what it allocated."""
     assert soaked.error is None, soaked.line()

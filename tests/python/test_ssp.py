@@ -6,7 +6,7 @@ compared with the scenario file of the same name (``scripts/scenarios/<name>.tom
 test names still say ``dlc``: they are kept so that existing selections keep working, and run
 for both SSPs.
 
-Both SSP masters are Jacobi-type (see ``scripts/pathfmu_ssp.py`` and docs/scenarios.md,
+Both SSP masters are Jacobi-type (see ``pathfmu.ssp`` and docs/scenarios.md,
 "Masters"), so they are compared with the scenario runner's ``coupling = "jacobi"`` mode:
 
 * fmpy.ssp (its components and connections, outputs transferred once after initialization)
@@ -33,11 +33,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import pathfmu_fmu as pf
-import pathfmu_ssp as ps
-from pathfmu_metrics import compute_metrics
-from pathfmu_run import run_scenario
-from pathfmu_scenario import resolve_scenario
+from pathfmu import fmu as pf
+from pathfmu import ssp as ps
+from pathfmu import ssp_libcosim as lc
+from pathfmu.metrics import compute_metrics
+from pathfmu.run import run_scenario
+from pathfmu.scenario import resolve_scenario
 
 COUPLED = ("X", "Y", "psi", "vx", "vy", "r", "delta_cmd", "Fx_cmd")
 COMPARED = (*COUPLED, "e_y", "e_psi", "vx_ref", "s", "delta", "beta", "util_max", "ax")
@@ -96,18 +97,18 @@ def fmpy_ssp(ssp: Path) -> np.ndarray:
 
 
 def _libcosim_or_skip() -> None:
-    reason = ps.libcosim_available()
+    reason = lc.libcosim_available()
     if reason is not None:
         pytest.skip(f"libcosimpy is not usable here ({reason}); install it to run the libcosim master")
 
 
 @pytest.fixture(scope="module")
-def libcosim(ssp: Path) -> ps.LibcosimRun:
+def libcosim(ssp: Path) -> lc.LibcosimRun:
     """libcosim run of the SSP, reading back the bound parameters."""
     _libcosim_or_skip()
     report = [(ps.PLANT, n) for n in ("model", "m", "vx0", "tyre_lky", "mu", "grade")]
     report += [(ps.CONTROLLER, n) for n in ("controller", "path", "v_cruise", "mu_est", "m_nom", "Iz_nom")]
-    return ps.run_libcosim(ssp, report_parameters=report)
+    return lc.run_libcosim(ssp, report_parameters=report)
 
 
 # --- the system structure -------------------------------------------------------------------
@@ -230,7 +231,7 @@ def test_plain_simulate_ssp_starts_connectors_at_zero(ssp: Path, fmpy_ssp: np.nd
     """fmpy.ssp's own simulate_ssp gives the controller vx = 0 in the first step (documented).
 
     If this fails, fmpy.ssp's initialization changed: update docs/scenarios.md ("Masters") and
-    pathfmu_ssp.run_fmpy_ssp. Only for the DLC: simulate_ssp cannot run the ramp at all (its
+    pathfmu.ssp.run_fmpy_ssp. Only for the DLC: simulate_ssp cannot run the ramp at all (its
     ``path`` "ramp" is a String, see the next test).
     """
     assert not _strings_simulate_ssp_cannot_apply(ssp, controller_info)
@@ -245,7 +246,7 @@ def test_plain_simulate_ssp_cannot_set_strings(ssp: Path, controller_info: pf.Fm
     FMU's start values (the ramp's path) is refused for simulate_ssp instead of run on another path.
 
     If the first assertion fails, fmpy.ssp learned String variables: update docs/scenarios.md
-    ("Masters") and pathfmu_ssp (fmpy_parameter_set, _instantiate_fmu2).
+    ("Masters") and pathfmu.ssp (fmpy_parameter_set, _instantiate_fmu2).
     """
     from types import SimpleNamespace
 
@@ -264,7 +265,7 @@ def test_plain_simulate_ssp_cannot_set_strings(ssp: Path, controller_info: pf.Fm
 
 # --- libcosim -------------------------------------------------------------------------------
 
-def test_libcosim_applies_the_bindings(libcosim: ps.LibcosimRun, scenario) -> None:
+def test_libcosim_applies_the_bindings(libcosim: lc.LibcosimRun, scenario) -> None:
     """libcosim only logs a warning for a binding it cannot apply: read the values back."""
     got = libcosim.parameters
     assert got["controller.path"] == scenario.controller_params["path"]
@@ -276,7 +277,7 @@ def test_libcosim_applies_the_bindings(libcosim: ps.LibcosimRun, scenario) -> No
     assert got["controller.controller"] == scenario.controller
 
 
-def test_libcosim_dlc_stays_in_the_corridor(name: str, libcosim: ps.LibcosimRun, ssp: Path) -> None:
+def test_libcosim_dlc_stays_in_the_corridor(name: str, libcosim: lc.LibcosimRun, ssp: Path) -> None:
     assert libcosim.completed_steps == ps.experiment(ssp).n_steps
     m = compute_metrics(libcosim.data, corridor=1.0)
     assert m.finite, "NaN or infinity in the libcosim run"
@@ -284,7 +285,7 @@ def test_libcosim_dlc_stays_in_the_corridor(name: str, libcosim: ps.LibcosimRun,
     _covers(name, libcosim.data)
 
 
-def test_libcosim_matches_runner_jacobi(libcosim: ps.LibcosimRun, runner_jacobi: np.ndarray) -> None:
+def test_libcosim_matches_runner_jacobi(libcosim: lc.LibcosimRun, runner_jacobi: np.ndarray) -> None:
     data = libcosim.data
     d = ps.compare(data, runner_jacobi, COMPARED, h=0.01)
     assert d.rows == len(data)
@@ -293,7 +294,7 @@ def test_libcosim_matches_runner_jacobi(libcosim: ps.LibcosimRun, runner_jacobi:
         assert diff <= bound, f"{name}: max |libcosim - runner jacobi| = {diff:.3e} > {bound:.3e}"
 
 
-def test_libcosim_vs_gauss_seidel_is_one_step_of_delay(libcosim: ps.LibcosimRun, runner_gs: np.ndarray) -> None:
+def test_libcosim_vs_gauss_seidel_is_one_step_of_delay(libcosim: lc.LibcosimRun, runner_gs: np.ndarray) -> None:
     d = ps.compare(libcosim.data, runner_gs, ("Y",), h=0.01)
     assert d.max_abs["Y"] > 0.0
     assert d.max_abs["Y"] <= GS_MAX_DY, f"max |dY| = {d.max_abs['Y']:.4f} m vs Gauss-Seidel"

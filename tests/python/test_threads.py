@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-import pathfmu_fmu as pf
+from pathfmu import fmu as pf
 
 N = 4
 """Instances (and threads) per FMU."""

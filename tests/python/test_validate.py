@@ -10,7 +10,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-import pathfmu_fmu as pf
+from pathfmu import fmu as pf
 
 FMUS = (pf.PLANT_NAME, pf.CONTROLLER_NAME)
 

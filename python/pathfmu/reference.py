@@ -1,4 +1,4 @@
-"""Reference manoeuvres and tolerance bands shared by ``make_reference.py`` and the tests.
+"""Reference manoeuvres and tolerance bands shared by :mod:`pathfmu.make_reference` and the tests.
 
 One definition of each reference run lives here, so the generator and the regression tests
 cannot drift apart:
@@ -7,7 +7,7 @@ cannot drift apart:
   ``fmpy.simulate_fmu`` (Co-Simulation), vx0 = 20 m/s, μ = 1, flat road, no longitudinal force,
   road-wheel command δ_cmd = 0 until 0.5 s then 2°, 5 s, communication step 10 ms;
 - closed-loop scenarios (``scenario_<name>_ctrl<N>.csv``): the named scenario through
-  :func:`pathfmu_run.run_scenario`, a subset of columns resampled every 50 ms.
+  :func:`pathfmu.run.run_scenario`, a subset of columns resampled every 50 ms.
 
 Band: a sample passes when |y − y_ref| <= atol_frac · range(y_ref) + rtol · |y_ref| + 1e-9, where
 range is max − min of the reference signal (see :data:`PLANT_BAND`, :data:`SCENARIO_BAND`).
@@ -22,7 +22,10 @@ from typing import Any
 
 import numpy as np
 
-REFERENCE_DIR = Path(__file__).resolve().parent.parent / "tests" / "python" / "reference"
+from pathfmu import paths
+
+REFERENCE_DIR = paths.reference_dir()
+"""The reviewed reference CSVs (``tests/python/reference`` of the checkout)."""
 
 STEP_STEER_TIME = 0.5
 STEP_STEER_ANGLE = math.radians(2.0)

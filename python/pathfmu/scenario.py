@@ -22,7 +22,7 @@ A scenario file has four parts (see ``docs/scenarios.md`` for the full reference
     [controller]               # PathController parameter start values (any parameter name)
     path = "dlc"               # built-in name or CSV file (relative to the scenario file)
 
-Named scenarios are the files in ``scripts/scenarios/<name>.toml``.
+Named scenarios are the files in ``scripts/scenarios/<name>.toml`` (:data:`SCENARIO_DIR`).
 """
 
 from __future__ import annotations
@@ -34,11 +34,14 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping
 
-SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
-"""Directory of the named scenario files shipped with pathfmu."""
+from pathfmu import paths
+
+SCENARIO_DIR = paths.scenario_dir()
+"""Directory of the named scenario files shipped with pathfmu (``scripts/scenarios/`` of the
+checkout, or the installed copy: :func:`pathfmu.paths.scenario_dir`)."""
 
 COUPLINGS = ("gauss-seidel", "jacobi")
-"""Supported coupling schemes (see :mod:`pathfmu_cosim`)."""
+"""Supported coupling schemes (see :mod:`pathfmu.cosim`)."""
 
 BUILTIN_PATHS = ("dlc", "ramp")
 """Path names that PathController generates itself (anything else is a CSV file path)."""

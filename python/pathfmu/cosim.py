@@ -22,7 +22,9 @@ commands); the controller gets y(t0) as inputs inside its initialization mode, s
 exit-initialization (gain synthesis, speed profile) sees the real initial state.
 
 The loop is written against the small :class:`CoSimSlave` protocol so that it can be exercised
-with plain-Python stand-ins in unit tests; :class:`pathfmu_fmu.Slave` implements it for FMUs.
+with plain-Python stand-ins in unit tests; :class:`pathfmu.fmu.Slave` implements it for FMUs.
+For two ``Slave`` instances :func:`run_coupled` runs the same calls through bare ctypes
+(:mod:`pathfmu.fastloop`: bit-identical results, a fraction of the Python time per step).
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from typing import Any, Callable, Mapping, Protocol, Sequence
 
 import numpy as np
 
-from pathfmu_scenario import Scenario, schedule_value
+from pathfmu.scenario import Scenario, schedule_value
 
 PLANT_TO_CONTROLLER: tuple[str, ...] = ("X", "Y", "psi", "vx", "vy", "r")
 """Plant outputs wired to the controller inputs of the same names."""
@@ -66,6 +68,8 @@ class CoSimSlave(Protocol):
     def do_step(self, t: float, h: float) -> None:
         """Advance from communication point t by h."""
 
+    # and, for ``run_coupled(stop_output=...)`` only: get(names) -> {name: value}
+
 
 class CoSimError(RuntimeError):
     """The coupled run failed; the message says at which step and time."""
@@ -88,7 +92,12 @@ class CoSimResult:
         return self.data[name]
 
 
-def _ctrl_column_name(name: str, plant_outputs: Sequence[str]) -> str:
+LOOPS = ("auto", "fast", "generic")
+"""``run_coupled(loop=...)``: auto = fast for two FMU slaves, generic otherwise."""
+
+
+def ctrl_column_name(name: str, plant_outputs: Sequence[str]) -> str:
+    """Record column of controller output ``name``: ``ctrl.<name>`` if a plant output has that name."""
     return name if name not in plant_outputs else f"ctrl.{name}"
 
 
@@ -104,6 +113,9 @@ def run_coupled(
     progress: ProgressFn | None = None,
     stop_on_error: bool = True,
     stop: Callable[[], bool] | None = None,
+    stop_output: str | None = None,
+    loop: str = "auto",
+    marks: Callable[[str], None] | None = None,
 ) -> CoSimResult:
     """Run ``scenario`` with the coupling scheme it names and record the trajectories.
 
@@ -112,12 +124,35 @@ def run_coupled(
     If a step raises and ``stop_on_error`` is false, the rows recorded so far are returned with
     ``error`` set (used to report a run that diverges instead of losing it). ``stop`` is asked
     after every step; when it returns true the run ends normally after that step (e.g. the
-    controller reports the end of its path).
+    controller reports the end of its path); ``stop_output`` names a Boolean controller output
+    that does the same when it turns true (``stop`` or ``stop_output``, not both).
+
+    ``loop``: "generic" runs the name-based loop below on any :class:`CoSimSlave`; "fast" the
+    ctypes loop of :mod:`pathfmu.fastloop` (both slaves must be :class:`pathfmu.fmu.Slave`);
+    "auto" (default) the fast one whenever it can. Both make the same FMI calls in the same
+    order with the same values. ``marks`` (for benchmarks) is called with "loop_start" right
+    before the first step and "loop_end" right after the last one.
     """
+    if loop not in LOOPS:
+        raise ValueError(f"loop must be one of {LOOPS}, got {loop!r}")
+    if stop is not None and stop_output is not None:
+        raise ValueError("pass stop or stop_output, not both")
     missing = [n for n in PLANT_TO_CONTROLLER if n not in plant_outputs]
     missing += [n for n in CONTROLLER_TO_PLANT if n not in controller_outputs]
     if missing:
         raise ValueError(f"recorded outputs must include the coupled variables {missing}")
+    fast_ok = all(callable(getattr(s, "c_api", None)) for s in (plant, controller))
+    if loop == "fast" and not fast_ok:
+        raise ValueError("loop='fast' needs two pathfmu.fmu.Slave instances")
+    if loop != "generic" and fast_ok:
+        from pathfmu.fastloop import run_fast
+
+        return run_fast(plant, controller, scenario, plant_outputs, controller_outputs, plant_start,
+                        controller_start, t0=t0, progress=progress, stop_on_error=stop_on_error,
+                        stop=stop, stop_output=stop_output, marks=marks)
+    if stop_output is not None:
+        name = stop_output
+        stop = lambda: bool(controller.get([name])[name])  # type: ignore[attr-defined]  # noqa: E731
     h = scenario.step
     n = scenario.n_steps
     t_stop = t0 + n * h
@@ -125,7 +160,7 @@ def run_coupled(
 
     plant_outputs = tuple(plant_outputs)
     controller_outputs = tuple(controller_outputs)
-    ctrl_cols = [_ctrl_column_name(c, plant_outputs) for c in controller_outputs]
+    ctrl_cols = [ctrl_column_name(c, plant_outputs) for c in controller_outputs]
     cols = ["time", *plant_outputs, *ctrl_cols]
     rows = np.full((n, len(cols)), np.nan)
     idx_p2c = [plant_outputs.index(nm) for nm in PLANT_TO_CONTROLLER]
@@ -147,6 +182,8 @@ def run_coupled(
     error: str | None = None
     stopped = False
     k = 0
+    if marks is not None:
+        marks("loop_start")
     for k in range(n):
         t = t0 + k * h  # never accumulated
         try:
@@ -185,6 +222,8 @@ def run_coupled(
             break
     else:
         k = n
+    if marks is not None:
+        marks("loop_end")
 
     completed = k
     if progress is not None and completed < n:

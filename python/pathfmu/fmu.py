@@ -8,28 +8,22 @@ declared in ``modelDescription.xml`` (Real, Integer, Boolean, String).
 
 from __future__ import annotations
 
-import os
+import ctypes
 import shutil
-import sys
-import weakref
-from ctypes import byref
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy import calloc, free
+from fmpy.fmi2 import FMU2Slave
 from fmpy.model_description import ModelDescription, ModelVariable
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-"""Root of the pathfmu repository (the parent of ``scripts/``)."""
+from pathfmu import paths
+from pathfmu.errors import FmuNotFoundError
+from pathfmu.fmu_log import LogCapture
+
+REPO_ROOT = paths.REPO_ROOT
+"""Root of the pathfmu checkout (None outside one; see :mod:`pathfmu.paths`)."""
 
 PLANT_NAME = "VehiclePlant"
 CONTROLLER_NAME = "PathController"
@@ -37,22 +31,21 @@ CONTROLLER_NAME = "PathController"
 
 def fmu_dir() -> Path:
     """Directory holding the packaged FMUs: ``$PATHFMU_FMU_DIR`` or ``<repo>/target/fmu``."""
-    env = os.environ.get("PATHFMU_FMU_DIR")
-    return Path(env) if env else REPO_ROOT / "target" / "fmu"
+    return paths.fmu_dir()
 
 
 def fmu_path(model_identifier: str, directory: Path | None = None) -> Path:
     """Path of ``<model_identifier>.fmu`` in ``directory`` (default :func:`fmu_dir`)."""
-    return (directory or fmu_dir()) / f"{model_identifier}.fmu"
+    return Path(directory or fmu_dir()) / f"{model_identifier}.fmu"
 
 
 def require_fmu(model_identifier: str, directory: Path | None = None) -> Path:
-    """Like :func:`fmu_path` but raise a helpful ``FileNotFoundError`` when the file is missing."""
+    """Like :func:`fmu_path` but raise :class:`~pathfmu.errors.FmuNotFoundError` (a
+    ``FileNotFoundError``) that says how to build it when the file is missing."""
     path = fmu_path(model_identifier, directory)
     if not path.is_file():
-        raise FileNotFoundError(
-            f"{path} does not exist; build the FMUs first with `cargo xtask fmu` in {REPO_ROOT}"
-        )
+        where = f" in {REPO_ROOT}" if REPO_ROOT is not None else ""
+        raise FmuNotFoundError(f"{path} does not exist; build the FMUs first with `cargo xtask fmu`{where}")
     return path
 
 
@@ -141,93 +134,31 @@ def controller_options(info: FmuInfo) -> list[int]:
     return list(range(lo, hi + 1))
 
 
-STATUS_LABELS = ("OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING")
+_PTR_ARGS = (ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
+"""Argument types of fmi2Get/SetReal and fmi2GetBoolean for :class:`CApi`: (component, vr*, nvr,
+value*), every pointer an address (a Python int)."""
 
 
-class LogCapture:
-    """Collects one instance's log messages (and optionally echoes them).
+@dataclass(frozen=True)
+class CApi:
+    """Bare ctypes entry points of one instance, for hot loops (:mod:`pathfmu.fastloop`).
 
-    fmpy's native logger proxy (which formats the FMU's printf-style messages) keeps **one**
-    process-wide Python logger (a static ``s_logger`` in ``fmpy/logging``). Registering a
-    short-lived callback there leaves a dangling pointer once it is garbage-collected, and the
-    next message from any FMU in the process crashes it. So all instances share one immortal
-    router (:func:`_router_callbacks`) and are told apart by ``componentEnvironment``; this
-    object only receives the messages of its own instance.
+    Every function returns the ``fmi2Status`` as an int and takes the component and all
+    pointers as integer addresses: the caller owns the buffers, passes ``component`` first and
+    checks the status itself (fmpy's wrappers raise ``FMICallException`` for a status above
+    ``fmi2Warning``; a hot loop has to do the same). Valid while the :class:`Slave` is open.
     """
 
-    def __init__(self, echo: bool = False, max_messages: int = 1000) -> None:
-        self.messages: list[tuple[str, str, str]] = []
-        self.echo = echo
-        self.max_messages = max_messages
-        self.dropped = 0
-        self.callbacks = _router_callbacks(self)
-
-    def receive(self, instance: str, status: int, category: str, text: str) -> None:
-        """Store one message (called by the router)."""
-        label = STATUS_LABELS[status] if 0 <= status < len(STATUS_LABELS) else str(status)
-        if len(self.messages) < self.max_messages or status >= 3:
-            self.messages.append((label, category, text))
-        else:
-            self.dropped += 1
-        if self.echo or status >= 3:
-            print(f"[{label}] {instance}: {text}", file=sys.stderr)
-
-    def lines(self) -> list[str]:
-        """Captured messages as ``[LABEL] category: text`` lines."""
-        return [f"[{label}] {cat}: {text}" for label, cat, text in self.messages]
-
-
-class _LogRouter:
-    """The single, never-freed logger behind fmpy's native proxy (see :class:`LogCapture`)."""
-
-    def __init__(self) -> None:
-        self.sinks: "weakref.WeakValueDictionary[int, LogCapture]" = weakref.WeakValueDictionary()
-        self.next_key = 1
-        self.c_logger = fmi2CallbackLoggerTYPE(self._log)
-        template = fmi2CallbackFunctions()
-        template.logger = self.c_logger
-        template.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        template.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self.proxied = False
-        try:
-            from fmpy.logging import addLoggerProxy
-
-            addLoggerProxy(byref(template))  # replaces template.logger by the native proxy
-            self.proxied = True
-        except Exception:  # noqa: BLE001 - without the proxy the raw format string arrives
-            pass
-        self.template = template
-
-    def _log(self, env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
-        name = instance.decode("utf-8", "replace") if instance else ""
-        text = message.decode("utf-8", "replace") if message else ""
-        cat = category.decode("utf-8", "replace") if category else ""
-        sink = self.sinks.get(int(env)) if env else None
-        if sink is not None:
-            sink.receive(name, status, cat, text)
-        else:  # an instance created with fmpy's default callbacks: print as fmpy does
-            label = STATUS_LABELS[status] if 0 <= status < len(STATUS_LABELS) else str(status)
-            print(f"[{label}] {text}")
-
-    def callbacks_for(self, sink: LogCapture) -> fmi2CallbackFunctions:
-        key = self.next_key
-        self.next_key += 1
-        self.sinks[key] = sink
-        cb = fmi2CallbackFunctions()
-        cb.logger = self.template.logger
-        cb.allocateMemory = self.template.allocateMemory
-        cb.freeMemory = self.template.freeMemory
-        cb.componentEnvironment = key
-        return cb
-
-
-_ROUTER: list[_LogRouter] = []  # process-wide on purpose: mirrors fmpy's native s_logger
-
-
-def _router_callbacks(sink: LogCapture) -> fmi2CallbackFunctions:
-    if not _ROUTER:
-        _ROUTER.append(_LogRouter())
-    return _ROUTER[0].callbacks_for(sink)
+    component: int
+    """The ``fmi2Component`` address."""
+    set_real: Any
+    """``fmi2SetReal(c, vr*, nvr, value*)``."""
+    get_real: Any
+    """``fmi2GetReal(c, vr*, nvr, value*)``."""
+    get_boolean: Any
+    """``fmi2GetBoolean(c, vr*, nvr, value*)`` (values are C ints)."""
+    do_step: Any
+    """``fmi2DoStep(c, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint)``."""
 
 
 class Slave:
@@ -275,6 +206,31 @@ class Slave:
     def raw(self) -> FMU2Slave:
         """The underlying fmpy ``FMU2Slave`` (for tests that need the bare API)."""
         return self._fmu
+
+    def c_api(self) -> CApi:
+        """This instance's :class:`CApi`: fresh ctypes function objects from its loaded library
+        (fmpy's own, with its argument types and status checks, stay untouched)."""
+        if self._closed:
+            raise RuntimeError(f"{self.info.md.modelName}: the instance is closed")
+        dll = self._fmu.dll
+
+        def fn(name: str, argtypes: tuple[Any, ...]) -> Any:
+            f = dll[name]  # a new function object each time (attribute access would share fmpy's)
+            f.argtypes = argtypes
+            f.restype = ctypes.c_int
+            return f
+
+        return CApi(
+            component=int(getattr(self._fmu.component, "value", self._fmu.component)),
+            set_real=fn("fmi2SetReal", _PTR_ARGS),
+            get_real=fn("fmi2GetReal", _PTR_ARGS),
+            get_boolean=fn("fmi2GetBoolean", _PTR_ARGS),
+            do_step=fn("fmi2DoStep", (ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)),
+        )
+
+    def errors(self) -> list[str]:
+        """The instance's logged messages of status ``fmi2Error`` or ``fmi2Fatal``."""
+        return self.log.errors()
 
     # --- variable access -------------------------------------------------------------------
     def _var(self, name: str) -> ModelVariable:
