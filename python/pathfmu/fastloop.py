@@ -95,9 +95,13 @@ class Channels:
     c_out: int
     """Address of the value references of the controller's ``fmi2GetReal``."""
     n_p_in: int
+    """Number of plant inputs set per step (4)."""
     n_c_in: int
+    """Number of controller inputs set per step (6)."""
     n_p_out: int
+    """Number of values the plant's ``fmi2GetReal`` returns (recorded outputs, plus copies)."""
     n_c_out: int
+    """Number of values the controller's ``fmi2GetReal`` returns (copies, plus recorded outputs)."""
     visible: list[int]
     """Record columns of ``time``, the plant outputs and the controller outputs, in that order."""
     plant_cols: slice

@@ -222,3 +222,9 @@ def test_every_wrapper_shows_its_subcommands_help(name: str, subcommand: str) ->
 def test_wrapper_make_reference_runs_the_module() -> None:
     proc = _wrapper("make_reference.py", "--help")
     assert proc.returncode == 0 and "usage: python -m pathfmu.make_reference" in proc.stdout
+
+
+def test_report_only_without_runs_is_a_usage_error(tmp_path: Path) -> None:
+    proc = _pathfmu("main", "--report-only", "--results", str(tmp_path), "--no-stiffness")
+    assert proc.returncode == 2
+    assert "run `pathfmu main` first" in _one_line_error(proc, "main")
