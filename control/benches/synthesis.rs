@@ -4,19 +4,24 @@
 // `criterion_group!` generates an undocumented `pub fn`.
 #![allow(missing_docs)]
 
-use control::lmi::{DesignModel, SynthesisOptions, synthesize};
+use control::ControllerParams;
+use control::design::{self, DesignOptions};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn bench_synthesis(c: &mut Criterion) {
-    let model = DesignModel::default();
-    let opts = SynthesisOptions::default();
-    c.bench_function("synthesize_default_vertex_exact", |b| {
-        b.iter(|| synthesize(std::hint::black_box(&model), &opts).expect("synthesis"))
-    });
-    let c2 = DesignModel::controller2();
-    c.bench_function("synthesize_controller2_vertex_exact", |b| {
-        b.iter(|| synthesize(std::hint::black_box(&c2), &opts).expect("synthesis"))
-    });
+    let opts = DesignOptions::default();
+    for (name, controller) in [
+        ("synthesize_default_vertex_exact", 1),
+        ("synthesize_controller2_vertex_exact", 2),
+    ] {
+        let p = ControllerParams {
+            controller,
+            ..ControllerParams::default()
+        };
+        c.bench_function(name, |b| {
+            b.iter(|| design::synthesis(std::hint::black_box(&p), &opts).expect("synthesis"))
+        });
+    }
 }
 
 criterion_group! {

@@ -7,8 +7,9 @@
 //! Same coupling and scenario set-up as `tests/closed_loop.rs`: 10 ms sample, controller first,
 //! plant mass 1410 kg, other plant parameters at their defaults.
 
+use control::design;
 use control::path::Path;
-use control::{ControllerParams, Measurement, PathController};
+use control::{ControllerParams, Measurement};
 use vehicle::{Plant, PlantInputs, PlantParams};
 
 fn main() {
@@ -41,11 +42,12 @@ fn main() {
         assert!(p.set(name, v), "unknown parameter {name}");
     }
     p.validate().unwrap_or_else(|e| panic!("{e}"));
-    let gains = p.synthesize().map(|r| {
-        let r = r.unwrap_or_else(|e| {
-            eprintln!("synthesis failed: {e}");
-            std::process::exit(1);
-        });
+    let path = Path::from_spec(scenario).unwrap();
+    let designed = design::build(p, path).unwrap_or_else(|e| {
+        eprintln!("design failed: {e}");
+        std::process::exit(1);
+    });
+    if let Some(r) = &designed.synthesis {
         eprintln!(
             "γ* = {:.4}, γ = {:.4}, {} ({} iterations, {:.1} ms)",
             r.gamma_star,
@@ -57,10 +59,8 @@ fn main() {
         for (i, k) in r.gains.k.iter().enumerate() {
             eprintln!("K{} = {:?}", i + 1, k);
         }
-        r.gains
-    });
-    let path = Path::from_spec(scenario).unwrap();
-    let mut ctrl = PathController::new(p, path, gains).unwrap();
+    }
+    let mut ctrl = designed.controller;
     let mut plant = Plant::new(&PlantParams {
         m: 1410.0,
         vx0: v0,

@@ -3,13 +3,17 @@
 //!
 //! Usage: `cargo run -p control --example lmi_json -- '{"m_min": 1200, ...}'`
 //! Keys (all optional): controller (1 or 2: the FMU's default design of that controller,
-//! `ControllerParams::default().design_model(..)`; default 1), then overrides of that design:
-//! m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max; options (defaults of
-//! `ControllerParams::default().synthesis_options()`): gamma_factor, w_weights (5 numbers),
+//! `design::design_model(&ControllerParams::default(), ..)`; default 1), then overrides of that
+//! design: m_min, m_max, iz_min, iz_max, lf, lr, cf0, cr0, c_unc, vx_min, vx_max; options
+//! (defaults of `design::synthesis_options`): gamma_factor, w_weights (5 numbers),
 //! z_weights (3), u_weight, tie_stiffness (0/1), theorem1 (0/1), lmi_margin, tol, verbose (0/1);
 //! repeat (time n syntheses; prints time_min_s and time_median_s).
 //! The output echoes the design model and gamma_factor actually used under `"design"`.
+//!
+//! The overrides go beyond the controller parameters (weights, formulation options), so this
+//! example calls the synthesis itself on the design step's model and options.
 
+use control::design::{DesignOptions, design_model, synthesis_options};
 use control::lmi::{Formulation, synthesize};
 use control::{ControllerKind, ControllerParams};
 
@@ -74,8 +78,8 @@ fn main() {
             std::process::exit(2)
         }
     };
-    let mut m = defaults.design_model(kind);
-    let mut o = defaults.synthesis_options();
+    let mut m = design_model(&defaults, kind);
+    let mut o = synthesis_options(&defaults, &DesignOptions::default());
     let mut repeat = 1usize;
     for (k, v) in &kv {
         let x = v[0];

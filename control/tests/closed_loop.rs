@@ -6,14 +6,16 @@
 //! Scenarios (paper Sect. 4): `dlc` at 25 m/s, μ = 0.75; `ramp` from 15 m/s, μ = 0.35 with the
 //! safe speed profile; plant mass 1410 kg (the controllers' design mass is 1200 kg), the plant's
 //! other parameters at their C-class defaults (Iz 1964 kg·m², tyre stiffness 160/103.5 kN/rad at
-//! static load). Controllers 1 and 2 use gains from `lmi::synthesize` for their design models.
+//! static load). Controllers 1 and 2 use gains synthesised by `design::synthesis` for their design
+//! models.
 //! Assertions: no NaN, the run reaches the path end, |e_y| stays inside a corridor, speed error
 //! bounded. RMS errors are printed (`cargo test -p control --test closed_loop -- --nocapture`),
 //! not asserted to the paper's numbers.
 
 use std::sync::OnceLock;
 
-use control::gains::ScheduledGains;
+use control::design::{self, DesignOptions};
+use control::lateral::scheduling::ScheduledGains;
 use control::path::{Path, dlc, ramp};
 use control::{ControllerKind, ControllerParams, Measurement, PathController};
 use vehicle::{Plant, PlantInputs, PlantParams};
@@ -80,7 +82,9 @@ fn gains(controller: i32) -> Option<ScheduledGains> {
         _ => return None,
     };
     Some(*cell.get_or_init(|| {
-        let r = p.synthesize().unwrap().unwrap_or_else(|e| panic!("synthesis for controller {controller}: {e}"));
+        let r = design::synthesis(&p, &DesignOptions::default())
+            .unwrap_or_else(|e| panic!("synthesis for controller {controller}: {e}"))
+            .expect("controllers 1 and 2 are synthesised");
         println!(
             "controller {controller}: γ* = {:.4}, γ = {:.4}, {} in {} iterations, {:.1} ms, K1 = {:?}, K4 = {:?}",
             r.gamma_star,
@@ -100,9 +104,17 @@ fn gains(controller: i32) -> Option<ScheduledGains> {
     }))
 }
 
+/// Controllers 1 and 2 from the cached gains (no new synthesis), 3 and 4 designed.
+fn controller_for(controller: i32, sc: &Scenario) -> PathController {
+    let (p, path) = (params(controller, sc), (sc.path)());
+    match gains(controller) {
+        Some(g) => design::from_gains(p, path, g).unwrap(),
+        None => design::build(p, path).unwrap().controller,
+    }
+}
+
 fn run(controller: i32, sc: &Scenario) -> Metrics {
-    let path = (sc.path)();
-    let mut ctrl = PathController::new(params(controller, sc), path, gains(controller)).unwrap();
+    let mut ctrl = controller_for(controller, sc);
     let mut plant = Plant::new(&PlantParams {
         m: 1410.0,
         vx0: sc.v0,

@@ -3,11 +3,18 @@
 //! The statically linked serial OpenBLAS is not safe for concurrent callers; `lmi::blas`
 //! serialises the solves.
 
-use control::lmi::{DesignModel, SynthesisOptions, synthesize};
+use control::ControllerParams;
+use control::design::{self, DesignOptions};
 
-/// γ*, γ and the gains as bits.
-fn fingerprint(model: &DesignModel) -> Vec<u64> {
-    let r = synthesize(model, &SynthesisOptions::default()).expect("the FMU's designs synthesise");
+/// γ*, γ and the gains of the FMU's design of `controller` (1 or 2), as bits.
+fn fingerprint(controller: i32) -> Vec<u64> {
+    let p = ControllerParams {
+        controller,
+        ..ControllerParams::default()
+    };
+    let r = design::synthesis(&p, &DesignOptions::default())
+        .expect("the FMU's designs synthesise")
+        .expect("controllers 1 and 2 have LMI gains");
     let mut bits = vec![r.gamma_star.to_bits(), r.gamma.to_bits()];
     bits.extend(r.gains.k.iter().flatten().map(|k| k.to_bits()));
     bits
@@ -15,13 +22,13 @@ fn fingerprint(model: &DesignModel) -> Vec<u64> {
 
 #[test]
 fn concurrent_syntheses_equal_sequential_ones() {
-    let designs = [DesignModel::default(), DesignModel::controller2()];
-    let sequential: Vec<Vec<u64>> = designs.iter().map(fingerprint).collect();
+    let designs = [1, 2];
+    let sequential: Vec<Vec<u64>> = designs.iter().map(|&c| fingerprint(c)).collect();
     let concurrent: Vec<(usize, Vec<u64>)> = std::thread::scope(|s| {
         let threads: Vec<_> = (0..4)
             .map(|i| {
-                let d = &designs[i % 2];
-                s.spawn(move || (i % 2, fingerprint(d)))
+                let c = designs[i % 2];
+                s.spawn(move || (i % 2, fingerprint(c)))
             })
             .collect();
         threads

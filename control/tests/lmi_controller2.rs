@@ -1,16 +1,24 @@
 //! Controller 2 of the paper: the same synthesis with m and Iz fixed at nominal values (only
 //! cornering-stiffness uncertainty): degenerate intervals must work. The design is the FMU's
-//! (`ControllerParams::default()` with `controller = 2`).
+//! (`ControllerParams::default()` with `controller = 2`, through `design::synthesis`).
 
-use control::lmi::{DesignModel, SynthesisOptions, synthesize};
+use control::ControllerParams;
+use control::design::{self, DesignOptions};
+use control::lmi::SynthesisResult;
 
-fn controller2() -> DesignModel {
-    DesignModel::controller2()
+/// The FMU's synthesis for `controller` with the parameters `p` otherwise.
+fn synthesis(controller: i32, p: ControllerParams) -> SynthesisResult {
+    design::synthesis(
+        &ControllerParams { controller, ..p },
+        &DesignOptions::default(),
+    )
+    .unwrap_or_else(|e| panic!("controller {controller}: {e}"))
+    .expect("LMI gains")
 }
 
 #[test]
 fn degenerate_mass_and_inertia_intervals_synthesise() {
-    let r = synthesize(&controller2(), &SynthesisOptions::default()).expect("controller 2");
+    let r = synthesis(2, ControllerParams::default());
     // docs/controller.md §3.8: γ* and the γ certified after relaxing f to 2.5·1.25³ for the
     // actuator; |x − reference| ≤ 1e-4·reference (references given to 5 digits).
     for (what, x, reference) in [("γ*", r.gamma_star, 1.2884), ("γ", r.gamma, 6.2911)] {
@@ -42,8 +50,8 @@ fn degenerate_mass_and_inertia_intervals_synthesise() {
 #[test]
 fn less_uncertainty_never_needs_a_larger_gamma() {
     // The controller-2 box is inside the default one, so its γ* cannot be larger.
-    let full = synthesize(&DesignModel::default(), &SynthesisOptions::default()).unwrap();
-    let c2 = synthesize(&controller2(), &SynthesisOptions::default()).unwrap();
+    let full = synthesis(1, ControllerParams::default());
+    let c2 = synthesis(2, ControllerParams::default());
     assert!(
         c2.gamma_star <= full.gamma_star * (1.0 + 1e-4),
         "{} vs {}",
@@ -54,10 +62,12 @@ fn less_uncertainty_never_needs_a_larger_gamma() {
 
 #[test]
 fn fully_certain_model_synthesises() {
-    let m = DesignModel {
-        c_unc: 0.0,
-        ..controller2()
-    };
-    let r = synthesize(&m, &SynthesisOptions::default()).expect("no uncertainty");
+    let r = synthesis(
+        2,
+        ControllerParams {
+            c_unc: 0.0,
+            ..ControllerParams::default()
+        },
+    );
     assert_eq!(r.verification.lmi_count, 4);
 }

@@ -1,7 +1,14 @@
 //! Bad design parameters are rejected with `InvalidParameters` naming the parameter, before any
 //! solver runs.
 
+use control::design::design_model;
 use control::lmi::{DesignModel, SynthesisError, SynthesisOptions, synthesize};
+use control::{ControllerKind, ControllerParams};
+
+/// The FMU's default design of controller 1.
+fn fmu_design() -> DesignModel {
+    design_model(&ControllerParams::default(), ControllerKind::Integrated)
+}
 
 fn expect_invalid(model: DesignModel, opts: SynthesisOptions, needle: &str) {
     match synthesize(&model, &opts) {
@@ -17,7 +24,7 @@ fn expect_invalid(model: DesignModel, opts: SynthesisOptions, needle: &str) {
 
 #[test]
 fn inverted_intervals_are_rejected() {
-    let d = DesignModel::default();
+    let d = fmu_design();
     expect_invalid(
         DesignModel { m_min: 1700.0, ..d },
         Default::default(),
@@ -40,7 +47,7 @@ fn inverted_intervals_are_rejected() {
 
 #[test]
 fn non_positive_speed_is_rejected() {
-    let d = DesignModel::default();
+    let d = fmu_design();
     expect_invalid(
         DesignModel { vx_min: 0.0, ..d },
         Default::default(),
@@ -55,7 +62,7 @@ fn non_positive_speed_is_rejected() {
 
 #[test]
 fn nan_and_infinite_values_are_rejected() {
-    let d = DesignModel::default();
+    let d = fmu_design();
     expect_invalid(
         DesignModel { cf0: f64::NAN, ..d },
         Default::default(),
@@ -74,7 +81,7 @@ fn nan_and_infinite_values_are_rejected() {
 
 #[test]
 fn bad_options_are_rejected() {
-    let d = DesignModel::default();
+    let d = fmu_design();
     expect_invalid(
         d,
         SynthesisOptions {

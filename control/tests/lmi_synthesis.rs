@@ -2,11 +2,23 @@
 //! verified, sane gains, closed loop stable on an independent frozen grid and with the plant's
 //! steering actuator.
 
+use control::design::{self, DesignOptions, design_model};
 use control::lmi::{
-    ActuatorModel, DesignModel, Params, SynthesisError, SynthesisOptions, actuator_margin,
+    ActuatorModel, DesignModel, SynthesisError, SynthesisOptions, SynthesisResult, actuator_margin,
     synthesize,
 };
+use control::model::error_model::FrozenParams;
+use control::{ControllerKind, ControllerParams};
 use nalgebra::{DMatrix, SMatrix};
+
+/// The FMU's default design of controller 1 and its synthesis (through the design step).
+fn fmu_design() -> (DesignModel, SynthesisResult) {
+    let p = ControllerParams::default();
+    let r = design::synthesis(&p, &DesignOptions::default())
+        .expect("default synthesis")
+        .expect("controller 1 has LMI gains");
+    (design_model(&p, ControllerKind::Integrated), r)
+}
 
 fn max_re(m: DMatrix<f64>) -> f64 {
     m.complex_eigenvalues()
@@ -27,8 +39,7 @@ fn assert_close(what: &str, x: f64, reference: f64) {
 #[test]
 fn default_design_is_verified_with_sane_gains() {
     // The FMU's controller-1 design (`ControllerParams::default()`).
-    let model = DesignModel::default();
-    let r = synthesize(&model, &SynthesisOptions::default()).expect("default synthesis");
+    let (_, r) = fmu_design();
     // γ* of the re-weighted problem (cross-checked against cvxpy in tests/python) and the
     // certified γ = 2.5·γ* (docs/controller.md §3.8).
     assert_close("γ*", r.gamma_star, 2.4606);
@@ -64,8 +75,7 @@ fn default_design_is_verified_with_sane_gains() {
 
 #[test]
 fn closed_loop_is_stable_on_an_independent_random_grid() {
-    let model = DesignModel::default();
-    let r = synthesize(&model, &SynthesisOptions::default()).unwrap();
+    let (model, r) = fmu_design();
     // Interior points not on the verification grid (deterministic LCG).
     let mut s: u64 = 12345;
     let mut u = || {
@@ -81,10 +91,10 @@ fn closed_loop_is_stable_on_an_independent_random_grid() {
         let iz = model.iz_min + (model.iz_max - model.iz_min) * u();
         let cf = model.cf0 * (1.0 + model.c_unc * (2.0 * u() - 1.0));
         let cr = model.cr0 * (1.0 + model.c_unc * (2.0 * u() - 1.0));
-        let p = model.plant(
+        let p = model.matrices(
             vx,
             1.0 / vx,
-            &Params {
+            &FrozenParams {
                 cf,
                 cr,
                 a: 1.0 / m,
@@ -106,8 +116,7 @@ fn closed_loop_is_stable_on_an_independent_random_grid() {
 /// 1 m lateral offset at several speeds and at the stiffness/mass extremes.
 #[test]
 fn sampled_loop_with_steering_lag_and_dead_time_converges() {
-    let model = DesignModel::default();
-    let r = synthesize(&model, &SynthesisOptions::default()).unwrap();
+    let (model, r) = fmu_design();
     let (dt, ts, delay_steps, tau): (f64, f64, usize, f64) = (1e-3, 0.01, 5, 0.1);
     for &vx in &[5.0, 12.0, 20.0, 30.0] {
         for &(cs, m, iz) in &[
@@ -115,10 +124,10 @@ fn sampled_loop_with_steering_lag_and_dead_time_converges() {
             (1.3, 1200.0, 1081.0),
             (1.0, 1400.0, 1500.0),
         ] {
-            let p = model.plant(
+            let p = model.matrices(
                 vx,
                 1.0 / vx,
-                &Params {
+                &FrozenParams {
                     cf: model.cf0 * cs,
                     cr: model.cr0 * cs,
                     a: 1.0 / m,
@@ -160,7 +169,8 @@ fn sampled_loop_with_steering_lag_and_dead_time_converges() {
 /// but not with the steering actuator; the default options refuse it with a precise message.
 #[test]
 fn low_gamma_factor_is_destabilised_by_the_actuator_and_rejected() {
-    let model = DesignModel::default();
+    // Options beyond the parameters: the synthesis itself, on the FMU's design model.
+    let model = design_model(&ControllerParams::default(), ControllerKind::Integrated);
     let loose = SynthesisOptions {
         gamma_factor: 1.3,
         actuator: None,

@@ -1,18 +1,21 @@
 //! The FMI model over `control::PathController`.
 //!
-//! - `fmi2ExitInitializationMode`: parameters → validation → path → LMI synthesis (controllers 1
-//!   and 2; verified a posteriori inside `control::lmi`) → controller. Any failure is an
-//!   `fmi2Error` with the reason (e.g. which LMI failed and by how much); there is no fallback to
-//!   fixed gains. The synthesis results are exposed as calculated parameters and logged.
+//! - `fmi2ExitInitializationMode`: parameters → validation → path → `control::design` (LMI
+//!   synthesis for controllers 1 and 2, verified a posteriori inside `control::lmi`; LQR design
+//!   for 3) → controller. Any failure is an `fmi2Error` with the reason (e.g. which LMI failed and
+//!   by how much); there is no fallback to fixed gains. The synthesis results are exposed as
+//!   calculated parameters and logged.
 //! - `fmi2DoStep(t, h)`: one control sample from the inputs at t (sample-and-hold: the outputs
 //!   are the commands for [t, t + h]). After the step that reaches the path end, the next
 //!   `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
 //! - FMU state: the controller's internal state (∫e_x, RBF weights, τ̂, last s, …); a restore
-//!   rebuilds the controller from the snapshot's parameters and its calculated gains (no new
-//!   synthesis), so a restored instance continues bit-identically.
+//!   rebuilds the controller from the snapshot's parameters and its calculated gains
+//!   (`control::design::from_gains`, no new synthesis), so a restored instance continues
+//!   bit-identically.
 
 use crate::declaration::{CtrlVar, DEFAULT_STEP_SIZE, REAL_PARAMETERS, model_info, real_param_vr};
-use control::gains::ScheduledGains;
+use control::design::{self, DesignOptions};
+use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::lmi::{Formulation, SynthesisResult};
 use control::params::ControllerParams;
 use control::{Command, Measurement, Path, PathController};
@@ -112,31 +115,27 @@ fn gains_from(v: &Values, p: &ControllerParams) -> ScheduledGains {
         }
     }
     ScheduledGains {
-        vx_min: p.vx_min,
-        vx_max: p.vx_max,
+        polytope: SpeedPolytope {
+            vx_min: p.vx_min,
+            vx_max: p.vx_max,
+        },
         k,
     }
 }
 
 fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, ModelError> {
     let p = params_from(values);
+    // Parameters are checked before the path is read, so a bad parameter is reported first.
     p.validate().map_err(|e| ModelError::error(e.to_string()))?;
-    let kind = p
-        .kind()
-        .ok_or_else(|| ModelError::error(format!("controller = {} must be 1..4", p.controller)))?;
     let path = load_path(values.string(CtrlVar::PathSpec), ctx).map_err(ModelError::error)?;
-    let gains = if kind.needs_lmi_gains() {
-        let mut opts = p.synthesis_options();
-        opts.formulation = match values.integer(CtrlVar::Formulation) {
+    let opts = DesignOptions {
+        formulation: match values.integer(CtrlVar::Formulation) {
             2 => Formulation::PaperTheorem1,
             _ => Formulation::VertexExact,
-        };
-        let r = control::lmi::synthesize(&p.design_model(kind), &opts).map_err(|e| {
-            ModelError::error(format!(
-                "LMI synthesis for controller {}: {e}",
-                p.controller
-            ))
-        })?;
+        },
+    };
+    let d = design::build_with(p, path, &opts).map_err(|e| ModelError::error(e.to_string()))?;
+    if let Some(r) = &d.synthesis {
         ctx.logger.log(
             Status::Ok,
             "logSynthesis",
@@ -155,12 +154,9 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
                 r.gains.k
             ),
         );
-        write_synthesis(values, &r);
-        Some(r.gains)
-    } else {
-        None
-    };
-    PathController::new(p, path, gains).map_err(|e| ModelError::error(e.to_string()))
+        write_synthesis(values, r);
+    }
+    Ok(d.controller)
 }
 
 impl CoSimModel for ControllerModel {
@@ -237,10 +233,10 @@ impl CoSimModel for ControllerModel {
             return Ok(());
         }
         let p = params_from(values);
-        let kind = p.kind().ok_or("invalid controller in the state")?;
+        p.kind().ok_or("invalid controller in the state")?;
         let path = load_path(values.string(CtrlVar::PathSpec), ctx)?;
-        let gains = kind.needs_lmi_gains().then(|| gains_from(values, &p));
-        let mut ctrl = PathController::new(p, path, gains).map_err(|e| e.to_string())?;
+        let mut ctrl =
+            design::from_gains(p, path, gains_from(values, &p)).map_err(|e| e.to_string())?;
         ctrl.restore(&xs).map_err(|e| e.to_string())?;
         self.ctrl = Some(ctrl);
         Ok(())

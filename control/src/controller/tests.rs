@@ -1,11 +1,16 @@
 use super::*;
+use crate::design::from_gains;
+use crate::lateral::scheduling::{ScheduledGains, SpeedPolytope};
+use crate::longitudinal::rbf_smc::NODES;
 use crate::path::{PathBuilder, dlc};
 
 /// Test gains: a mild state feedback, the same at every vertex.
 fn gains() -> ScheduledGains {
     ScheduledGains {
-        vx_min: 5.0,
-        vx_max: 30.0,
+        polytope: SpeedPolytope {
+            vx_min: 5.0,
+            vx_max: 30.0,
+        },
         k: [[-0.05, -0.6, -0.01, -0.05]; 4],
     }
 }
@@ -19,7 +24,7 @@ fn controller(kind: i32) -> PathController {
         controller: kind,
         ..ControllerParams::default()
     };
-    PathController::new(p, straight(), Some(gains())).unwrap()
+    from_gains(p, straight(), gains()).unwrap()
 }
 
 fn meas(x: f64, y: f64, psi: f64, vx: f64) -> Measurement {
@@ -34,32 +39,15 @@ fn meas(x: f64, y: f64, psi: f64, vx: f64) -> Measurement {
 }
 
 #[test]
-fn construction_errors() {
+fn construction_checks_the_parameters() {
     let d = ControllerParams::default();
-    assert_eq!(
-        PathController::new(d, straight(), None).unwrap_err(),
-        ControlError::MissingGains { controller: 1 }
-    );
-    let c2 = ControllerParams { controller: 2, ..d };
-    assert!(matches!(
-        PathController::new(c2, straight(), None),
-        Err(ControlError::MissingGains { controller: 2 })
-    ));
-    let g = ScheduledGains {
-        vx_max: 40.0,
-        ..gains()
-    };
-    let e = PathController::new(d, straight(), Some(g)).unwrap_err();
-    assert!(e.to_string().contains("vx_max = 30"), "{e}");
+    let law = LateralLaw::LmiScheduled(gains());
     let bad = ControllerParams { m_min: 2000.0, ..d };
-    assert!(matches!(
-        PathController::new(bad, straight(), Some(gains())),
-        Err(ControlError::Param(_))
-    ));
-    // LQR and Stanley need no gains.
-    for k in [3, 4] {
-        PathController::new(ControllerParams { controller: k, ..d }, straight(), None).unwrap();
-    }
+    let e = PathController::new(bad, straight(), law.clone()).unwrap_err();
+    assert_eq!(e.name, "m_min");
+    let c = PathController::new(d, straight(), law.clone()).unwrap();
+    assert_eq!(c.lateral(), &law);
+    assert_eq!(c.state_len(), STATE_LEN);
 }
 
 #[test]
@@ -118,7 +106,7 @@ fn save_restore_reproduces_the_continuation() {
             controller: k,
             ..ControllerParams::default()
         };
-        let mut c = PathController::new(p, dlc(), Some(gains())).unwrap();
+        let mut c = from_gains(p, dlc(), gains()).unwrap();
         // A crude kinematic drive along the path with an offset, at 22 m/s (below the reference).
         let drive = |c: &mut PathController, i0: usize, n: usize| -> Vec<Command> {
             (i0..i0 + n)
@@ -149,7 +137,7 @@ fn save_restore_reproduces_the_continuation() {
         let second = drive(&mut c, 200, 100);
         assert_eq!(first, second, "controller {k}");
         // Restoring into a fresh controller gives the same continuation too.
-        let mut fresh = PathController::new(p, dlc(), Some(gains())).unwrap();
+        let mut fresh = from_gains(p, dlc(), gains()).unwrap();
         fresh.restore(&saved).unwrap();
         assert_eq!(drive(&mut fresh, 200, 100), first, "controller {k} fresh");
     }
@@ -214,7 +202,7 @@ fn first_step_sets_entry_speed_of_profile() {
         v_cruise: 25.0,
         ..ControllerParams::default()
     };
-    let mut c = PathController::new(p, straight(), Some(gains())).unwrap();
+    let mut c = from_gains(p, straight(), gains()).unwrap();
     let cmd = c.step(&meas(20.0, 0.0, 0.0, 15.0), 0.01).unwrap();
     assert!((cmd.vx_ref - 15.0).abs() < 0.05, "vx_ref {}", cmd.vx_ref);
     assert!(cmd.ax_ref > 0.0 && cmd.fx_cmd > 0.0);
@@ -231,13 +219,13 @@ fn feedforward_and_limits_enter_command() {
         .arc(1.0 / r, 150.0)
         .build()
         .unwrap();
-    let mut c = PathController::new(
+    let mut c = from_gains(
         ControllerParams {
             v_cruise: 10.0,
             ..ControllerParams::default()
         },
         path,
-        Some(gains()),
+        gains(),
     )
     .unwrap();
     let th: f64 = 0.5;
@@ -255,14 +243,15 @@ fn feedforward_and_limits_enter_command() {
         )
         .unwrap();
     assert!(cmd.e_y.abs() < 1e-6 && cmd.e_psi.abs() < 1e-9);
-    let ff = c.params().feedforward();
+    let ff = c.feedforward();
     assert!(
-        (cmd.delta_ffw - ff.steer_factor(10.0) / r).abs() < 1e-9,
+        (cmd.delta_ffw - ff.cornering.steer_factor(10.0) / r).abs() < 1e-9,
         "{}",
         cmd.delta_ffw
     );
     assert!((cmd.delta_cmd - cmd.delta_ffw - cmd.delta_fb).abs() < 1e-12);
     assert!(cmd.delta_limit > 0.0 && cmd.delta_limit <= 0.9 * 0.6 + 1e-12);
+    assert_eq!(cmd.delta_limit, c.params().steering_limits().bound(10.0));
 }
 
 #[test]

@@ -1,16 +1,15 @@
-//! The design model of the robust feedback: the path-following error model (paper eq. 10–13)
-//! with the uncertainty description of eq. (14)–(17) as corrected by errata items 4–8.
+//! The design model of the robust feedback: the path-following error model (eq. 11–13,
+//! [`crate::model::error_model`]) with the uncertainty description of eq. (14)–(17) as corrected
+//! by errata items 4–8, over the speed polytope of eq. (18)–(19)
+//! ([`crate::lateral::scheduling`]). Built from the controller's parameters by
+//! [`crate::design::design_model`].
 #![allow(non_snake_case)]
 
 use nalgebra::{DMatrix, SMatrix};
 
 use super::SynthesisError;
-use crate::params::{ControllerKind, ControllerParams};
-
-/// Error-model state dimension: x = [e_y, Δψ, v_y, r] (eq. 13).
-pub const NX: usize = 4;
-/// Disturbance dimension: w = [w1, ρ, w2, w3, δ_ffw] (eq. 13, errata 4).
-pub const NW: usize = 5;
+use crate::lateral::scheduling::SpeedPolytope;
+use crate::model::error_model::{ErrorMatrices, ErrorModel, FrozenParams};
 
 /// Parameters of the design model and its uncertainty set (Sect. 3.2.2, errata 5–6).
 ///
@@ -18,6 +17,7 @@ pub const NW: usize = 5;
 /// as *separate* uncertainties (errata 6); the cornering stiffnesses vary independently in
 /// C·(1 ± c_unc) (eq. 14). Degenerate intervals (m_min = m_max, Iz_min = Iz_max, c_unc = 0) are
 /// allowed: that is the paper's controller 2 (Sect. 4, only cornering-stiffness uncertainty).
+/// Controller 1's and controller 2's designs of the FMU come from [`crate::design::design_model`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DesignModel {
     /// Smallest vehicle mass [kg].
@@ -42,49 +42,6 @@ pub struct DesignModel {
     pub vx_min: f64,
     /// Upper end of the scheduling speed range [m/s] (eq. 18).
     pub vx_max: f64,
-}
-
-impl Default for DesignModel {
-    /// The FMU's own design, controller 1: [`ControllerParams::default`] through
-    /// [`ControllerParams::design_model`] (the C-class plant's lf, lr, Cf0, Cr0 with the paper's
-    /// ranges m ∈ [1200, 1600] kg, Iz ∈ [1081, 1900] kg·m², ±30 % cornering stiffness,
-    /// vx ∈ [5, 30] m/s). The design values have no second set of defaults here.
-    fn default() -> Self {
-        ControllerParams::default().design_model(ControllerKind::Integrated)
-    }
-}
-
-impl DesignModel {
-    /// The FMU's default design of controller 2 (the paper's comparison): m = m_nom and
-    /// Iz = Iz_nom fixed, only the cornering stiffnesses uncertain
-    /// ([`ControllerParams::design_model`] with [`ControllerKind::Comparison`]).
-    pub fn controller2() -> Self {
-        ControllerParams::default().design_model(ControllerKind::Comparison)
-    }
-}
-
-/// One frozen parameter point: cornering stiffnesses and the inverse mass and inertia.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Params {
-    /// Front cornering stiffness [N/rad].
-    pub cf: f64,
-    /// Rear cornering stiffness [N/rad].
-    pub cr: f64,
-    /// a = 1/m [1/kg].
-    pub a: f64,
-    /// b = 1/Iz [1/(kg·m²)].
-    pub b: f64,
-}
-
-/// The matrices of eq. (13) at one frozen point, as fixed-size nalgebra matrices.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Plant {
-    /// System matrix A (eq. 13).
-    pub A: SMatrix<f64, NX, NX>,
-    /// Control input matrix B1 (eq. 13); the input is δ_fb [rad].
-    pub B1: SMatrix<f64, NX, 1>,
-    /// Disturbance input matrix B2 (eq. 13 with errata 4 and 7).
-    pub B2: SMatrix<f64, NX, NW>,
 }
 
 impl DesignModel {
@@ -156,8 +113,8 @@ impl DesignModel {
     }
 
     /// The nominal parameter point (C0, 1/m midpoint, 1/Iz midpoint).
-    pub fn nominal(&self) -> Params {
-        Params {
+    pub fn nominal(&self) -> FrozenParams {
+        FrozenParams {
             cf: self.cf0,
             cr: self.cr0,
             a: self.inv_mass_mid_half().0,
@@ -167,7 +124,7 @@ impl DesignModel {
 
     /// The corners of the uncertainty box in (Cf, Cr, 1/m, 1/Iz) (errata 11), with coinciding
     /// corners of degenerate intervals removed: 16 for the default design, 4 for controller 2.
-    pub fn corners(&self) -> Vec<Params> {
+    pub fn corners(&self) -> Vec<FrozenParams> {
         let ends = |lo: f64, hi: f64| if lo == hi { vec![lo] } else { vec![lo, hi] };
         let cf = ends(self.cf0 * (1.0 - self.c_unc), self.cf0 * (1.0 + self.c_unc));
         let cr = ends(self.cr0 * (1.0 - self.c_unc), self.cr0 * (1.0 + self.c_unc));
@@ -178,7 +135,7 @@ impl DesignModel {
             for &cr in &cr {
                 for &a in &a {
                     for &b in &b {
-                        out.push(Params { cf, cr, a, b });
+                        out.push(FrozenParams { cf, cr, a, b });
                     }
                 }
             }
@@ -186,41 +143,27 @@ impl DesignModel {
         out
     }
 
-    /// The (vx, 1/vx) vertices in the order of eq. (19) (see [`crate::gains`]).
-    pub fn speed_vertices(&self) -> [(f64, f64); 4] {
-        let (v0, v1) = (self.vx_min, self.vx_max);
-        [
-            (v0, 1.0 / v0),
-            (v0, 1.0 / v1),
-            (v1, 1.0 / v0),
-            (v1, 1.0 / v1),
-        ]
+    /// The error model's geometry (lf, lr).
+    pub fn error_model(&self) -> ErrorModel {
+        ErrorModel {
+            lf: self.lf,
+            lr: self.lr,
+        }
     }
 
-    /// The matrices of eq. (13) at speed coordinates (vx, 1/vx) = (`vx`, `w`) and parameters `p`.
-    ///
-    /// A, B1 and B2 are affine in each of vx, w, Cf, Cr, 1/m, 1/Iz separately (multi-affine),
-    /// which is what makes the vertex LMIs of errata 11 exact. Errata 4: the ρ column of B2 is −vx
-    /// (Δψ̇ = r − vx ρ). Errata 7: δ_ffw enters exactly like δ_fb, so B2's last column equals B1.
-    pub fn plant(&self, vx: f64, w: f64, p: &Params) -> Plant {
-        let (lf, lr) = (self.lf, self.lr);
-        let Params { cf, cr, a, b } = *p;
-        #[rustfmt::skip]
-        let A = SMatrix::<f64, NX, NX>::new(
-            0.0, vx,  1.0,                          0.0,
-            0.0, 0.0, 0.0,                          1.0,
-            0.0, 0.0, -(cf + cr) * a * w,           -vx - (cf * lf - cr * lr) * a * w,
-            0.0, 0.0, (cr * lr - cf * lf) * b * w,  -(cf * lf * lf + cr * lr * lr) * b * w,
-        );
-        let B1 = SMatrix::<f64, NX, 1>::new(0.0, 0.0, cf * a, cf * lf * b);
-        let mut B2 = SMatrix::<f64, NX, NW>::zeros();
-        B2[(0, 0)] = 1.0;
-        B2[(1, 1)] = -vx;
-        B2[(2, 2)] = 1.0;
-        B2[(3, 3)] = 1.0;
-        B2[(2, 4)] = B1[2];
-        B2[(3, 4)] = B1[3];
-        Plant { A, B1, B2 }
+    /// The scheduling polytope \[vx_min, vx_max\] (eq. 18), whose vertex order the LMIs follow.
+    pub fn polytope(&self) -> SpeedPolytope {
+        SpeedPolytope {
+            vx_min: self.vx_min,
+            vx_max: self.vx_max,
+        }
+    }
+
+    /// The matrices of eq. (13) at speed coordinates (vx, 1/vx) = (`vx`, `w`) and the frozen
+    /// point `p` ([`ErrorModel::matrices`], multi-affine, which is what makes the vertex LMIs of
+    /// errata 11 exact).
+    pub fn matrices(&self, vx: f64, w: f64, p: &FrozenParams) -> ErrorMatrices {
+        self.error_model().matrices(vx, w, p)
     }
 }
 
@@ -230,12 +173,30 @@ pub(crate) fn dense<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> D
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// The FMU's default design of controller 1 (the C-class plant's lf, lr, Cf0, Cr0 with the
+    /// paper's ranges m ∈ \[1200, 1600\] kg, Iz ∈ \[1081, 1900\] kg·m², ±30 % cornering
+    /// stiffness, vx ∈ \[5, 30\] m/s). A test of `design` checks that the parameters' defaults
+    /// give exactly this model.
+    pub(crate) const FMU_DEFAULT: DesignModel = DesignModel {
+        m_min: 1200.0,
+        m_max: 1600.0,
+        iz_min: 1081.0,
+        iz_max: 1900.0,
+        lf: 1.06,
+        lr: 1.85,
+        cf0: 160_000.0,
+        cr0: 103_500.0,
+        c_unc: 0.3,
+        vx_min: 5.0,
+        vx_max: 30.0,
+    };
 
     #[test]
     fn corners_cover_the_box_and_collapse_when_degenerate() {
-        let m = DesignModel::default();
+        let m = FMU_DEFAULT;
         assert_eq!(m.corners().len(), 16);
         let c2 = DesignModel {
             m_min: 1400.0,
@@ -250,13 +211,14 @@ mod tests {
     }
 
     #[test]
-    fn plant_matches_bicycle_model() {
-        let m = DesignModel::default();
+    fn matrices_are_the_error_model_and_vertices_the_polytope() {
+        let m = FMU_DEFAULT;
         let p = m.nominal();
-        let g = m.plant(20.0, 1.0 / 20.0, &p);
+        let g = m.matrices(20.0, 1.0 / 20.0, &p);
         // Lateral-force balance of eq. (12): v̇y = −(Cf+Cr)/(m vx) vy + …
         assert!((g.A[(2, 2)] + (p.cf + p.cr) * p.a / 20.0).abs() < 1e-12);
         assert_eq!(g.B2[(1, 1)], -20.0);
         assert_eq!(g.B2.column(4), g.B1.column(0));
+        assert_eq!(m.polytope().vertex(1), (5.0, 1.0 / 30.0));
     }
 }

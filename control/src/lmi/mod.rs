@@ -2,14 +2,22 @@
 //! eq. 10–36), in the corrected and feasible form of errata items 4–14, solved with clarabel.
 //!
 //! * [`DesignModel`]: the error model x = [e_y, Δψ, v_y, r], u = δ_fb, w = [w1, ρ, w2, w3, δ_ffw]
-//!   (eq. 13, errata 4–7) with uncertainty in Cf, Cr, 1/m and 1/Iz separately (errata 5–6) and the
-//!   (vx, 1/vx) polytope (eq. 18–19, errata 8).
+//!   (eq. 13, errata 4–7, [`crate::model::error_model`]) with uncertainty in Cf, Cr, 1/m and 1/Iz
+//!   separately (errata 5–6) and the (vx, 1/vx) polytope (eq. 18–19, errata 8,
+//!   [`crate::lateral::scheduling`]). The design step ([`crate::design`]) builds it from the
+//!   controller's parameters and is the synthesis's caller in the library.
 //! * [`Formulation::VertexExact`] (default, errata 11): bounded-real-lemma LMIs at all corners.
 //!   Step 1 minimises γ² → γ*; step 2 fixes γ = f·γ* and minimises the gain energy (errata 12).
 //! * [`Formulation::PaperTheorem1`]: eq. (28) as printed (vertex indices on H, errata 9), which
 //!   is infeasible for the paper's uncertainty set (errata 10): returns
 //!   [`SynthesisError::Infeasible`].
 //! * Every result is verified a posteriori ([`Verification`]).
+//!
+//! Files: `design_model.rs` (the uncertainty box, eq. 14–17), `vertex.rs` (the vertex LMIs),
+//! `verify.rs` (the a-posteriori checks), `theorem1.rs` (eq. 28 as printed), `options.rs` and
+//! `outcome.rs` (options, result, errors), `solve.rs` and `svec.rs` (the SDP layer over
+//! clarabel), `blas.rs` (OpenBLAS: one thread, one caller). Designs on other models (e.g. the
+//! error model augmented with the steering actuator) belong here as further formulations.
 //!
 //! ## Weighting choice (errata 12), defaults of [`SynthesisOptions`]
 //! With the paper's w and z = [e_y, Δψ, v_y], γ* is O(10²) (the ρ → Δψ, v_y DC gain is the
@@ -68,264 +76,30 @@
 
 mod blas;
 mod design_model;
+mod options;
+mod outcome;
 mod solve;
 mod svec;
 mod theorem1;
 mod verify;
 mod vertex;
 
-use std::fmt;
 use std::time::Instant;
 
 use clarabel::solver::SolverStatus;
 
-pub use design_model::{DesignModel, NW, NX, Params, Plant};
+pub use design_model::DesignModel;
+#[cfg(test)]
+pub(crate) use design_model::tests::FMU_DEFAULT;
+pub use options::{ActuatorModel, Formulation, SynthesisOptions};
+pub use outcome::{SynthesisError, SynthesisResult};
 pub use svec::{smat, svec, svec_index, svec_len};
 pub use verify::{Verification, actuator_margin};
 
-use crate::gains::ScheduledGains;
-use solve::{Sdp, SolveSettings};
+use crate::lateral::scheduling::ScheduledGains;
+use crate::model::error_model::NX;
+use solve::Sdp;
 use vertex::{Performance, S0, Scaling, Stage};
-
-/// Which LMI formulation to solve.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Formulation {
-    /// Exact vertex LMIs of errata 11 (4 speed vertices × up to 2⁴ parameter corners).
-    #[default]
-    VertexExact,
-    /// The paper's Theorem 1, eq. (28) as printed with the minimal fixes of errata 9 (vertex
-    /// index on H). Expected infeasible (errata 10).
-    PaperTheorem1,
-}
-
-/// Actuator model used by the verification (errata 14): first-order steering lag and dead time.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ActuatorModel {
-    /// Time constant of the first-order steering lag [s].
-    pub lag_s: f64,
-    /// Steering dead time [s] (first-order Padé in the check).
-    pub delay_s: f64,
-}
-
-impl Default for ActuatorModel {
-    /// The plant's steering actuator: 0.1 s lag, 0.05 s dead time.
-    fn default() -> Self {
-        Self {
-            lag_s: 0.1,
-            delay_s: 0.05,
-        }
-    }
-}
-
-/// Options of [`synthesize`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct SynthesisOptions {
-    /// LMI formulation.
-    pub formulation: Formulation,
-    /// f in γ = f·γ* for the gain-energy step (errata 12) [-]; the rule is
-    /// [`SynthesisOptions::check_gamma_factor`].
-    pub gamma_factor: f64,
-    /// Maximum interior-point iterations per solve.
-    pub max_iter: u32,
-    /// Clarabel feasibility and gap tolerance.
-    pub tol: f64,
-    /// Strictness margin ε: the LMIs are solved as M ≼ −εI and Q ⪰ εI (scaled units).
-    pub lmi_margin: f64,
-    /// Verification tolerance: rebuilt LMIs must have max eigenvalue < −verify_tol.
-    pub verify_tol: f64,
-    /// Weights of e_y, Δψ, v_y in the performance output z (eq. 20, errata 12).
-    pub z_weights: [f64; 3],
-    /// Weight of δ_fb in z (control-effort output, errata 12); 0 drops it.
-    pub u_weight: f64,
-    /// Weights of the disturbance columns [w1, ρ, w2, w3, δ_ffw] (errata 12).
-    pub w_weights: [f64; NW],
-    /// Decay rate α ≥ 0: adds 2αQ to the Lyapunov block (all closed-loop poles Re λ < −α) [1/s].
-    pub decay_rate: f64,
-    /// The paper's assumption Nf = Nr (eq. 14): only corners with equal relative stiffness
-    /// deviation (halves the LMIs). Off by default: front and rear vary independently.
-    pub tie_stiffness: bool,
-    /// Actuator model the verified closed loop must be stable with (errata 14); `None` skips it.
-    pub actuator: Option<ActuatorModel>,
-    /// Errata 14: if the step-2 gains are not stable with `actuator`, relax γ (f ← 1.25·f) and
-    /// re-solve step 2, up to `max_gamma_factor`. Off: the first failure is an error.
-    pub relax_for_actuator: bool,
-    /// Upper limit of f for `relax_for_actuator` [-].
-    pub max_gamma_factor: f64,
-    /// Print clarabel's iteration log (keep off inside an FMU).
-    pub verbose: bool,
-}
-
-impl Default for SynthesisOptions {
-    fn default() -> Self {
-        Self {
-            formulation: Formulation::VertexExact,
-            gamma_factor: 2.5,
-            max_iter: 200,
-            tol: 1e-7,
-            lmi_margin: 1e-7,
-            verify_tol: 1e-10,
-            z_weights: [1.0, 1.0, 0.1],
-            u_weight: 1.0,
-            w_weights: [1.0, 0.0, 1.0, 1.0, 0.0],
-            decay_rate: 0.0,
-            tie_stiffness: false,
-            actuator: Some(ActuatorModel::default()),
-            relax_for_actuator: true,
-            max_gamma_factor: 20.0,
-            verbose: false,
-        }
-    }
-}
-
-/// A verified synthesis.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SynthesisResult {
-    /// The vertex gains K_1..K_4 (eq. 36) in the order of [`crate::gains`].
-    pub gains: ScheduledGains,
-    /// Step-1 optimum γ* (min γ over the vertex LMIs).
-    pub gamma_star: f64,
-    /// The γ = f·γ* certified by the returned gains.
-    pub gamma: f64,
-    /// Clarabel status of the final solve ("Solved", "AlmostSolved").
-    pub status: String,
-    /// Interior-point iterations, summed over both steps.
-    pub iterations: u32,
-    /// Wall-clock time of the whole synthesis including verification [s].
-    pub solve_time_s: f64,
-    /// Lyapunov matrix Q = P⁻¹ (physical units).
-    pub q: [[f64; NX]; NX],
-    /// A-posteriori margins.
-    pub verification: Verification,
-}
-
-/// Why a synthesis produced no gains.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SynthesisError {
-    /// A design parameter or option is out of range (message names it and its value).
-    InvalidParameters(String),
-    /// The LMI set has no solution (primal infeasibility certificate).
-    Infeasible {
-        /// Which formulation.
-        formulation: String,
-        /// Solver status and explanation.
-        detail: String,
-    },
-    /// Clarabel stopped without a usable solution.
-    SolverFailed {
-        /// Which step ("step 1: min γ²", "step 2: min gain energy").
-        stage: String,
-        /// Clarabel status or setup error.
-        status: String,
-    },
-    /// The returned point does not pass the a-posteriori check.
-    VerificationFailed {
-        /// Which LMI or closed-loop check failed.
-        which: String,
-        /// The offending value (max eigenvalue / max real part; should be < 0).
-        by: f64,
-    },
-}
-
-impl fmt::Display for SynthesisError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::InvalidParameters(m) => write!(f, "invalid LMI design parameters: {m}"),
-            Self::Infeasible {
-                formulation,
-                detail,
-            } => {
-                write!(f, "LMI synthesis ({formulation}) is infeasible: {detail}")
-            }
-            Self::SolverFailed { stage, status } => {
-                write!(f, "LMI solver failed in {stage}: {status}")
-            }
-            Self::VerificationFailed { which, by } => {
-                write!(
-                    f,
-                    "LMI synthesis verification failed: {which}; value {by:.3e}"
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for SynthesisError {}
-
-impl SynthesisOptions {
-    fn validate(&self) -> Result<(), SynthesisError> {
-        let bad = |m: String| Err(SynthesisError::InvalidParameters(m));
-        if let Err(requirement) = self.check_gamma_factor() {
-            return bad(format!(
-                "gamma_factor = {} {requirement}",
-                self.gamma_factor
-            ));
-        }
-        if !(self.tol.is_finite() && self.tol > 0.0 && self.tol < 1e-2) {
-            return bad(format!("tol = {} must be in (0, 1e-2)", self.tol));
-        }
-        if !(self.lmi_margin.is_finite() && self.lmi_margin > 0.0) {
-            return bad(format!("lmi_margin = {} must be > 0", self.lmi_margin));
-        }
-        if !(self.verify_tol.is_finite() && self.verify_tol >= 0.0) {
-            return bad(format!("verify_tol = {} must be ≥ 0", self.verify_tol));
-        }
-        if self.max_iter == 0 {
-            return bad("max_iter = 0".into());
-        }
-        let ws = self
-            .z_weights
-            .iter()
-            .chain(self.w_weights.iter())
-            .chain([&self.u_weight]);
-        if ws.clone().any(|w| !w.is_finite() || *w < 0.0) {
-            return bad(format!(
-                "weights must be finite and ≥ 0: z {:?}, u {}, w {:?}",
-                self.z_weights, self.u_weight, self.w_weights
-            ));
-        }
-        if !(self.decay_rate.is_finite() && self.decay_rate >= 0.0) {
-            return bad(format!("decay_rate = {} must be ≥ 0", self.decay_rate));
-        }
-        let nonneg = |x: f64| x.is_finite() && x >= 0.0;
-        if let Some(a) = self
-            .actuator
-            .filter(|a| !(nonneg(a.lag_s) && nonneg(a.delay_s)))
-        {
-            return bad(format!(
-                "actuator lag {} s / dead time {} s must be ≥ 0",
-                a.lag_s, a.delay_s
-            ));
-        }
-        Ok(())
-    }
-
-    /// The one check of `gamma_factor` (used by the synthesis and by
-    /// [`crate::ControllerParams::validate`]): f must be finite and > 1 (γ = f·γ* strictly above
-    /// the optimum, where step 2 is strictly feasible), and with `relax_for_actuator` at most
-    /// `max_gamma_factor`, the largest f the relaxation may reach. `Err` holds the requirement
-    /// ("must be …") for the caller's message.
-    pub fn check_gamma_factor(&self) -> Result<(), String> {
-        let f = self.gamma_factor;
-        let ok =
-            f.is_finite() && f > 1.0 && (!self.relax_for_actuator || f <= self.max_gamma_factor);
-        match (ok, self.relax_for_actuator) {
-            (true, _) => Ok(()),
-            (false, true) => Err(format!(
-                "must be > 1 and ≤ max_gamma_factor = {} (γ = gamma_factor·γ*, errata 12)",
-                self.max_gamma_factor
-            )),
-            (false, false) => Err("must be > 1 (γ = gamma_factor·γ*, errata 12)".into()),
-        }
-    }
-
-    pub(crate) fn settings(&self) -> SolveSettings {
-        SolveSettings {
-            max_iter: self.max_iter,
-            tol: self.tol,
-            verbose: self.verbose,
-        }
-    }
-}
 
 pub(crate) fn status_name(s: SolverStatus) -> String {
     format!("{s:?}")
@@ -494,8 +268,7 @@ fn gain_step(
         });
     }
     let gains = ScheduledGains {
-        vx_min: model.vx_min,
-        vx_max: model.vx_max,
+        polytope: model.polytope(),
         k,
     };
     let verified = verify::verify(

@@ -17,7 +17,7 @@ use std::time::Instant;
 
 use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
 
-use super::design_model::{DesignModel, NW, NX, dense};
+use super::design_model::{DesignModel, dense};
 use super::solve::{AffineLmi, Sdp};
 use super::verify::max_eig;
 use super::vertex::{S0, h_of, q_of};
@@ -25,7 +25,8 @@ use super::{
     SynthesisError, SynthesisOptions, SynthesisResult, Verification, infeasible, status_name,
     usable,
 };
-use crate::gains::ScheduledGains;
+use crate::lateral::scheduling::ScheduledGains;
+use crate::model::error_model::{NW, NX};
 
 /// Sizes of the 9 block rows of eq. (28).
 const BLOCKS: [usize; 9] = [NX, NW, 3, NX, NX, 1, 1, NW, NW];
@@ -206,7 +207,8 @@ pub(crate) fn solve_theorem1(
     let t0 = Instant::now();
     let eps = opts.lmi_margin;
     let verts: Vec<Eq17> = model
-        .speed_vertices()
+        .polytope()
+        .vertices()
         .iter()
         .map(|&(v, w)| eq17(model, v, w))
         .collect();
@@ -308,8 +310,7 @@ pub(crate) fn solve_theorem1(
         std::array::from_fn(|j| r[(0, j)])
     });
     let gains = ScheduledGains {
-        vx_min: model.vx_min,
-        vx_max: model.vx_max,
+        polytope: model.polytope(),
         k,
     };
     let (cl, cl_worst) = super::verify::frozen_closed_loop(model, &gains);

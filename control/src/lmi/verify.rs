@@ -12,10 +12,11 @@
 
 use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
 
-use super::design_model::{DesignModel, NX, Params, dense};
+use super::design_model::{DesignModel, dense};
 use super::vertex::{Performance, VertexPoint, brl_matrix, point_name};
 use super::{ActuatorModel, SynthesisError};
-use crate::gains::ScheduledGains;
+use crate::lateral::scheduling::ScheduledGains;
+use crate::model::error_model::{FrozenParams, NX};
 
 /// Margins measured by the verification (all in physical units).
 #[derive(Debug, Clone, PartialEq)]
@@ -94,7 +95,7 @@ fn actuator_loop_max_re(
 
 /// Frozen grid: 7 speeds in [vx_min, vx_max] × {min, mid, max} of each of Cf, Cr, m, Iz (3⁴),
 /// with degenerate intervals collapsed.
-fn frozen_grid(model: &DesignModel) -> Vec<(f64, Params)> {
+fn frozen_grid(model: &DesignModel) -> Vec<(f64, FrozenParams)> {
     let three = |lo: f64, hi: f64| {
         if lo == hi {
             vec![lo]
@@ -126,7 +127,7 @@ fn frozen_grid(model: &DesignModel) -> Vec<(f64, Params)> {
                     for &iz in &iz {
                         out.push((
                             vx,
-                            Params {
+                            FrozenParams {
                                 cf,
                                 cr,
                                 a: 1.0 / m,
@@ -166,7 +167,7 @@ pub(crate) fn verify(
     let mut lmi_worst = String::new();
     let mut lmi_max_eigs = Vec::with_capacity(points.len());
     for v in points {
-        let plant = model.plant(v.vw.0, v.vw.1, &v.p);
+        let plant = model.matrices(v.vw.0, v.vw.1, &v.p);
         let mut B2 = dense(&plant.B2);
         for (j, wj) in perf.w.iter().enumerate() {
             B2.column_mut(j).scale_mut(*wj);
@@ -201,7 +202,7 @@ pub(crate) fn verify(
     let mut closed_loop_worst = String::new();
     let mut actuator_max_re: Option<f64> = None;
     let mut actuator_worst = String::new();
-    let describe = |vx: f64, p: &Params| {
+    let describe = |vx: f64, p: &FrozenParams| {
         format!(
             "vx = {vx:.2} m/s, Cf = {:.0}, Cr = {:.0}, m = {:.1}, Iz = {:.1}",
             p.cf,
@@ -211,7 +212,7 @@ pub(crate) fn verify(
         )
     };
     for (vx, p) in &grid {
-        let plant = model.plant(*vx, 1.0 / vx, p);
+        let plant = model.matrices(*vx, 1.0 / vx, p);
         let k = gains.gain(*vx);
         let Kx = SMatrix::<f64, 1, NX>::from_row_slice(&k);
         let re = max_re(plant.A + plant.B1 * Kx);
@@ -265,7 +266,7 @@ pub(crate) fn verify(
 pub(crate) fn frozen_closed_loop(model: &DesignModel, gains: &ScheduledGains) -> (f64, String) {
     let mut worst = (f64::NEG_INFINITY, String::new());
     for (vx, p) in frozen_grid(model) {
-        let plant = model.plant(vx, 1.0 / vx, &p);
+        let plant = model.matrices(vx, 1.0 / vx, &p);
         let K = SMatrix::<f64, 1, NX>::from_row_slice(&gains.gain(vx));
         let re = max_re(plant.A + plant.B1 * K);
         if re.is_nan() || re > worst.0 {
@@ -299,7 +300,7 @@ pub fn actuator_margin(
     frozen_grid(model)
         .iter()
         .map(|(vx, p)| {
-            let plant = model.plant(*vx, 1.0 / vx, p);
+            let plant = model.matrices(*vx, 1.0 / vx, p);
             actuator_loop_max_re(&plant.A, &plant.B1, &gains.gain(*vx), actuator)
         })
         .fold(f64::NEG_INFINITY, f64::max)
@@ -308,6 +309,7 @@ pub fn actuator_margin(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lmi::FMU_DEFAULT;
     use crate::lmi::vertex::vertex_points;
     use crate::lmi::{SynthesisOptions, synthesize};
 
@@ -315,7 +317,7 @@ mod tests {
     /// feedback at speed vertex 1) and rebuild H_1 = K_1 Q.
     #[test]
     fn tampered_certificate_is_rejected_naming_the_lmi() {
-        let model = DesignModel::default();
+        let model = FMU_DEFAULT;
         let opts = SynthesisOptions::default();
         let r = synthesize(&model, &opts).expect("default synthesis");
         let perf = Performance::new(opts.z_weights, opts.u_weight, opts.w_weights, 0.0);

@@ -28,8 +28,9 @@
 
 use nalgebra::{DMatrix, SMatrix};
 
-use super::design_model::{DesignModel, NW, NX, Params, Plant, dense};
+use super::design_model::{DesignModel, dense};
 use super::solve::AffineLmi;
+use crate::model::error_model::{ErrorMatrices, FrozenParams, NW, NX};
 
 /// Number of entries of the symmetric 4×4 Q.
 pub(crate) const NQ: usize = 10;
@@ -110,7 +111,7 @@ impl Scaling {
     /// so the strictness margin εI acts on the solution, and in scaled units it is a different,
     /// larger margin in physical units (γ* of controller 2 rose by 0.5 %).
     pub fn for_model(model: &DesignModel) -> Self {
-        let p = model.plant(model.vx_max, 1.0 / model.vx_max, &model.nominal());
+        let p = model.matrices(model.vx_max, 1.0 / model.vx_max, &model.nominal());
         let b1 = p.B1.amax();
         Self {
             t: [1.0; NX],
@@ -119,7 +120,11 @@ impl Scaling {
     }
 
     /// The scaled (A, B1, B2·W_w) of a plant.
-    pub fn plant(&self, p: &Plant, w: &[f64; NW]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    pub fn plant(
+        &self,
+        p: &ErrorMatrices,
+        w: &[f64; NW],
+    ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let mut A = dense(&p.A);
         let mut B1 = dense(&p.B1);
         // Disturbance columns with weight 0 are dropped (smaller LMIs, same constraint).
@@ -253,20 +258,20 @@ pub(crate) fn brl_matrix_gamma_on_z(
 /// One (speed vertex, parameter corner) pair of the vertex set.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct VertexPoint {
-    /// Speed vertex index 0..4 (order of eq. 19).
+    /// Speed vertex index 0..4 (order of [`crate::lateral::scheduling::SpeedPolytope::vertex`]).
     pub i: usize,
     /// (vx, 1/vx) of the vertex.
     pub vw: (f64, f64),
     /// Corner index.
     pub c: usize,
     /// Parameters of the corner.
-    pub p: Params,
+    pub p: FrozenParams,
 }
 
 /// All (vertex, corner) pairs; with `tie_stiffness` (paper's Nf = Nr) only corners with equal
 /// relative stiffness deviation are kept.
 pub(crate) fn vertex_points(model: &DesignModel, tie_stiffness: bool) -> Vec<VertexPoint> {
-    let corners: Vec<Params> = model
+    let corners: Vec<FrozenParams> = model
         .corners()
         .into_iter()
         .filter(|p| {
@@ -274,7 +279,7 @@ pub(crate) fn vertex_points(model: &DesignModel, tie_stiffness: bool) -> Vec<Ver
         })
         .collect();
     let mut out = Vec::new();
-    for (i, vw) in model.speed_vertices().into_iter().enumerate() {
+    for (i, vw) in model.polytope().vertices().into_iter().enumerate() {
         for (c, p) in corners.iter().enumerate() {
             out.push(VertexPoint { i, vw, c, p: *p });
         }
@@ -326,7 +331,7 @@ pub(crate) fn build_lmis(
         q - DMatrix::identity(NX, NX) * margin
     }));
     for v in points {
-        let plant = model.plant(v.vw.0, v.vw.1, &v.p);
+        let plant = model.matrices(v.vw.0, v.vw.1, &v.p);
         let (A, B1, B2) = sc.plant(&plant, &perf.w);
         let i = v.i;
         let lmi = AffineLmi::from_affine(n_var, |x| {

@@ -2,15 +2,18 @@
 //! there with `#[path]`): a controller on the `dlc` path and measurements of a vehicle moving
 //! along it with a small offset.
 
-use control::gains::ScheduledGains;
+use control::design::from_gains;
+use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::path::dlc;
 use control::{ControllerParams, Measurement, PathController};
 
 /// Fixed vertex gains for controllers 1 and 2 (no synthesis; the gains do not change the step's
 /// cost or its allocations).
 pub const TEST_GAINS: ScheduledGains = ScheduledGains {
-    vx_min: 5.0,
-    vx_max: 30.0,
+    polytope: SpeedPolytope {
+        vx_min: 5.0,
+        vx_max: 30.0,
+    },
     k: [[-0.05, -0.6, -0.01, -0.05]; 4],
 };
 
@@ -22,7 +25,7 @@ pub fn dlc_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
         controller: kind,
         ..ControllerParams::default()
     };
-    let ctrl = PathController::new(p, dlc(), Some(TEST_GAINS)).unwrap();
+    let ctrl = from_gains(p, dlc(), TEST_GAINS).unwrap();
     let path = ctrl.path();
     let meas = (0..n)
         .map(|i| {

@@ -1,7 +1,8 @@
 //! Analytic path pieces (line, arc, clothoid) and the two built-in paths `dlc` and `ramp`
 //! (issue 4; the paper's Figs 8 and 13 are not available, so both are defined here in code).
 
-use super::{DS_MAX, Path, PathError, gauss_legendre5};
+use crate::path::interpolation::gauss_legendre5;
+use crate::path::{DS_MAX, Path, PathError};
 
 /// First X of the `dlc` path \[m\]: 50 m of (numerically) straight lead-in before X = 0.
 pub const DLC_X_START: f64 = -50.0;

@@ -1,67 +1,15 @@
-//! Sliding surface shared by both longitudinal controllers, and controller 2's sliding-mode law
-//! with exponential reaching (paper eq. 44 and 58, corrected per errata 20–21).
+//! Controller 2's longitudinal law: sliding mode with exponential reaching (paper eq. 58,
+//! corrected per errata 20–21), on the sliding surface of eq. 44 ([`super::surface`]).
 //!
-//! Sliding surface (eq. 44): S = e_x + ξ ∫e_x with e_x = v_xd − v_x.
-//!
-//! Discrete time: the integral is advanced by forward Euler, ∫e_x ← ∫e_x + e_x·dt, *before* S is
-//! formed (so S uses the integral up to the current sample), then clamped to ±`int_max`
-//! (anti-windup), and frozen while the previous command was saturated in the direction e_x would
-//! push it (conditional integration).
-//!
-//! Controller 2 (eq. 58): F_x = m\[v̇_xd − r v_y + ξ(v_xd − v_x)\] + η sgn(S) + k_s S. There η and
-//! k_s act in newtons, while in eq. (45) the same symbols ("the same as the proposed controller")
-//! act in m/s². Read literally the reaching law is ~m ≈ 1200× weaker, which alone would produce a
-//! large "improvement" of controller 1 (errata 21). Default ([`ReachingLaw::ScaledByMass`]):
+//! Eq. (58): F_x = m\[v̇_xd − r v_y + ξ(v_xd − v_x)\] + η sgn(S) + k_s S. There η and k_s act in
+//! newtons, while in eq. (45) the same symbols ("the same as the proposed controller") act in
+//! m/s². Read literally the reaching law is ~m ≈ 1200× weaker, which alone would produce a large
+//! "improvement" of controller 1 (errata 21). Default ([`ReachingLaw::ScaledByMass`]):
 //! F_x = m_nom \[v̇_xd − r v_y + ξ e_x + η sat(S/Φ) + k_s S\]. The literal reading is available as
-//! [`ReachingLaw::Literal`]. Both use sat(S/Φ) instead of sgn(S) (errata 20: sgn chatters).
+//! [`ReachingLaw::Literal`]. Both use sat(S/Φ) instead of sgn(S) (errata 20).
 
-/// Saturation sat(x) = clamp(x, −1, 1), the boundary-layer replacement of sgn (errata 20).
-pub fn sat(x: f64) -> f64 {
-    x.clamp(-1.0, 1.0)
-}
-
-/// Sliding-surface parameters (eq. 44) and actuator bounds for anti-windup.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SurfaceParams {
-    /// ξ > 0 \[1/s\] (eq. 44).
-    pub xi: f64,
-    /// Anti-windup clamp of |∫e_x| \[m\].
-    pub int_max: f64,
-}
-
-/// State of the sliding surface: ∫e_x and the sign of the last saturation (−1, 0, +1).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Surface {
-    /// ∫e_x dt \[m\].
-    pub int_ex: f64,
-    /// Sign of the last command saturation: +1 at the upper force bound, −1 at the lower, 0 none.
-    pub sat_sign: f64,
-}
-
-impl Surface {
-    /// Advance ∫e_x by one step of `dt` with anti-windup and return S = e_x + ξ∫e_x (eq. 44).
-    pub fn update(&mut self, p: &SurfaceParams, e_x: f64, dt: f64) -> f64 {
-        let frozen = self.sat_sign != 0.0 && e_x * self.sat_sign > 0.0;
-        if !frozen {
-            self.int_ex = (self.int_ex + e_x * dt).clamp(-p.int_max, p.int_max);
-        }
-        e_x + p.xi * self.int_ex
-    }
-
-    /// Saturate a force command to \[fx_min, fx_max\] and remember the saturation side.
-    pub fn saturate(&mut self, fx: f64, fx_min: f64, fx_max: f64) -> f64 {
-        if fx > fx_max {
-            self.sat_sign = 1.0;
-            fx_max
-        } else if fx < fx_min {
-            self.sat_sign = -1.0;
-            fx_min
-        } else {
-            self.sat_sign = 0.0;
-            fx
-        }
-    }
-}
+use super::surface::{Surface, SurfaceParams, sat};
+use super::{LongitudinalInput, LongitudinalOutput};
 
 /// Which reading of eq. (58) controller 2 uses (errata 21).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -71,38 +19,6 @@ pub enum ReachingLaw {
     ScaledByMass,
     /// Literal eq. (58): η \[N\] and k_s \[N·s/m\] added to the force unscaled.
     Literal,
-}
-
-/// Inputs of a longitudinal law at one sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LongitudinalInput {
-    /// Reference speed v_xd \[m/s\].
-    pub vx_ref: f64,
-    /// Reference acceleration v̇_xd \[m/s²\].
-    pub ax_ref: f64,
-    /// Measured v_x \[m/s\].
-    pub vx: f64,
-    /// Measured v_y \[m/s\].
-    pub vy: f64,
-    /// Measured yaw rate r \[rad/s\].
-    pub r: f64,
-}
-
-/// Output of a longitudinal law at one sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LongitudinalOutput {
-    /// Force command after saturation \[N\].
-    pub fx: f64,
-    /// Force before saturation \[N\].
-    pub fx_unsat: f64,
-    /// Speed error e_x = v_xd − v_x \[m/s\].
-    pub e_x: f64,
-    /// Sliding variable S \[m/s\].
-    pub sliding: f64,
-    /// Mass estimate 1/τ̂ \[kg\] (controller 2: m_nom).
-    pub m_hat: f64,
-    /// Disturbance estimate ŵ5 \[m/s²\] (controller 2: 0).
-    pub w5_hat: f64,
 }
 
 /// Controller 2's sliding-mode law with exponential reaching (eq. 58, errata 21).

@@ -23,11 +23,12 @@
 //! - **Saturation**: the regressor uses the applied (saturated) F_x, and adaptation is frozen while
 //!   the force is saturated (the plant did not receive the commanded force).
 //! - **Discrete time**: per sample of dt, (1) ∫e_x is advanced (forward Euler, anti-windup, see
-//!   [`crate::smc::Surface`]), (2) S, h̄ and F_x are computed with the current weights, (3) the weights
+//!   [`super::surface::Surface`]), (2) S, h̄ and F_x are computed with the current weights, (3) the weights
 //!   are advanced by one forward-Euler step of the adaptation laws and projected. The new weights
 //!   act from the next sample on.
 
-use crate::smc::{LongitudinalInput, LongitudinalOutput, Surface, SurfaceParams, sat};
+use super::surface::{Surface, SurfaceParams, sat};
+use super::{LongitudinalInput, LongitudinalOutput};
 
 /// Number of hidden nodes (paper: 5).
 pub const NODES: usize = 5;

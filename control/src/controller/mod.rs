@@ -1,7 +1,11 @@
 //! The assembled path-following controller (paper Fig. 3): projection → errors, safe speed
-//! profile → (vx_ref, ax_ref), feedforward δ_ffw (eq. 5–9) + feedback δ_fb (eq. 36, or the LQR /
-//! Stanley baselines) → steering limits (eq. 37–39) → δ_cmd, and the longitudinal law (RBF-SMC
-//! eq. 40–50 for controllers 1, 3, 4; eq. 58 for controller 2) → F_x.
+//! profile → (vx_ref, ax_ref), feedforward δ_ffw (eq. 5–9) + feedback δ_fb from the lateral law
+//! ([`crate::lateral`]) → steering limits (eq. 37–39) → δ_cmd, and the longitudinal law
+//! ([`crate::longitudinal`]: RBF-SMC eq. 40–50 for controllers 1, 3, 4; eq. 58 for controller 2)
+//! → F_x.
+//!
+//! A controller is built from an already designed lateral law; [`crate::design`] designs it from
+//! the parameters (LMI synthesis, LQR) and builds the controller.
 //!
 //! One call of [`PathController::step`] is one sample (the FMU's doStep, sample-and-hold with the
 //! communication step as sample time). The step allocates nothing. The first step projects
@@ -14,20 +18,23 @@
 
 use std::fmt;
 
-use crate::feedforward::Feedforward;
-use crate::gains::ScheduledGains;
-use crate::limits::SteeringLimits;
-use crate::lqr::{ErrorModel, LqrError, LqrSchedule};
+use crate::lateral::feedforward::Feedforward;
+use crate::lateral::limits::SteeringLimits;
+use crate::lateral::{LateralContext, LateralLaw};
+use crate::longitudinal::rbf_smc::{NODES, RbfSmcState};
+use crate::longitudinal::speed_profile::SpeedProfile;
+use crate::longitudinal::surface::Surface;
+use crate::longitudinal::{LongitudinalInput, LongitudinalLaw};
 use crate::params::{ControllerKind, ControllerParams, ParamError};
 use crate::path::{Path, wrap_angle};
-use crate::rbf_smc::{NODES, RbfSmcParams, RbfSmcState};
-use crate::smc::{ExpReachingSmc, LongitudinalInput, Surface};
-use crate::speed_profile::SpeedProfile;
-use crate::stanley::Stanley;
+pub use crate::signals::{Command, Measurement};
 
 /// Version tag stored as the first value of [`PathController::save`].
 pub const STATE_VERSION: f64 = 1.0;
-/// Number of values written by [`PathController::save`].
+/// Number of values every controller writes in [`PathController::save`] (version, projection,
+/// speed profile entry, sliding surface, RBF weights). A lateral law with internal state appends
+/// its [`LateralLaw::state_len`] values; today's laws have none, so this is the whole state of
+/// controllers 1–4 ([`PathController::state_len`]).
 pub const STATE_LEN: usize = 7 + 2 * NODES;
 
 /// Search window of the warm-started projection behind the previous s \[m\].
@@ -35,81 +42,9 @@ pub const PROJECTION_BACK: f64 = 1.0;
 /// Fixed part of the search window ahead of the previous s \[m\] (plus 2·|vx|·dt).
 pub const PROJECTION_AHEAD: f64 = 5.0;
 
-/// Measured vehicle state (the plant's outputs `X`, `Y`, `psi`, `vx`, `vy`, `r`).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Measurement {
-    /// Global x of the CG \[m\].
-    pub x: f64,
-    /// Global y of the CG \[m\].
-    pub y: f64,
-    /// Yaw angle ψ \[rad\].
-    pub psi: f64,
-    /// Longitudinal speed v_x (body frame) \[m/s\].
-    pub vx: f64,
-    /// Lateral speed v_y (body frame, + left) \[m/s\].
-    pub vy: f64,
-    /// Yaw rate r \[rad/s\].
-    pub r: f64,
-}
-
-/// Controller outputs of one sample.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Command {
-    /// Front wheel steering command δ_f after the limits (eq. 39) \[rad\].
-    pub delta_cmd: f64,
-    /// Longitudinal force command F_x (eq. 45 / 58) \[N\].
-    pub fx_cmd: f64,
-    /// Lateral error e_y (+ left of the path) \[m\].
-    pub e_y: f64,
-    /// Heading error Δψ = ψ − ψ_d in (−π, π] \[rad\].
-    pub e_psi: f64,
-    /// Arc length of the closest path point \[m\].
-    pub s: f64,
-    /// Path curvature ρ at s \[1/m\].
-    pub kappa: f64,
-    /// Mean preview curvature used by the feedforward \[1/m\].
-    pub kappa_preview: f64,
-    /// Reference speed v_xd from the safe speed profile \[m/s\].
-    pub vx_ref: f64,
-    /// Reference acceleration v̇_xd \[m/s²\].
-    pub ax_ref: f64,
-    /// Speed error e_x = v_xd − v_x \[m/s\].
-    pub e_x: f64,
-    /// Feedforward angle δ_ffw (eq. 9) \[rad\].
-    pub delta_ffw: f64,
-    /// Feedback angle δ_fb \[rad\].
-    pub delta_fb: f64,
-    /// Magnitude bound applied to δ_ffw + δ_fb (eq. 39) \[rad\].
-    pub delta_limit: f64,
-    /// Mass estimate 1/τ̂ \[kg\] (controller 2: m_nom).
-    pub m_hat: f64,
-    /// Disturbance estimate ŵ5 \[m/s²\] (controller 2: 0).
-    pub w5_hat: f64,
-    /// Sliding variable S (eq. 44) \[m/s\].
-    pub sliding: f64,
-    /// ∫e_x \[m\].
-    pub int_ex: f64,
-    /// The vehicle has reached (or passed) the end of the path.
-    pub path_end_reached: bool,
-}
-
-/// Errors of construction, stepping and state restore.
+/// Errors of stepping and state restore.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ControlError {
-    /// An invalid parameter.
-    Param(ParamError),
-    /// Controllers 1 and 2 need LMI gains and none were given.
-    MissingGains {
-        /// The `controller` parameter.
-        controller: i32,
-    },
-    /// The gains are not finite or not scheduled over the parameters' speed range.
-    BadGains {
-        /// What is wrong.
-        what: String,
-    },
-    /// The LQR design failed.
-    Lqr(LqrError),
     /// A measurement is NaN or infinite.
     NonFiniteMeasurement {
         /// Input name.
@@ -141,15 +76,6 @@ pub enum ControlError {
 impl fmt::Display for ControlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ControlError::Param(e) => write!(f, "{e}"),
-            ControlError::MissingGains { controller } => {
-                write!(
-                    f,
-                    "controller {controller} needs LMI-synthesised gains, none were given"
-                )
-            }
-            ControlError::BadGains { what } => write!(f, "feedback gains: {what}"),
-            ControlError::Lqr(e) => write!(f, "{e}"),
             ControlError::NonFiniteMeasurement { name, value } => {
                 write!(f, "measurement {name} = {value} is not finite")
             }
@@ -171,28 +97,8 @@ impl fmt::Display for ControlError {
 
 impl std::error::Error for ControlError {}
 
-impl From<ParamError> for ControlError {
-    fn from(e: ParamError) -> Self {
-        ControlError::Param(e)
-    }
-}
-
-// The LQR table is stored inline (no indirection in the step); one per controller.
-#[allow(clippy::large_enum_variant)]
-#[derive(Debug, Clone, PartialEq)]
-enum Lateral {
-    Lmi(ScheduledGains),
-    Lqr(LqrSchedule),
-    Stanley(Stanley),
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Longitudinal {
-    Rbf(RbfSmcParams),
-    Exp(ExpReachingSmc),
-}
-
-/// Internal state (all of it is in [`PathController::save`]).
+/// Internal state of the projection, the speed profile's entry and the longitudinal law (the
+/// first [`STATE_LEN`] values of [`PathController::save`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct State {
     started: bool,
@@ -211,79 +117,27 @@ pub struct PathController {
     feedforward: Feedforward,
     limits: SteeringLimits,
     profile: SpeedProfile,
-    lateral: Lateral,
-    longitudinal: Longitudinal,
+    lateral: LateralLaw,
+    longitudinal: LongitudinalLaw,
     initial: State,
     state: State,
 }
 
-fn check_gains(g: &ScheduledGains, p: &ControllerParams) -> Result<(), ControlError> {
-    if g.k.iter().flatten().any(|v| !v.is_finite()) {
-        return Err(ControlError::BadGains {
-            what: format!("non-finite vertex gain in {:?}", g.k),
-        });
-    }
-    let tol = 1e-9 * p.vx_max;
-    if (g.vx_min - p.vx_min).abs() > tol || (g.vx_max - p.vx_max).abs() > tol {
-        return Err(ControlError::BadGains {
-            what: format!(
-                "scheduled over [{}, {}] m/s but the parameters give vx_min = {}, vx_max = {}",
-                g.vx_min, g.vx_max, p.vx_min, p.vx_max
-            ),
-        });
-    }
-    Ok(())
-}
-
 impl PathController {
-    /// Build the controller. `gains` are the LMI vertex gains for this controller (controller 1:
-    /// designed with Cf, Cr, m, Iz uncertainty; controller 2: with m, Iz fixed at m_nom, Iz_nom);
-    /// they are required for controllers 1 and 2 and ignored by 3 (LQR, designed here) and 4.
+    /// Build the controller around a designed lateral law (see [`crate::design`], which designs
+    /// the law for the parameters' `controller` and builds the controller). The feedforward,
+    /// limits, speed profile and longitudinal law come from `params`: the RBF-SMC (eq. 40–50),
+    /// or eq. (58) for controller 2.
     pub fn new(
         params: ControllerParams,
         path: Path,
-        gains: Option<ScheduledGains>,
-    ) -> Result<Self, ControlError> {
+        lateral: LateralLaw,
+    ) -> Result<Self, ParamError> {
         params.validate()?;
         let kind = params.kind().expect("validated");
-        let lateral = match kind {
-            ControllerKind::Integrated | ControllerKind::Comparison => {
-                let g = gains.ok_or(ControlError::MissingGains {
-                    controller: params.controller,
-                })?;
-                check_gains(&g, &params)?;
-                Lateral::Lmi(g)
-            }
-            ControllerKind::Lqr => {
-                let model = ErrorModel {
-                    m: params.m_nom,
-                    iz: params.iz_nom,
-                    lf: params.lf,
-                    lr: params.lr,
-                    cf: params.cf0,
-                    cr: params.cr0,
-                };
-                let q = [
-                    params.lqr_q_ey,
-                    params.lqr_q_epsi,
-                    params.lqr_q_vy,
-                    params.lqr_q_r,
-                ];
-                Lateral::Lqr(
-                    LqrSchedule::design(&model, q, params.lqr_r, params.vx_min, params.vx_max)
-                        .map_err(ControlError::Lqr)?,
-                )
-            }
-            ControllerKind::Stanley => Lateral::Stanley(Stanley {
-                k: params.k_stanley,
-                k_soft: params.k_soft,
-                k_yaw: params.k_yaw,
-                lf: params.lf,
-            }),
-        };
         let longitudinal = match kind {
-            ControllerKind::Comparison => Longitudinal::Exp(params.exp_reaching_smc()),
-            _ => Longitudinal::Rbf(params.rbf_smc()),
+            ControllerKind::Comparison => LongitudinalLaw::ExpReaching(params.exp_reaching_smc()),
+            _ => LongitudinalLaw::RbfSmc(params.rbf_smc()),
         };
         let rbf = params.rbf_smc().initial_state();
         let initial = State {
@@ -322,6 +176,16 @@ impl PathController {
         &self.path
     }
 
+    /// The lateral feedback law.
+    pub fn lateral(&self) -> &LateralLaw {
+        &self.lateral
+    }
+
+    /// The feedforward (eq. 5–9).
+    pub fn feedforward(&self) -> &Feedforward {
+        &self.feedforward
+    }
+
     /// The safe speed profile (after the first step: with the vehicle's entry speed).
     pub fn speed_profile(&self) -> &SpeedProfile {
         &self.profile
@@ -330,6 +194,7 @@ impl PathController {
     /// Back to the state after construction.
     pub fn reset(&mut self) {
         self.state = self.initial;
+        self.lateral.reset();
         self.profile.set_entry(0.0, self.params.v_cruise);
     }
 
@@ -375,15 +240,19 @@ impl PathController {
         let ff = self
             .feedforward
             .evaluate(&self.path, proj.s, meas.vx, self.params.mu_est);
-        let x = [proj.e_y, e_psi, meas.vy, meas.r];
-        let delta_fb = match &self.lateral {
-            Lateral::Lmi(g) => g.feedback(meas.vx, &x),
-            Lateral::Lqr(l) => l.feedback(meas.vx, &x),
-            Lateral::Stanley(s) => s.feedback(proj.e_y, e_psi, meas.vx, meas.r, proj.kappa),
+        let ctx = LateralContext {
+            meas,
+            e_y: proj.e_y,
+            e_psi,
+            path: &self.path,
+            s: proj.s,
+            kappa: proj.kappa,
+            feedforward: &ff,
+            dt,
         };
-        let factor = self.feedforward.steer_factor(meas.vx);
-        let delta_limit = self.limits.bound(meas.vx, factor);
-        let delta_cmd = (ff.delta_ffw + delta_fb).clamp(-delta_limit, delta_limit);
+        let delta_fb = self.lateral.feedback(&ctx);
+        let steer = self.limits.command(ff.delta_ffw, delta_fb, meas.vx);
+        self.lateral.applied(&ctx, steer.delta_cmd);
 
         let inp = LongitudinalInput {
             vx_ref,
@@ -392,12 +261,9 @@ impl PathController {
             vy: meas.vy,
             r: meas.r,
         };
-        let lo = match &self.longitudinal {
-            Longitudinal::Rbf(p) => p.step(&mut st.rbf, &inp, dt),
-            Longitudinal::Exp(p) => p.step(&mut st.rbf.surface, &inp, dt),
-        };
+        let lo = self.longitudinal.step(&mut st.rbf, &inp, dt);
         Ok(Command {
-            delta_cmd,
+            delta_cmd: steer.delta_cmd,
             fx_cmd: lo.fx,
             e_y: proj.e_y,
             e_psi,
@@ -409,7 +275,7 @@ impl PathController {
             e_x: lo.e_x,
             delta_ffw: ff.delta_ffw,
             delta_fb,
-            delta_limit,
+            delta_limit: steer.delta_limit,
             m_hat: lo.m_hat,
             w5_hat: lo.w5_hat,
             sliding: lo.sliding,
@@ -418,8 +284,15 @@ impl PathController {
         })
     }
 
-    /// Append the internal state ([`STATE_LEN`] values: version, started, s, s_entry, v_entry,
-    /// ∫e_x, saturation side, W\[5\], V\[5\]) to `out`.
+    /// Number of values [`PathController::save`] writes: [`STATE_LEN`] plus the lateral law's
+    /// state (none for controllers 1–4).
+    pub fn state_len(&self) -> usize {
+        STATE_LEN + self.lateral.state_len()
+    }
+
+    /// Append the internal state ([`PathController::state_len`] values: version, started, s,
+    /// s_entry, v_entry, ∫e_x, saturation side, W\[5\], V\[5\], then the lateral law's state) to
+    /// `out`.
     pub fn save(&self, out: &mut Vec<f64>) {
         let st = &self.state;
         out.push(STATE_VERSION);
@@ -431,14 +304,16 @@ impl PathController {
         out.push(st.rbf.surface.sat_sign);
         out.extend_from_slice(&st.rbf.w);
         out.extend_from_slice(&st.rbf.v);
+        self.lateral.save_state(out);
     }
 
     /// Restore a state written by [`PathController::save`] (same parameters and path). On error
     /// the state is unchanged.
     pub fn restore(&mut self, data: &[f64]) -> Result<(), ControlError> {
-        if data.len() != STATE_LEN {
+        let expected = self.state_len();
+        if data.len() != expected {
             return Err(ControlError::StateLength {
-                expected: STATE_LEN,
+                expected,
                 found: data.len(),
             });
         }
@@ -475,6 +350,10 @@ impl PathController {
         {
             return Err(bad(v0 + k));
         }
+        // The lateral law's part last: on error it changes nothing.
+        self.lateral
+            .restore_state(&data[STATE_LEN..])
+            .map_err(|i| bad(STATE_LEN + i))?;
         let mut w = [0.0; NODES];
         let mut v = [0.0; NODES];
         w.copy_from_slice(&data[7..7 + NODES]);

@@ -35,7 +35,7 @@
 //! interpolation) and ax_ref(s) = d(v²/2)/ds on the interval (the time derivative of vx_ref seen by
 //! a vehicle that follows it).
 
-use crate::feedforward::G_ACC;
+use crate::model::G_ACC;
 use crate::path::Path;
 
 /// Speed profile parameters.

@@ -1,6 +1,7 @@
 //! User paths from CSV text (the FMU's `path` String parameter when it is not a built-in name).
 
-use super::{Path, PathError, from_xy_lines};
+use super::points::from_xy_lines;
+use crate::path::{Path, PathError};
 
 /// The accepted CSV format, for documentation and error messages.
 pub const CSV_FORMAT: &str = "\

@@ -1,17 +1,16 @@
-//! All controller parameters with documented defaults and reasons, and their validation.
+//! All controller parameters with documented defaults and reasons ([`ControllerParams`]), as
+//! plain data; their validation ([`ControllerParams::validate`], in `validate.rs`) and the
+//! parameter groups of each component (`groups.rs`: feedforward, limits, speed profile,
+//! longitudinal laws). The design step ([`crate::design`]) maps them to the design models.
 //!
 //! The FMU exposes each field as a parameter of the same name (`Cf0` for `cf0`, `Iz_nom` for
 //! `iz_nom`, `S_delta` for `s_delta`, …). Defaults describe the paper's DLC case (Sect. 4.1)
 //! on the C-class plant of the `vehicle` crate; the ramp case changes `v_cruise` and `mu_est`.
 
-use std::fmt;
+mod groups;
+mod validate;
 
-use crate::feedforward::{Feedforward, understeer_gradient};
-use crate::limits::SteeringLimits;
-use crate::lmi::{DesignModel, SynthesisError, SynthesisOptions, SynthesisResult, synthesize};
-use crate::rbf_smc::RbfSmcParams;
-use crate::smc::{ExpReachingSmc, ReachingLaw, SurfaceParams};
-use crate::speed_profile::SpeedProfileParams;
+use std::fmt;
 
 /// Which controller `PathController` runs (`controller` parameter).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,7 +39,8 @@ impl ControllerKind {
         }
     }
 
-    /// Whether this controller needs LMI-synthesised [`crate::gains::ScheduledGains`].
+    /// Whether this controller's lateral law needs LMI-synthesised gains
+    /// ([`crate::lateral::scheduling::ScheduledGains`]).
     pub fn needs_lmi_gains(self) -> bool {
         matches!(self, Self::Integrated | Self::Comparison)
     }
@@ -138,7 +138,7 @@ pub struct ControllerParams {
     /// `ax_max`: comfort cap on the profile's |a_x| \[m/s²\]. Default 3.0.
     pub ax_max: f64,
     /// `profile_smoothing`: window of the speed profile's jerk smoothing \[m\] (not in the paper,
-    /// see [`crate::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
+    /// see [`crate::longitudinal::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
     pub profile_smoothing: f64,
     /// `Fx_max`: largest force command \[N\]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
     /// friction-limited traction of the test cases).
@@ -259,18 +259,6 @@ impl Default for ControllerParams {
     }
 }
 
-fn check(name: &'static str, value: f64, ok: bool, requirement: &str) -> Result<(), ParamError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(ParamError {
-            name,
-            value,
-            requirement: requirement.to_string(),
-        })
-    }
-}
-
 impl ControllerParams {
     /// Set a parameter by its FMU name (`Cf0`, `Iz_nom`, `S_delta`, `Fx_max`, …; booleans and the
     /// integer `controller` as numbers). Returns false for an unknown name. No validation here:
@@ -337,387 +325,11 @@ impl ControllerParams {
     pub fn kind(&self) -> Option<ControllerKind> {
         ControllerKind::from_index(self.controller)
     }
-
-    /// Check ranges and consistency; the first violation is returned with the value seen.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        let p = self;
-        check(
-            "controller",
-            p.controller as f64,
-            p.kind().is_some(),
-            "must be 1, 2, 3 or 4",
-        )?;
-        check(
-            "v_cruise",
-            p.v_cruise,
-            p.v_cruise > 0.0 && p.v_cruise <= 100.0,
-            "must be in (0, 100] m/s",
-        )?;
-        check(
-            "mu_est",
-            p.mu_est,
-            p.mu_est > 0.0 && p.mu_est <= 2.0,
-            "must be in (0, 2]",
-        )?;
-        for (n, v) in [("m_nom", p.m_nom), ("m_min", p.m_min), ("m_max", p.m_max)] {
-            check(n, v, v > 0.0, "must be > 0 kg")?;
-        }
-        for (n, v) in [
-            ("Iz_nom", p.iz_nom),
-            ("Iz_min", p.iz_min),
-            ("Iz_max", p.iz_max),
-        ] {
-            check(n, v, v > 0.0, "must be > 0 kg·m²")?;
-        }
-        check(
-            "m_min",
-            p.m_min,
-            p.m_min <= p.m_max,
-            &format!("must be ≤ m_max = {}", p.m_max),
-        )?;
-        check(
-            "Iz_min",
-            p.iz_min,
-            p.iz_min <= p.iz_max,
-            &format!("must be ≤ Iz_max = {}", p.iz_max),
-        )?;
-        for (n, v) in [
-            ("lf", p.lf),
-            ("lr", p.lr),
-            ("h_g", p.h_g),
-            ("track", p.track),
-        ] {
-            check(n, v, v > 0.0 && v < 10.0, "must be in (0, 10) m")?;
-        }
-        for (n, v) in [("Cf0", p.cf0), ("Cr0", p.cr0)] {
-            check(n, v, v > 0.0, "must be > 0 N/rad")?;
-        }
-        check(
-            "C_unc",
-            p.c_unc,
-            (0.0..1.0).contains(&p.c_unc),
-            "must be in [0, 1)",
-        )?;
-        check(
-            "vx_min",
-            p.vx_min,
-            p.vx_min > 0.0,
-            "must be > 0 m/s (1/vx is a scheduling variable)",
-        )?;
-        check(
-            "vx_max",
-            p.vx_max,
-            p.vx_max > p.vx_min,
-            &format!("must be > vx_min = {}", p.vx_min),
-        )?;
-        if let Err(requirement) = p.synthesis_options().check_gamma_factor() {
-            return Err(ParamError {
-                name: "gamma_factor",
-                value: p.gamma_factor,
-                requirement,
-            });
-        }
-        check(
-            "t_preview",
-            p.t_preview,
-            (0.0..=5.0).contains(&p.t_preview),
-            "must be in [0, 5] s",
-        )?;
-        for (n, v) in [
-            ("S_delta", p.s_delta),
-            ("sf_v", p.sf_v),
-            ("sf_ax", p.sf_ax),
-            ("drive_share", p.drive_share),
-        ] {
-            check(n, v, v > 0.0 && v <= 1.0, "must be in (0, 1]")?;
-        }
-        check(
-            "delta_max",
-            p.delta_max,
-            p.delta_max > 0.0 && p.delta_max < 1.5,
-            "must be in (0, 1.5) rad",
-        )?;
-        check("ax_max", p.ax_max, p.ax_max > 0.0, "must be > 0 m/s²")?;
-        check("Fx_max", p.fx_max, p.fx_max > 0.0, "must be > 0 N")?;
-        check("Fx_min", p.fx_min, p.fx_min < 0.0, "must be < 0 N")?;
-        for (n, v) in [
-            ("xi", p.xi),
-            ("eta", p.eta),
-            ("k_s", p.k_s),
-            ("phi", p.phi),
-            ("int_max", p.int_max),
-            ("rbf_step_e", p.rbf_step_e),
-            ("rbf_step_i", p.rbf_step_i),
-            ("rbf_width", p.rbf_width),
-            ("w_max", p.w_max),
-            ("lqr_r", p.lqr_r),
-            ("k_stanley", p.k_stanley),
-            ("k_soft", p.k_soft),
-        ] {
-            check(n, v, v > 0.0, "must be > 0")?;
-        }
-        for (n, v) in [
-            ("sigma_w", p.sigma_w),
-            ("sigma_m", p.sigma_m),
-            ("dead_zone", p.dead_zone),
-            ("leakage", p.leakage),
-            ("profile_smoothing", p.profile_smoothing),
-            ("lqr_q_vy", p.lqr_q_vy),
-            ("lqr_q_r", p.lqr_q_r),
-            ("k_yaw", p.k_yaw),
-        ] {
-            check(n, v, v >= 0.0, "must be ≥ 0")?;
-        }
-        for (n, v) in [("lqr_q_ey", p.lqr_q_ey), ("lqr_q_epsi", p.lqr_q_epsi)] {
-            check(
-                n,
-                v,
-                v > 0.0,
-                "must be > 0 (the LQR needs e_y and Δψ weighted to be detectable)",
-            )?;
-        }
-        Ok(())
-    }
-
-    /// The LMI design model for controller `kind` (Sect. 3.2): controller 1 (and any other kind)
-    /// uses the full box m ∈ \[m_min, m_max\], Iz ∈ \[Iz_min, Iz_max\]; controller 2 (the paper's
-    /// comparison, Sect. 4) only the cornering-stiffness uncertainty, with m = m_nom and
-    /// Iz = Iz_nom fixed.
-    pub fn design_model(&self, kind: ControllerKind) -> DesignModel {
-        let (m_min, m_max, iz_min, iz_max) = match kind {
-            ControllerKind::Comparison => (self.m_nom, self.m_nom, self.iz_nom, self.iz_nom),
-            _ => (self.m_min, self.m_max, self.iz_min, self.iz_max),
-        };
-        DesignModel {
-            m_min,
-            m_max,
-            iz_min,
-            iz_max,
-            lf: self.lf,
-            lr: self.lr,
-            cf0: self.cf0,
-            cr0: self.cr0,
-            c_unc: self.c_unc,
-            vx_min: self.vx_min,
-            vx_max: self.vx_max,
-        }
-    }
-
-    /// Synthesis options: the defaults of [`SynthesisOptions`] with `gamma_factor` from here.
-    pub fn synthesis_options(&self) -> SynthesisOptions {
-        SynthesisOptions {
-            gamma_factor: self.gamma_factor,
-            ..SynthesisOptions::default()
-        }
-    }
-
-    /// Run the LMI synthesis for this controller (controllers 1 and 2; `None` for 3 and 4, which
-    /// need no LMI gains). The result is verified by [`crate::lmi::synthesize`].
-    pub fn synthesize(&self) -> Option<Result<SynthesisResult, SynthesisError>> {
-        let kind = self.kind()?;
-        kind.needs_lmi_gains()
-            .then(|| synthesize(&self.design_model(kind), &self.synthesis_options()))
-    }
-
-    /// Wheelbase L = lf + lr \[m\].
-    pub fn wheelbase(&self) -> f64 {
-        self.lf + self.lr
-    }
-
-    /// Feedforward with G from m_nom and the nominal stiffnesses (eq. 6, errata 1).
-    pub fn feedforward(&self) -> Feedforward {
-        Feedforward {
-            wheelbase: self.wheelbase(),
-            understeer_gradient: understeer_gradient(
-                self.m_nom, self.lf, self.lr, self.cf0, self.cr0,
-            ),
-            t_preview: self.t_preview,
-        }
-    }
-
-    /// Steering limits (eq. 38–39).
-    pub fn steering_limits(&self) -> SteeringLimits {
-        SteeringLimits {
-            delta_max: self.delta_max,
-            s_delta: self.s_delta,
-            track: self.track,
-            h_g: self.h_g,
-        }
-    }
-
-    /// Speed-profile parameters (eq. 51–57).
-    pub fn speed_profile(&self) -> SpeedProfileParams {
-        SpeedProfileParams {
-            v_cruise: self.v_cruise,
-            mu: self.mu_est,
-            sf_v: self.sf_v,
-            sf_ax: self.sf_ax,
-            drive_share: self.drive_share,
-            ax_max: self.ax_max,
-            smoothing: self.profile_smoothing,
-        }
-    }
-
-    fn surface(&self) -> SurfaceParams {
-        SurfaceParams {
-            xi: self.xi,
-            int_max: self.int_max,
-        }
-    }
-
-    /// RBF-SMC parameters (eq. 40–50); τ̂ band \[1/(1.2 m_max), 1/(0.9 m_min)\] (errata 19).
-    pub fn rbf_smc(&self) -> RbfSmcParams {
-        RbfSmcParams {
-            surface: self.surface(),
-            eta: self.eta,
-            k_s: self.k_s,
-            phi: self.phi,
-            sigma_w: self.sigma_w,
-            sigma_m: self.sigma_m,
-            center_step: [self.rbf_step_e, self.rbf_step_i],
-            width: self.rbf_width,
-            dead_zone: self.dead_zone,
-            leakage: self.leakage,
-            tau0: 1.0 / self.m_nom,
-            tau_min: 1.0 / (1.2 * self.m_max.max(self.m_nom)),
-            tau_max: 1.0 / (0.9 * self.m_min.min(self.m_nom)),
-            w_max: self.w_max,
-            fx_min: self.fx_min,
-            fx_max: self.fx_max,
-        }
-    }
-
-    /// Controller 2's SMC (eq. 58, errata 21).
-    pub fn exp_reaching_smc(&self) -> ExpReachingSmc {
-        ExpReachingSmc {
-            surface: self.surface(),
-            m_nom: self.m_nom,
-            eta: self.eta,
-            k_s: self.k_s,
-            phi: self.phi,
-            reaching: if self.smc2_literal {
-                ReachingLaw::Literal
-            } else {
-                ReachingLaw::ScaledByMass
-            },
-            fx_min: self.fx_min,
-            fx_max: self.fx_max,
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn defaults_are_valid() {
-        ControllerParams::default().validate().unwrap();
-    }
-
-    #[test]
-    fn precise_errors() {
-        let d = ControllerParams::default();
-        let e = ControllerParams { m_min: 1700.0, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!(e.name, "m_min");
-        assert!(
-            e.to_string().contains("1700") && e.to_string().contains("m_max = 1600"),
-            "{e}"
-        );
-        let e = ControllerParams { vx_min: 0.0, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!((e.name, e.value), ("vx_min", 0.0));
-        let e = ControllerParams { vx_max: 4.0, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!(e.name, "vx_max");
-        let e = ControllerParams { controller: 7, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!((e.name, e.value), ("controller", 7.0));
-        let e = ControllerParams {
-            mu_est: f64::NAN,
-            ..d
-        }
-        .validate()
-        .unwrap_err();
-        assert_eq!(e.name, "mu_est");
-        let e = ControllerParams {
-            iz_min: 2000.0,
-            ..d
-        }
-        .validate()
-        .unwrap_err();
-        assert_eq!(e.name, "Iz_min");
-        let e = ControllerParams { s_delta: 1.2, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!(e.name, "S_delta");
-        let e = ControllerParams { fx_min: 10.0, ..d }
-            .validate()
-            .unwrap_err();
-        assert_eq!(e.name, "Fx_min");
-    }
-
-    #[test]
-    fn gamma_factor_is_checked_once_with_the_synthesis_rule() {
-        let d = ControllerParams::default();
-        for f in [1.0, 0.5, 25.0, f64::NAN] {
-            let p = ControllerParams {
-                gamma_factor: f,
-                ..d
-            };
-            let e = p.validate().unwrap_err();
-            assert_eq!(e.name, "gamma_factor");
-            assert_eq!(
-                e.to_string(),
-                format!(
-                    "parameter gamma_factor = {f}: must be > 1 and ≤ max_gamma_factor = 20 \
-                     (γ = gamma_factor·γ*, errata 12)"
-                )
-            );
-            // The synthesis applies the same rule with the same words.
-            let s = crate::lmi::synthesize(
-                &p.design_model(ControllerKind::Integrated),
-                &p.synthesis_options(),
-            )
-            .unwrap_err()
-            .to_string();
-            assert!(s.ends_with(&e.requirement), "{s}");
-        }
-        for f in [1.01, 2.5, 20.0] {
-            ControllerParams {
-                gamma_factor: f,
-                ..d
-            }
-            .validate()
-            .unwrap();
-        }
-    }
-
-    #[test]
-    fn design_models_per_controller() {
-        let d = ControllerParams::default();
-        let m1 = d.design_model(ControllerKind::Integrated);
-        assert_eq!(
-            (m1.m_min, m1.m_max, m1.iz_min, m1.iz_max),
-            (1200.0, 1600.0, 1081.0, 1900.0)
-        );
-        let m2 = d.design_model(ControllerKind::Comparison);
-        assert_eq!(
-            (m2.m_min, m2.m_max, m2.iz_min, m2.iz_max),
-            (1200.0, 1200.0, 1081.0, 1081.0)
-        );
-        assert_eq!((m2.c_unc, m2.cf0, m2.vx_min), (0.3, 160_000.0, 5.0));
-        assert!(
-            ControllerParams { controller: 4, ..d }
-                .synthesize()
-                .is_none()
-        );
-    }
 
     #[test]
     fn set_by_fmu_name() {
@@ -727,11 +339,5 @@ mod tests {
         assert!(p.set("smc2_literal", 1.0) && p.smc2_literal);
         assert!(p.set("Iz_nom", 1500.0) && p.iz_nom == 1500.0);
         assert!(!p.set("no_such_parameter", 1.0));
-    }
-
-    #[test]
-    fn tau_band_contains_nominal() {
-        let r = ControllerParams::default().rbf_smc();
-        assert!(r.tau_min < r.tau0 && r.tau0 < r.tau_max);
     }
 }

@@ -1,9 +1,6 @@
-//! Curvature-preview feedforward steering (paper Sect. 3.1, eq. 5–9, corrected per errata 1–3).
-//!
-//! Steady-state cornering of the single-track model gives r = vx ρ (eq. 5) and
-//! r = vx δ / (L + G vx²) (eq. 6), so δ = (L + G vx²) ρ with L = lf + lr the wheelbase and
-//! G = m (Cr lr − Cf lf)/(Cf Cr L) the understeer gradient \[rad·s²/m\] (errata 1: the printed
-//! `C l` is Cf lf, and the result is the steady-state steering angle).
+//! Curvature-preview feedforward steering (paper Sect. 3.1, eq. 7–9, corrected per errata 2–3),
+//! on the steady-state cornering relation δ = (L + G vx²) ρ of eq. 5–6
+//! ([`crate::model::steady_state`]).
 //!
 //! Eq. (8) as printed integrates \[ρ(s + L) − ρ(s)\]/Δt without dt and uses L both for the preview
 //! distance and the wheelbase. At constant vx that integral equals the mean curvature over the
@@ -15,28 +12,17 @@
 //! |δ_ffw| ≤ μ g (L + G vx²)/vx². The printed bound `μg(L + G)/vx²` mixes units (errata 3), and
 //! min() of a signed angle would never limit a right turn: we saturate the magnitude.
 
+use crate::model::G_ACC;
+use crate::model::steady_state::{SteadyStateCornering, VX_FLOOR};
 use crate::path::Path;
 
-/// Gravitational acceleration \[m/s²\].
-pub const G_ACC: f64 = 9.81;
-
-/// Lowest speed used in the 1/vx² of the yaw-rate limit \[m/s\] (avoids division by zero at rest).
-pub const VX_FLOOR: f64 = 0.5;
-
-/// Single-track design parameters the feedforward needs (from the controller's design model).
+/// The feedforward's parameters: the design model's steady-state cornering and the preview time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Feedforward {
-    /// Wheelbase L = lf + lr \[m\].
-    pub wheelbase: f64,
-    /// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr L) \[rad·s²/m\] (eq. 6, errata 1).
-    pub understeer_gradient: f64,
+    /// Steady-state steering relation δ = (L + G vx²) ρ of the design model (eq. 6).
+    pub cornering: SteadyStateCornering,
     /// Preview time t_preview (Δt of eq. 7) \[s\]; the preview distance is Lp = vx·t_preview.
     pub t_preview: f64,
-}
-
-/// Understeer gradient G = m (Cr lr − Cf lf)/(Cf Cr (lf + lr)) \[rad·s²/m\] (eq. 6, errata 1).
-pub fn understeer_gradient(m: f64, lf: f64, lr: f64, cf: f64, cr: f64) -> f64 {
-    m * (cr * lr - cf * lf) / (cf * cr * (lf + lr))
 }
 
 /// Result of one feedforward evaluation.
@@ -53,18 +39,13 @@ pub struct FeedforwardOutput {
 }
 
 impl Feedforward {
-    /// Steady-state steering factor L + G vx² \[m\] (eq. 6).
-    pub fn steer_factor(&self, vx: f64) -> f64 {
-        self.wheelbase + self.understeer_gradient * vx * vx
-    }
-
-    /// δ_ffw at arc length `s` \[m\] and speed `vx` \[m/s\] with friction estimate `mu` (eq. 5–9,
-    /// errata 1–3). Uses |vx| for the preview distance; the limit uses max(|vx|, [`VX_FLOOR`]).
+    /// δ_ffw at arc length `s` \[m\] and speed `vx` \[m/s\] with friction estimate `mu` (eq. 7–9,
+    /// errata 2–3). Uses |vx| for the preview distance; the limit uses max(|vx|, [`VX_FLOOR`]).
     pub fn evaluate(&self, path: &Path, s: f64, vx: f64, mu: f64) -> FeedforwardOutput {
         let v = vx.abs();
         let lp = v * self.t_preview;
         let kappa_preview = path.mean_kappa(s, s + lp);
-        let factor = self.steer_factor(v);
+        let factor = self.cornering.steer_factor(v);
         let delta_unlimited = factor * kappa_preview;
         let vl = v.max(VX_FLOOR);
         let delta_limit = (mu * G_ACC * factor / (vl * vl)).abs();
@@ -81,23 +62,18 @@ impl Feedforward {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::steady_state::understeer_gradient;
     use crate::path::PathBuilder;
 
     fn ff() -> Feedforward {
         // C-class car: m 1200 kg, lf 1.015 m, lr 1.895 m, Cf 1.0e5, Cr 1.1e5 N/rad.
         Feedforward {
-            wheelbase: 2.91,
-            understeer_gradient: understeer_gradient(1200.0, 1.015, 1.895, 1.0e5, 1.1e5),
+            cornering: SteadyStateCornering {
+                wheelbase: 2.91,
+                understeer_gradient: understeer_gradient(1200.0, 1.015, 1.895, 1.0e5, 1.1e5),
+            },
             t_preview: 0.3,
         }
-    }
-
-    #[test]
-    fn gradient_sign_and_value() {
-        // Cr lr > Cf lf: understeer, G > 0.
-        let g = understeer_gradient(1200.0, 1.015, 1.895, 1.0e5, 1.1e5);
-        let expect = 1200.0 * (1.1e5 * 1.895 - 1.0e5 * 1.015) / (1.0e5 * 1.1e5 * 2.91);
-        assert!((g - expect).abs() < 1e-15 && g > 0.0);
     }
 
     #[test]
@@ -110,7 +86,7 @@ mod tests {
         let f = ff();
         for &v in &[5.0, 10.0, 20.0] {
             let out = f.evaluate(&p, 50.0, v, 1.0);
-            let expect = (2.91 + f.understeer_gradient * v * v) / r;
+            let expect = (2.91 + f.cornering.understeer_gradient * v * v) / r;
             assert!(
                 (out.delta_ffw - expect).abs() < 1e-12,
                 "v {v}: {} vs {expect}",
@@ -124,7 +100,9 @@ mod tests {
             .build()
             .unwrap();
         let out = f.evaluate(&q, 50.0, 10.0, 1.0);
-        assert!((out.delta_ffw + (2.91 + f.understeer_gradient * 100.0) / r).abs() < 1e-12);
+        assert!(
+            (out.delta_ffw + (2.91 + f.cornering.understeer_gradient * 100.0) / r).abs() < 1e-12
+        );
     }
 
     #[test]
@@ -165,7 +143,7 @@ mod tests {
                 .build()
                 .unwrap();
             let out = f.evaluate(&p, 10.0, v, 0.35);
-            let lim = 0.35 * G_ACC * f.steer_factor(v) / (v * v);
+            let lim = 0.35 * G_ACC * f.cornering.steer_factor(v) / (v * v);
             assert!((out.delta_limit - lim).abs() < 1e-15);
             assert!(
                 (out.delta_ffw - sign * lim).abs() < 1e-15,

@@ -1,5 +1,6 @@
-//! Baseline `controller = 3`: LQR on the paper's error model (eq. 12–13) with nominal parameters,
-//! scheduled over speed, plus the same curvature feedforward (issue 5 item 5, "Apollo-style").
+//! Baseline `controller = 3`: LQR on the paper's error model (eq. 12–13,
+//! [`crate::model::error_model`]) with nominal parameters, scheduled over speed, plus the same
+//! curvature feedforward (issue 5 item 5, "Apollo-style").
 //!
 //! Apollo's lateral LQR uses the states \[e_y, ė_y, e_ψ, ė_ψ\]; here the paper's
 //! x = \[e_y, Δψ, v_y, r\] is kept so that all controllers act on the same error model. At each of
@@ -15,56 +16,14 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::model::error_model::{ErrorModel, NominalParams};
+
 /// Number of speeds at which the Riccati equation is solved.
 pub const LQR_SPEEDS: usize = 11;
 
 type M4 = SMatrix<f64, 4, 4>;
 type M8 = SMatrix<f64, 8, 8>;
 type V4 = SVector<f64, 4>;
-
-/// Nominal single-track model for the error dynamics (eq. 12–13).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ErrorModel {
-    /// Mass \[kg\].
-    pub m: f64,
-    /// Yaw inertia \[kg·m²\].
-    pub iz: f64,
-    /// CG to front axle \[m\].
-    pub lf: f64,
-    /// CG to rear axle \[m\].
-    pub lr: f64,
-    /// Front axle cornering stiffness \[N/rad\].
-    pub cf: f64,
-    /// Rear axle cornering stiffness \[N/rad\].
-    pub cr: f64,
-}
-
-impl ErrorModel {
-    /// A(vx) and B1 of eq. (13).
-    pub fn matrices(&self, vx: f64) -> (M4, V4) {
-        let (m, iz, lf, lr, cf, cr) = (self.m, self.iz, self.lf, self.lr, self.cf, self.cr);
-        let a = M4::new(
-            0.0,
-            vx,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-            -(cf + cr) / (m * vx),
-            -vx - (cf * lf - cr * lr) / (m * vx),
-            0.0,
-            0.0,
-            (cr * lr - cf * lf) / (iz * vx),
-            -(cf * lf * lf + cr * lr * lr) / (iz * vx),
-        );
-        let b = V4::new(0.0, 0.0, cf / m, cf * lf / iz);
-        (a, b)
-    }
-}
 
 /// Why an LQR design failed.
 #[derive(Debug, Clone, PartialEq)]
@@ -158,9 +117,11 @@ pub struct LqrSchedule {
 }
 
 impl LqrSchedule {
-    /// Design at evenly spaced speeds in \[vx_min, vx_max\] with Q = diag(q) and R = r.
+    /// Design at evenly spaced speeds in \[vx_min, vx_max\] for the error model at the nominal
+    /// point `nominal`, with Q = diag(q) and R = r.
     pub fn design(
         model: &ErrorModel,
+        nominal: &NominalParams,
         q: [f64; 4],
         r: f64,
         vx_min: f64,
@@ -171,8 +132,8 @@ impl LqrSchedule {
         let mut gains = [[0.0; 4]; LQR_SPEEDS];
         for j in 0..LQR_SPEEDS {
             let v = vx_min + (vx_max - vx_min) * j as f64 / (LQR_SPEEDS - 1) as f64;
-            let (a, b) = model.matrices(v);
-            let (_, k) = care(&a, &b, &qm, r).map_err(|what| LqrError { vx: v, what })?;
+            let e = model.at_nominal(v, nominal);
+            let (_, k) = care(&e.A, &e.B1, &qm, r).map_err(|what| LqrError { vx: v, what })?;
             speeds[j] = v;
             gains[j] = [-k[0], -k[1], -k[2], -k[3]];
         }
@@ -205,15 +166,17 @@ impl LqrSchedule {
 mod tests {
     use super::*;
 
-    fn model() -> ErrorModel {
-        ErrorModel {
-            m: 1200.0,
-            iz: 1081.0,
-            lf: 1.06,
-            lr: 1.85,
-            cf: 160_000.0,
-            cr: 103_500.0,
-        }
+    const MODEL: ErrorModel = ErrorModel { lf: 1.06, lr: 1.85 };
+    const NOMINAL: NominalParams = NominalParams {
+        m: 1200.0,
+        iz: 1081.0,
+        cf: 160_000.0,
+        cr: 103_500.0,
+    };
+
+    fn matrices(v: f64) -> (M4, V4) {
+        let e = MODEL.at_nominal(v, &NOMINAL);
+        (e.A, e.B1)
     }
 
     #[test]
@@ -238,13 +201,13 @@ mod tests {
 
     #[test]
     fn schedule_stabilises_error_model_with_correct_signs() {
-        let m = model();
-        let sch = LqrSchedule::design(&m, [0.05, 1.0, 0.0, 0.0], 1.0, 5.0, 30.0).unwrap();
+        let sch =
+            LqrSchedule::design(&MODEL, &NOMINAL, [0.05, 1.0, 0.0, 0.0], 1.0, 5.0, 30.0).unwrap();
         for &v in &[5.0, 12.3, 25.0, 30.0] {
             let k = sch.gain(v);
             // Left of the path (e_y > 0) → steer right (δ < 0).
             assert!(k[0] < 0.0 && k[1] < 0.0, "v {v}: {k:?}");
-            let (a, b) = m.matrices(v);
+            let (a, b) = matrices(v);
             let kk = SMatrix::<f64, 1, 4>::new(k[0], k[1], k[2], k[3]);
             let acl = a + b * kk;
             assert!(
@@ -253,7 +216,7 @@ mod tests {
             );
         }
         // Interpolation hits the design speeds exactly.
-        let (a, b) = m.matrices(15.0);
+        let (a, b) = matrices(15.0);
         let q = M4::from_diagonal(&V4::new(0.05, 1.0, 0.0, 0.0));
         let (_, k) = care(&a, &b, &q, 1.0).unwrap();
         let g = sch.gain(15.0);

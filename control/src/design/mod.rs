@@ -1,0 +1,276 @@
+//! The design step: parameters + path → a ready [`PathController`] (and the LMI synthesis result
+//! when there is one). This is the one place that knows which controller needs which design, and
+//! the library's only caller of the LMI synthesis ([`crate::lmi::synthesize`]) and of the LQR
+//! design ([`LqrSchedule::design`]):
+//!
+//! | `controller` | lateral law | designed from |
+//! |---|---|---|
+//! | 1 | LMI-scheduled state feedback (eq. 36) | [`design_model`]: Cf, Cr ± `C_unc`, m ∈ \[`m_min`, `m_max`\], Iz ∈ \[`Iz_min`, `Iz_max`\] |
+//! | 2 | LMI-scheduled state feedback (eq. 36) | [`design_model`]: Cf, Cr ± `C_unc`, m = `m_nom`, Iz = `Iz_nom` fixed |
+//! | 3 | LQR, scheduled over speed | the nominal point (`m_nom`, `Iz_nom`, `Cf0`, `Cr0`) and the `lqr_*` weights |
+//! | 4 | Stanley | `k_stanley`, `k_soft`, `k_yaw`, `lf` |
+//!
+//! The longitudinal law, the feedforward, the limits and the speed profile need no design; the
+//! controller reads them off the parameters ([`PathController::new`]).
+//!
+//! Parameters flow one way: [`ControllerParams`] is plain data; here it is mapped to the design
+//! models ([`design_model`], [`synthesis_options`], [`lqr_nominal`]), which are solved, and the
+//! designed law goes into the controller. [`from_gains`] rebuilds a controller from its
+//! parameters and already calculated LMI gains without a new synthesis (the FMU's state
+//! restore).
+
+use std::fmt;
+
+use crate::controller::PathController;
+use crate::lateral::LateralLaw;
+use crate::lateral::lqr::{LqrError, LqrSchedule};
+use crate::lateral::scheduling::ScheduledGains;
+use crate::lateral::stanley::Stanley;
+use crate::lmi::{DesignModel, Formulation, SynthesisError, SynthesisOptions, SynthesisResult};
+use crate::model::error_model::{ErrorModel, NominalParams};
+use crate::params::{ControllerKind, ControllerParams, ParamError};
+use crate::path::Path;
+
+/// Design choices that are not controller parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DesignOptions {
+    /// The LMI formulation of controllers 1 and 2 (the FMU's `formulation`).
+    pub formulation: Formulation,
+}
+
+/// A designed controller.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// The controller, ready to step.
+    pub controller: PathController,
+    /// The verified LMI synthesis behind its gains (controllers 1 and 2), `None` otherwise.
+    pub synthesis: Option<SynthesisResult>,
+}
+
+/// Why no controller could be designed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DesignError {
+    /// An invalid parameter.
+    Param(ParamError),
+    /// The LMI synthesis produced no gains.
+    Synthesis {
+        /// The `controller` parameter.
+        controller: i32,
+        /// What failed.
+        error: SynthesisError,
+    },
+    /// The LQR design failed.
+    Lqr(LqrError),
+    /// Given gains are not finite or not scheduled over the parameters' speed range.
+    BadGains {
+        /// What is wrong.
+        what: String,
+    },
+}
+
+impl fmt::Display for DesignError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DesignError::Param(e) => write!(f, "{e}"),
+            DesignError::Synthesis { controller, error } => {
+                write!(f, "LMI synthesis for controller {controller}: {error}")
+            }
+            DesignError::Lqr(e) => write!(f, "{e}"),
+            DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
+        }
+    }
+}
+
+impl std::error::Error for DesignError {}
+
+impl From<ParamError> for DesignError {
+    fn from(e: ParamError) -> Self {
+        DesignError::Param(e)
+    }
+}
+
+/// Design the controller for `params` on `path` with the default [`DesignOptions`].
+pub fn build(params: ControllerParams, path: Path) -> Result<Design, DesignError> {
+    build_with(params, path, &DesignOptions::default())
+}
+
+/// Design the controller for `params` on `path`: validation, the lateral law's design (LMI
+/// synthesis, verified a posteriori, for controllers 1 and 2; LQR for 3), the controller.
+pub fn build_with(
+    params: ControllerParams,
+    path: Path,
+    opts: &DesignOptions,
+) -> Result<Design, DesignError> {
+    assemble(params, path, Gains::Synthesize(opts))
+}
+
+/// Rebuild the controller for `params` on `path` with already calculated LMI vertex gains (no new
+/// synthesis: the FMU's state restore). Controllers 3 and 4 are designed as by [`build`] (the
+/// LQR's Riccati solutions are deterministic) and do not use `gains`.
+pub fn from_gains(
+    params: ControllerParams,
+    path: Path,
+    gains: ScheduledGains,
+) -> Result<PathController, DesignError> {
+    assemble(params, path, Gains::Given(gains)).map(|d| d.controller)
+}
+
+/// The LMI synthesis of `params`' controller alone: `None` for the controllers without LMI gains
+/// (3 and 4). The result is verified by [`crate::lmi::synthesize`].
+pub fn synthesis(
+    params: &ControllerParams,
+    opts: &DesignOptions,
+) -> Result<Option<SynthesisResult>, DesignError> {
+    params.validate()?;
+    let kind = params.kind().expect("validated");
+    if kind.needs_lmi_gains() {
+        synthesize(params, kind, opts).map(Some)
+    } else {
+        Ok(None)
+    }
+}
+
+/// The LMI design model for controller `kind` (Sect. 3.2): controller 1 (and any other kind)
+/// uses the full box m ∈ \[m_min, m_max\], Iz ∈ \[Iz_min, Iz_max\]; controller 2 (the paper's
+/// comparison, Sect. 4) only the cornering-stiffness uncertainty, with m = m_nom and
+/// Iz = Iz_nom fixed.
+pub fn design_model(params: &ControllerParams, kind: ControllerKind) -> DesignModel {
+    let p = params;
+    let (m_min, m_max, iz_min, iz_max) = match kind {
+        ControllerKind::Comparison => (p.m_nom, p.m_nom, p.iz_nom, p.iz_nom),
+        _ => (p.m_min, p.m_max, p.iz_min, p.iz_max),
+    };
+    DesignModel {
+        m_min,
+        m_max,
+        iz_min,
+        iz_max,
+        lf: p.lf,
+        lr: p.lr,
+        cf0: p.cf0,
+        cr0: p.cr0,
+        c_unc: p.c_unc,
+        vx_min: p.vx_min,
+        vx_max: p.vx_max,
+    }
+}
+
+/// Synthesis options: the defaults of [`SynthesisOptions`] with `gamma_factor` from the
+/// parameters and the formulation from `opts`.
+pub fn synthesis_options(params: &ControllerParams, opts: &DesignOptions) -> SynthesisOptions {
+    SynthesisOptions {
+        formulation: opts.formulation,
+        gamma_factor: params.gamma_factor,
+        ..SynthesisOptions::default()
+    }
+}
+
+/// The LQR's error model and its nominal point (m_nom, Iz_nom, Cf0, Cr0).
+pub fn lqr_nominal(params: &ControllerParams) -> (ErrorModel, NominalParams) {
+    (
+        ErrorModel {
+            lf: params.lf,
+            lr: params.lr,
+        },
+        NominalParams {
+            m: params.m_nom,
+            iz: params.iz_nom,
+            cf: params.cf0,
+            cr: params.cr0,
+        },
+    )
+}
+
+/// Where the LMI gains of controllers 1 and 2 come from.
+enum Gains<'a> {
+    Synthesize(&'a DesignOptions),
+    Given(ScheduledGains),
+}
+
+fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<Design, DesignError> {
+    params.validate()?;
+    let kind = params.kind().expect("validated");
+    let (lateral, synthesis) = match kind {
+        ControllerKind::Integrated | ControllerKind::Comparison => match gains {
+            Gains::Synthesize(opts) => {
+                let r = synthesize(&params, kind, opts)?;
+                (LateralLaw::LmiScheduled(r.gains), Some(r))
+            }
+            Gains::Given(g) => {
+                check_gains(&g, &params)?;
+                (LateralLaw::LmiScheduled(g), None)
+            }
+        },
+        ControllerKind::Lqr => (LateralLaw::Lqr(lqr_schedule(&params)?), None),
+        ControllerKind::Stanley => (
+            LateralLaw::Stanley(Stanley {
+                k: params.k_stanley,
+                k_soft: params.k_soft,
+                k_yaw: params.k_yaw,
+                lf: params.lf,
+            }),
+            None,
+        ),
+    };
+    let controller = PathController::new(params, path, lateral)?;
+    Ok(Design {
+        controller,
+        synthesis,
+    })
+}
+
+fn synthesize(
+    params: &ControllerParams,
+    kind: ControllerKind,
+    opts: &DesignOptions,
+) -> Result<SynthesisResult, DesignError> {
+    crate::lmi::synthesize(
+        &design_model(params, kind),
+        &synthesis_options(params, opts),
+    )
+    .map_err(|error| DesignError::Synthesis {
+        controller: params.controller,
+        error,
+    })
+}
+
+fn lqr_schedule(params: &ControllerParams) -> Result<LqrSchedule, DesignError> {
+    let (model, nominal) = lqr_nominal(params);
+    let q = [
+        params.lqr_q_ey,
+        params.lqr_q_epsi,
+        params.lqr_q_vy,
+        params.lqr_q_r,
+    ];
+    LqrSchedule::design(
+        &model,
+        &nominal,
+        q,
+        params.lqr_r,
+        params.vx_min,
+        params.vx_max,
+    )
+    .map_err(DesignError::Lqr)
+}
+
+fn check_gains(g: &ScheduledGains, p: &ControllerParams) -> Result<(), DesignError> {
+    if g.k.iter().flatten().any(|v| !v.is_finite()) {
+        return Err(DesignError::BadGains {
+            what: format!("non-finite vertex gain in {:?}", g.k),
+        });
+    }
+    let (vx_min, vx_max) = (g.polytope.vx_min, g.polytope.vx_max);
+    let tol = 1e-9 * p.vx_max;
+    if (vx_min - p.vx_min).abs() > tol || (vx_max - p.vx_max).abs() > tol {
+        return Err(DesignError::BadGains {
+            what: format!(
+                "scheduled over [{vx_min}, {vx_max}] m/s but the parameters give vx_min = {}, vx_max = {}",
+                p.vx_min, p.vx_max
+            ),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;
