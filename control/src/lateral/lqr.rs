@@ -5,7 +5,7 @@
 //! Apollo's lateral LQR uses the states \[e_y, ė_y, e_ψ, ė_ψ\]; here the paper's
 //! x = \[e_y, Δψ, v_y, r\] is kept so that all controllers act on the same error model. At each of
 //! [`LQR_SPEEDS`] speeds evenly spaced over \[vx_min, vx_max\] the continuous-time algebraic Riccati
-//! equation AᵀP + PA − PBR⁻¹BᵀP + Q = 0 is solved once at construction with the matrix sign
+//! equation AᵀP + PA − PBR⁻¹BᵀP + Q = 0 is solved once at design time with the matrix sign
 //! function of the Hamiltonian (Newton iteration with determinant scaling; the stabilising P
 //! spans the stable invariant subspace: \[W12; W22 + I\] P = −\[W11 + I; W21\], solved by SVD least
 //! squares), and K = R⁻¹BᵀP. Each solution is checked: Riccati residual, symmetry, P ⪰ 0 and
