@@ -441,6 +441,30 @@ pub const REAL_PARAMETERS: &[RealParam] = &[
         200.0,
         "Window of the safe speed profile's smoothing (moving minimum then moving average; never above the unsmoothed profile)"
     ),
+    p!(
+        "steer_tau",
+        steer_tau,
+        "s",
+        0.001,
+        2.0,
+        "First-order lag of the steering actuator the controller is told about (designs that model the actuator; default = the plant's)"
+    ),
+    p!(
+        "steer_delay",
+        steer_delay,
+        "s",
+        0.0,
+        1.0,
+        "Dead time of the steering actuator the controller is told about (default = the plant's)"
+    ),
+    p!(
+        "steer_rate_max",
+        steer_rate_max,
+        "rad/s",
+        0.01,
+        10.0,
+        "Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant's)"
+    ),
 ];
 
 /// Value reference of the i-th Real parameter.

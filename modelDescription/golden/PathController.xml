@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{118885d3-dfc9-03f0-3025-8427de39584b}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{ab84a596-b60b-d198-ab87-e015d93bdf90}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -446,6 +446,18 @@
     <!-- index 99 -->
     <ScalarVariable name="profile_smoothing" valueReference="98" description="Window of the safe speed profile&apos;s smoothing (moving minimum then moving average; never above the unsmoothed profile)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="200" start="10"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (designs that model the actuator; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="2" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.01" max="10" start="0.5236"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

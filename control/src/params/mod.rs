@@ -199,6 +199,16 @@ pub struct ControllerParams {
     pub k_soft: f64,
     /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ \[s\]. Default 0.05.
     pub k_yaw: f64,
+    /// `steer_tau`: first-order lag τ of the steering actuator the controller is told about
+    /// \[s\] (issue 10 item 5; used by the designs that model the actuator). Default 0.1 = the
+    /// plant's `steer_tau`.
+    pub steer_tau: f64,
+    /// `steer_delay`: dead time d of the steering actuator the controller is told about \[s\].
+    /// Default 0.05 = the plant's `steer_delay`.
+    pub steer_delay: f64,
+    /// `steer_rate_max`: road-wheel steering-rate limit the controller is told about \[rad/s\].
+    /// Default 0.5236 (30°/s) = the plant's `steer_rate_max`.
+    pub steer_rate_max: f64,
 }
 
 impl Default for ControllerParams {
@@ -255,6 +265,9 @@ impl Default for ControllerParams {
             k_stanley: 1.0,
             k_soft: 1.0,
             k_yaw: 0.05,
+            steer_tau: 0.1,
+            steer_delay: 0.05,
+            steer_rate_max: 0.5236,
         }
     }
 }
@@ -316,6 +329,9 @@ impl ControllerParams {
             "k_stanley" => self.k_stanley = value,
             "k_soft" => self.k_soft = value,
             "k_yaw" => self.k_yaw = value,
+            "steer_tau" => self.steer_tau = value,
+            "steer_delay" => self.steer_delay = value,
+            "steer_rate_max" => self.steer_rate_max = value,
             _ => return false,
         }
         true

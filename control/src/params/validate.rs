@@ -152,6 +152,18 @@ impl ControllerParams {
         ] {
             check(n, v, v >= 0.0, "must be ≥ 0")?;
         }
+        for (n, v, lo, hi) in [
+            ("steer_tau", p.steer_tau, 0.001, 2.0),
+            ("steer_delay", p.steer_delay, 0.0, 1.0),
+            ("steer_rate_max", p.steer_rate_max, 0.01, 10.0),
+        ] {
+            check(
+                n,
+                v,
+                (lo..=hi).contains(&v),
+                &format!("must be in [{lo}, {hi}]"),
+            )?;
+        }
         for (n, v) in [("lqr_q_ey", p.lqr_q_ey), ("lqr_q_epsi", p.lqr_q_epsi)] {
             check(
                 n,
