@@ -16,6 +16,9 @@
 //! A snapshot of another FMU (different GUID), another format version, a wrong checksum, a
 //! truncated buffer or a slot list that does not match the declaration is rejected.
 
+#![forbid(unsafe_code)]
+
+pub use crate::clock::Clock;
 use crate::state_machine::MachineState;
 use crate::values::{Value, Values};
 use model_description::ModelInfo;
@@ -23,32 +26,6 @@ use model_description::ModelInfo;
 const MAGIC: &[u8; 8] = b"PFMUSTAT";
 /// Current format version.
 pub const FORMAT_VERSION: u32 = 1;
-
-/// Time bookkeeping of an instance (`t = time_base + n_steps · step_size`).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Clock {
-    /// `startTime` of `fmi2SetupExperiment`.
-    pub start_time: f64,
-    /// Time at which the current step size started being used.
-    pub time_base: f64,
-    /// Current communication step size (0 before the first step).
-    pub step_size: f64,
-    /// Steps taken with `step_size` since `time_base`.
-    pub n_steps: u64,
-    /// Time reached by the last successful step.
-    pub last_successful_time: f64,
-    /// `stopTime`, if defined.
-    pub stop_time: Option<f64>,
-    /// The model asked to terminate (answer of `fmi2Terminated`).
-    pub terminate: bool,
-}
-
-impl Clock {
-    /// Current time of the instance.
-    pub fn time(&self) -> f64 {
-        self.time_base + self.n_steps as f64 * self.step_size
-    }
-}
 
 /// A complete copy of an instance's state.
 #[derive(Debug, Clone, PartialEq)]

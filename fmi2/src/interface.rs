@@ -7,6 +7,8 @@
 //! at that point keep theirs. So an importer that loads and unloads the FMU many times (fmpy's
 //! `simulate_fmu` in a parameter sweep) gets all of its memory back at each `dlclose`.
 
+#![forbid(unsafe_code)]
+
 use model_description::ModelInfo;
 use std::sync::{Arc, Mutex, PoisonError};
 

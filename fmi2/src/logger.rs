@@ -5,6 +5,8 @@
 //! format). Errors and fatal messages are always logged; everything else only in categories that
 //! `fmi2SetDebugLogging` enabled.
 
+#![forbid(unsafe_code)]
+
 use crate::Status;
 use model_description::LogCategory;
 

@@ -1,5 +1,7 @@
 //! What an FMU crate implements: a [`CoSimModel`] over its declaration.
 
+#![forbid(unsafe_code)]
+
 use crate::Status;
 pub use crate::interface::Interface;
 use crate::logger::Logger;

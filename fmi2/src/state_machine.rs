@@ -6,6 +6,8 @@
 //! Beyond the standard's table, `fmi2FreeInstance` is also accepted in `Fatal` so that a host
 //! can always release the memory of an instance that failed.
 
+#![forbid(unsafe_code)]
+
 /// States of the Co-Simulation state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum MachineState {

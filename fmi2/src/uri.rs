@@ -5,6 +5,8 @@
 //! (treated as a path, as some tools write it), each with `%XX` percent-encoding and an optional
 //! trailing slash.
 
+#![forbid(unsafe_code)]
+
 use std::path::PathBuf;
 
 /// Why a resource location cannot be used.

@@ -1,6 +1,8 @@
 //! Instance storage derived from the declaration: one slot per variable, indexed by value
 //! reference, initialised from the start values.
 
+#![forbid(unsafe_code)]
+
 use model_description::{ModelInfo, ScalarType, Start};
 
 /// The current value of one variable.

@@ -18,6 +18,10 @@
 //! [`EXTENSIONS`] and [`DISAGREEMENTS`]; `table_matches_layer_except_listed` pins that list
 //! against the layer's own table, and `disagreements_follow_the_standard` (ignored until the
 //! layer is fixed) checks the standard's verdict in the reachable ones.
+//!
+//! Longer than the usual ~450 lines because it is one table check: the standard's table, the
+//! driver into each state, the call of each of the 34 functions and its expected effect are
+//! read together, cell by cell.
 
 mod common;
 
@@ -195,7 +199,7 @@ fn drive(state: &str) -> Fmu {
             s,
             OK,
             "{what} while driving to {state}: {:?}",
-            peek_logs(&f.name)
+            peek_logs(f.name())
         )
     };
     match state {
@@ -332,7 +336,12 @@ fn own_state(f: &Fmu, donor: &Donor) -> Option<fmi2FMUstate> {
     let mut st: fmi2FMUstate = null_mut();
     // SAFETY: valid buffer and out-pointer.
     let s = unsafe {
-        fmi2DeSerializeFMUstate(f.c, donor.bytes.as_ptr().cast(), donor.bytes.len(), &mut st)
+        fmi2DeSerializeFMUstate(
+            f.c(),
+            donor.bytes.as_ptr().cast(),
+            donor.bytes.len(),
+            &mut st,
+        )
     };
     (s == OK && !st.is_null()).then_some(st)
 }
@@ -340,7 +349,7 @@ fn own_state(f: &Fmu, donor: &Donor) -> Option<fmi2FMUstate> {
 /// Calls `function` on `f` (in `state`) with arguments valid for it wherever the standard
 /// allows it; returns the status and what an allowed call must do.
 fn call(function: &str, f: &Fmu, state: &str, donor: &mut Donor) -> (Called, Effect) {
-    let c = f.c;
+    let c = f.c();
     let allowed = standard(function, state);
     let pre_init = matches!(state, "instantiated" | "initializationMode");
     let now = if matches!(state, "stepComplete" | "stepFailed" | "terminated") {
@@ -727,7 +736,7 @@ fn check_cell(function: &str, state: &str) -> Vec<String> {
             .any(|(g, s, _)| *g == function && *s == state);
     let (out, effect) = call(function, &f, state, &mut donor);
     if effect == Effect::Freed {
-        f.c = null_mut();
+        f.mark_freed();
     }
     let logs = f.logs();
     let sequence_error = logs
@@ -884,7 +893,7 @@ fn disagreements_follow_the_standard() {
 fn step_in_progress_and_canceled_are_never_entered() {
     for state in REACHABLE {
         let f = drive(state);
-        assert_eq!(fmi2CancelStep(f.c), ERROR, "{state}");
+        assert_eq!(fmi2CancelStep(f.c()), ERROR, "{state}");
         assert!(
             has(
                 &f.logs(),

@@ -14,10 +14,10 @@ fn cs(s: &str) -> CString {
 /// Instantiates with `name`, the right GUID and `resources`; returns (component, logs).
 fn with_resources(resources: Option<&CStr>, logging_on: bool) -> (fmi2Component, Vec<Rec>) {
     let name = unique_name("inst");
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs(&name)),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         resources,
         &CALLBACKS.0,
         logging_on,
@@ -50,7 +50,7 @@ fn wrong_guid_is_null_and_logged() {
     ];
     for g in wrong {
         let name = unique_name("inst");
-        let c = instantiate_raw(
+        let c = Fmu::instantiate_raw(
             Some(&cs(&name)),
             fmi2Type_fmi2CoSimulation,
             Some(&cs(g)),
@@ -71,7 +71,7 @@ fn wrong_guid_is_null_and_logged() {
     }
     // NULL GUID.
     let name = unique_name("inst");
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs(&name)),
         fmi2Type_fmi2CoSimulation,
         None,
@@ -89,17 +89,17 @@ fn wrong_guid_is_null_and_logged() {
 
 #[allow(non_snake_case)]
 fn Demo_guid() -> String {
-    guid().into_string().unwrap()
+    Fmu::guid().into_string().unwrap()
 }
 
 #[test]
 fn model_exchange_and_unknown_types_are_null() {
     for kind in [fmi2Type_fmi2ModelExchange, 2, 99] {
         let name = unique_name("inst");
-        let c = instantiate_raw(
+        let c = Fmu::instantiate_raw(
             Some(&cs(&name)),
             kind,
-            Some(&guid()),
+            Some(&Fmu::guid()),
             None,
             &CALLBACKS.0,
             false,
@@ -127,10 +127,10 @@ fn missing_instance_names_are_null() {
         ("non-UTF-8", Some(bad_utf8)),
     ] {
         take_logs("?");
-        let c = instantiate_raw(
+        let c = Fmu::instantiate_raw(
             name.as_deref(),
             fmi2Type_fmi2CoSimulation,
-            Some(&guid()),
+            Some(&Fmu::guid()),
             None,
             &CALLBACKS.0,
             false,
@@ -149,10 +149,10 @@ fn missing_instance_names_are_null() {
 
 #[test]
 fn null_callbacks_are_null() {
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs("no-callbacks")),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         None,
         std::ptr::null(),
         true,
@@ -163,10 +163,10 @@ fn null_callbacks_are_null() {
 #[test]
 fn without_a_logger_the_instance_works_silently() {
     let name = unique_name("inst-silent");
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs(&name)),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         None,
         &NO_LOGGER.0,
         true,
@@ -184,7 +184,7 @@ fn without_a_logger_the_instance_works_silently() {
     free(c);
     assert!(take_logs(&name).is_empty());
     // Wrong GUID without a logger: NULL, no crash.
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs(&name)),
         fmi2Type_fmi2CoSimulation,
         Some(&cs("{x}")),
@@ -199,10 +199,10 @@ fn without_a_logger_the_instance_works_silently() {
 fn instance_names_are_kept_verbatim() {
     for name in ["with %s and %n", "ünïcödé", "a b\tc"] {
         let unique = format!("{name}-{}", unique_name(""));
-        let c = instantiate_raw(
+        let c = Fmu::instantiate_raw(
             Some(&cs(&unique)),
             fmi2Type_fmi2CoSimulation,
-            Some(&guid()),
+            Some(&Fmu::guid()),
             None,
             &CALLBACKS.0,
             true,
@@ -216,18 +216,18 @@ fn instance_names_are_kept_verbatim() {
         free(c);
     }
     // Two instances may share a name.
-    let a = instantiate_raw(
+    let a = Fmu::instantiate_raw(
         Some(&cs("same")),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         None,
         &CALLBACKS.0,
         false,
     );
-    let b = instantiate_raw(
+    let b = Fmu::instantiate_raw(
         Some(&cs("same")),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         None,
         &CALLBACKS.0,
         false,
@@ -390,10 +390,10 @@ fn null_resource_location_is_fine() {
 #[test]
 fn failing_model_is_null_and_logged() {
     let name = unique_name("fail-instantiate");
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cs(&name)),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         None,
         &CALLBACKS.0,
         false,

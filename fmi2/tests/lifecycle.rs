@@ -107,14 +107,14 @@ fn panic_becomes_fatal_and_only_free_is_accepted() {
         // SAFETY: valid pointers.
         let statuses = unsafe {
             [
-                fmi2GetReal(f.c, &X, 1, r.as_mut_ptr()),
-                fmi2SetReal(f.c, &U, 1, &0.0),
-                fmi2DoStep(f.c, 0.25, 0.05, 1),
-                fmi2Reset(f.c),
-                fmi2Terminate(f.c),
-                fmi2GetFMUstate(f.c, &mut st),
-                fmi2SetDebugLogging(f.c, 1, 0, std::ptr::null()),
-                fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut b),
+                fmi2GetReal(f.c(), &X, 1, r.as_mut_ptr()),
+                fmi2SetReal(f.c(), &U, 1, &0.0),
+                fmi2DoStep(f.c(), 0.25, 0.05, 1),
+                fmi2Reset(f.c()),
+                fmi2Terminate(f.c()),
+                fmi2GetFMUstate(f.c(), &mut st),
+                fmi2SetDebugLogging(f.c(), 1, 0, std::ptr::null()),
+                fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut b),
             ]
         };
         assert_eq!(statuses, [ERROR; 8]);

@@ -23,7 +23,7 @@ fn set_debug_logging(f: &Fmu, on: bool, categories: &[&str]) -> fmi2Status {
         ptrs.as_ptr()
     };
     // SAFETY: an array of `categories.len()` C strings (NULL when empty).
-    unsafe { fmi2SetDebugLogging(f.c, i32::from(on), ptrs.len(), p) }
+    unsafe { fmi2SetDebugLogging(f.c(), i32::from(on), ptrs.len(), p) }
 }
 
 /// The logCalls message of fmi2SetupExperiment (status fmi2OK → Info).
@@ -41,7 +41,7 @@ fn logs_discards(f: &Fmu) -> bool {
     let mut s: fmi2Status = 0;
     // SAFETY: valid out-pointer.
     assert_eq!(
-        unsafe { fmi2GetStatus(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut s) },
+        unsafe { fmi2GetStatus(f.c(), fmi2StatusKind_fmi2DoStepStatus, &mut s) },
         DISCARD
     );
     has(
@@ -159,8 +159,8 @@ fn null_categories_are_errors() {
     let list = [c"logCalls".as_ptr(), null()];
     // SAFETY: a NULL array with n > 0 and an array with a NULL entry; the layer must check.
     unsafe {
-        assert_eq!(fmi2SetDebugLogging(f.c, 1, 3, null()), ERROR);
-        assert_eq!(fmi2SetDebugLogging(f.c, 1, 2, list.as_ptr()), ERROR);
+        assert_eq!(fmi2SetDebugLogging(f.c(), 1, 3, null()), ERROR);
+        assert_eq!(fmi2SetDebugLogging(f.c(), 1, 2, list.as_ptr()), ERROR);
     }
     let errors = f.errors();
     assert!(
@@ -183,10 +183,10 @@ fn status_maps_to_level() {
     let (name, c) = {
         let name = unique_name("log-warn");
         let cname = CString::new(name.clone()).unwrap();
-        let c = instantiate_raw(
+        let c = Fmu::instantiate_raw(
             Some(&cname),
             fmi2Type_fmi2CoSimulation,
-            Some(&guid()),
+            Some(&Fmu::guid()),
             Some(c"http://nowhere"),
             &CALLBACKS.0,
             true,
@@ -227,7 +227,7 @@ fn percent_signs_are_passed_verbatim() {
     let name = unique_name("log-pct");
     let cname = CString::new(name.clone()).unwrap();
     let g = CString::new(nasty).unwrap();
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cname),
         fmi2Type_fmi2CoSimulation,
         Some(&g),
@@ -252,10 +252,10 @@ fn percent_signs_are_passed_verbatim() {
     let name = unique_name("log-pct");
     let cname = CString::new(name.clone()).unwrap();
     let uri = CString::new(format!("x{nasty}")).unwrap();
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         Some(&cname),
         fmi2Type_fmi2CoSimulation,
-        Some(&guid()),
+        Some(&Fmu::guid()),
         Some(&uri),
         &CALLBACKS.0,
         true,

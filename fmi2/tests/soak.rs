@@ -106,7 +106,7 @@ fn failed_instantiations_leak_nothing() {
     let run = || {
         for k in [0u32, 1] {
             let name = std::ffi::CString::new("soak-bad").unwrap();
-            let c = instantiate_raw(
+            let c = Fmu::instantiate_raw(
                 Some(&name),
                 k,
                 Some(&bad),

@@ -117,7 +117,7 @@ fn setup_experiment_arguments_are_checked() {
     ];
     for (tol_defined, tol, start, stop_defined, stop, msg) in cases {
         assert_eq!(
-            fmi2SetupExperiment(f.c, tol_defined, tol, start, stop_defined, stop),
+            fmi2SetupExperiment(f.c(), tol_defined, tol, start, stop_defined, stop),
             ERROR,
             "{msg}"
         );
@@ -127,7 +127,10 @@ fn setup_experiment_arguments_are_checked() {
         );
     }
     // Undefined tolerance/stop values are ignored, whatever they hold.
-    assert_eq!(fmi2SetupExperiment(f.c, 0, f64::NAN, 2.0, 0, f64::NAN), OK);
+    assert_eq!(
+        fmi2SetupExperiment(f.c(), 0, f64::NAN, 2.0, 0, f64::NAN),
+        OK
+    );
     assert_eq!(f.enter_init(), OK);
     assert_eq!(f.exit_init(), OK);
     assert_eq!(f.step(2.0, 0.5), OK, "time starts at startTime");
@@ -213,32 +216,32 @@ fn discarded_step_enters_step_failed_with_status_answers() {
     // SAFETY: valid out-pointers.
     unsafe {
         assert_eq!(
-            fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut terminated),
+            fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut terminated),
             OK
         );
         assert_eq!(terminated, 0, "the demo does not ask to terminate");
         let mut s: fmi2Status = 99;
         assert_eq!(
-            fmi2GetStatus(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut s),
+            fmi2GetStatus(f.c(), fmi2StatusKind_fmi2DoStepStatus, &mut s),
             DISCARD
         );
         let mut i = 0;
         assert_eq!(
-            fmi2GetIntegerStatus(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut i),
+            fmi2GetIntegerStatus(f.c(), fmi2StatusKind_fmi2DoStepStatus, &mut i),
             DISCARD
         );
         let mut p = null();
         assert_eq!(
-            fmi2GetStringStatus(f.c, fmi2StatusKind_fmi2PendingStatus, &mut p),
+            fmi2GetStringStatus(f.c(), fmi2StatusKind_fmi2PendingStatus, &mut p),
             DISCARD
         );
         let mut r = 0.0;
         assert_eq!(
-            fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut r),
+            fmi2GetRealStatus(f.c(), fmi2StatusKind_fmi2DoStepStatus, &mut r),
             DISCARD
         );
         assert_eq!(
-            fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut terminated),
+            fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2DoStepStatus, &mut terminated),
             DISCARD
         );
     }
@@ -274,7 +277,7 @@ fn a_model_that_asks_to_stop_answers_terminated() {
     ));
     let mut terminated = 0;
     // SAFETY: valid out-pointer.
-    let s = unsafe { fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut terminated) };
+    let s = unsafe { fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut terminated) };
     assert_eq!((s, terminated), (OK, 1), "fmi2Terminated = fmi2True");
     assert_eq!(f.last_successful_time(), 0.5);
     assert_eq!(f.real(X), 0.5, "state as before the failed step");
@@ -284,7 +287,7 @@ fn a_model_that_asks_to_stop_answers_terminated() {
     f.init();
     assert_eq!(f.step(0.0, 0.1), OK);
     // SAFETY: valid out-pointer.
-    let s = unsafe { fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut terminated) };
+    let s = unsafe { fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut terminated) };
     assert_eq!((s, terminated), (OK, 0));
 }
 
@@ -301,14 +304,14 @@ fn status_queries_answer_discard_where_unsupported() {
     // SAFETY: valid out-pointers (and NULL ones the layer must reject).
     unsafe {
         for kind in [0, 1, 2, 3, 99] {
-            assert_eq!(fmi2GetStatus(f.c, kind, &mut s), DISCARD, "kind {kind}");
+            assert_eq!(fmi2GetStatus(f.c(), kind, &mut s), DISCARD, "kind {kind}");
             assert_eq!(
-                fmi2GetIntegerStatus(f.c, kind, &mut i),
+                fmi2GetIntegerStatus(f.c(), kind, &mut i),
                 DISCARD,
                 "kind {kind}"
             );
             assert_eq!(
-                fmi2GetStringStatus(f.c, kind, &mut p),
+                fmi2GetStringStatus(f.c(), kind, &mut p),
                 DISCARD,
                 "kind {kind}"
             );
@@ -320,33 +323,33 @@ fn status_queries_answer_discard_where_unsupported() {
             &["fmi2GetStatus", "not available"]
         ));
         assert_eq!(
-            fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut r),
+            fmi2GetRealStatus(f.c(), fmi2StatusKind_fmi2LastSuccessfulTime, &mut r),
             OK
         );
         assert_eq!(r, 0.25);
         assert_eq!(
-            fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut b),
+            fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut b),
             OK
         );
         assert_eq!(b, 0);
         assert_eq!(
-            fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2Terminated, &mut r),
+            fmi2GetRealStatus(f.c(), fmi2StatusKind_fmi2Terminated, &mut r),
             DISCARD
         );
         assert_eq!(
-            fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut b),
+            fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2LastSuccessfulTime, &mut b),
             DISCARD
         );
         f.clear_logs();
         assert_eq!(
-            fmi2GetRealStatus(f.c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()),
+            fmi2GetRealStatus(f.c(), fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()),
             ERROR
         );
         assert_eq!(
-            fmi2GetBooleanStatus(f.c, fmi2StatusKind_fmi2Terminated, null_mut()),
+            fmi2GetBooleanStatus(f.c(), fmi2StatusKind_fmi2Terminated, null_mut()),
             ERROR
         );
-        assert_eq!(fmi2GetStatus(f.c, 0, null_mut()), ERROR);
+        assert_eq!(fmi2GetStatus(f.c(), 0, null_mut()), ERROR);
         assert!(has(
             &f.logs(),
             log::Level::Error,
@@ -362,15 +365,15 @@ fn unsupported_functions_are_errors_with_a_message() {
     let mut dv = [0.0];
     let mut v = [0.0];
     assert_eq!(
-        fmi2GetDirectionalDerivative(f.c, &X, 1, &U, 1, &1.0, dv.as_mut_ptr()),
+        fmi2GetDirectionalDerivative(f.c(), &X, 1, &U, 1, &1.0, dv.as_mut_ptr()),
         ERROR
     );
-    assert_eq!(fmi2SetRealInputDerivatives(f.c, &U, 1, &1, &0.5), ERROR);
+    assert_eq!(fmi2SetRealInputDerivatives(f.c(), &U, 1, &1, &0.5), ERROR);
     assert_eq!(
-        fmi2GetRealOutputDerivatives(f.c, &X, 1, &1, v.as_mut_ptr()),
+        fmi2GetRealOutputDerivatives(f.c(), &X, 1, &1, v.as_mut_ptr()),
         ERROR
     );
-    assert_eq!(fmi2CancelStep(f.c), ERROR);
+    assert_eq!(fmi2CancelStep(f.c()), ERROR);
     let logs = f.logs();
     for (name, why) in [
         (

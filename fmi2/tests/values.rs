@@ -30,7 +30,7 @@ fn all_values(f: &Fmu) -> (Vec<f64>, Vec<i32>, Vec<i32>, Vec<Option<String>>) {
     let (s2, i) = f.get_integers(&[MODE]);
     let (s3, b) = f.get_booleans(&[FLAG]);
     let (s4, s) = f.get_strings(&[LABEL]);
-    assert_eq!([s1, s2, s3, s4], [OK; 4], "{:?}", peek_logs(&f.name));
+    assert_eq!([s1, s2, s3, s4], [OK; 4], "{:?}", peek_logs(f.name()));
     (r, i, b, s)
 }
 
@@ -297,14 +297,14 @@ fn zero_values_with_null_arrays_are_ok() {
     let f = in_init();
     // SAFETY: nvr = 0: the arrays are never read.
     unsafe {
-        assert_eq!(fmi2GetReal(f.c, null(), 0, null_mut()), OK);
-        assert_eq!(fmi2GetInteger(f.c, null(), 0, null_mut()), OK);
-        assert_eq!(fmi2GetBoolean(f.c, null(), 0, null_mut()), OK);
-        assert_eq!(fmi2GetString(f.c, null(), 0, null_mut()), OK);
-        assert_eq!(fmi2SetReal(f.c, null(), 0, null()), OK);
-        assert_eq!(fmi2SetInteger(f.c, null(), 0, null()), OK);
-        assert_eq!(fmi2SetBoolean(f.c, null(), 0, null()), OK);
-        assert_eq!(fmi2SetString(f.c, null(), 0, null()), OK);
+        assert_eq!(fmi2GetReal(f.c(), null(), 0, null_mut()), OK);
+        assert_eq!(fmi2GetInteger(f.c(), null(), 0, null_mut()), OK);
+        assert_eq!(fmi2GetBoolean(f.c(), null(), 0, null_mut()), OK);
+        assert_eq!(fmi2GetString(f.c(), null(), 0, null_mut()), OK);
+        assert_eq!(fmi2SetReal(f.c(), null(), 0, null()), OK);
+        assert_eq!(fmi2SetInteger(f.c(), null(), 0, null()), OK);
+        assert_eq!(fmi2SetBoolean(f.c(), null(), 0, null()), OK);
+        assert_eq!(fmi2SetString(f.c(), null(), 0, null()), OK);
     }
     assert!(f.errors().is_empty());
 }
@@ -319,24 +319,24 @@ fn null_arrays_with_values_are_errors() {
     // SAFETY: the non-NULL arrays have one element; the layer must reject the NULL ones.
     unsafe {
         let statuses = [
-            fmi2GetReal(f.c, null(), 1, r.as_mut_ptr()),
-            fmi2GetReal(f.c, &X, 1, null_mut()),
-            fmi2GetInteger(f.c, null(), 1, i.as_mut_ptr()),
-            fmi2GetInteger(f.c, &MODE, 1, null_mut()),
-            fmi2GetBoolean(f.c, null(), 1, i.as_mut_ptr()),
-            fmi2GetBoolean(f.c, &FLAG, 1, null_mut()),
-            fmi2GetString(f.c, null(), 1, s.as_mut_ptr()),
-            fmi2GetString(f.c, &LABEL, 1, null_mut()),
-            fmi2SetReal(f.c, null(), 1, &1.0),
-            fmi2SetReal(f.c, &U, 1, null()),
-            fmi2SetInteger(f.c, null(), 1, &2),
-            fmi2SetInteger(f.c, &MODE, 1, null()),
-            fmi2SetBoolean(f.c, null(), 1, &1),
-            fmi2SetBoolean(f.c, &FLAG, 1, null()),
-            fmi2SetString(f.c, null(), 1, &label.as_ptr()),
-            fmi2SetString(f.c, &LABEL, 1, null()),
+            fmi2GetReal(f.c(), null(), 1, r.as_mut_ptr()),
+            fmi2GetReal(f.c(), &X, 1, null_mut()),
+            fmi2GetInteger(f.c(), null(), 1, i.as_mut_ptr()),
+            fmi2GetInteger(f.c(), &MODE, 1, null_mut()),
+            fmi2GetBoolean(f.c(), null(), 1, i.as_mut_ptr()),
+            fmi2GetBoolean(f.c(), &FLAG, 1, null_mut()),
+            fmi2GetString(f.c(), null(), 1, s.as_mut_ptr()),
+            fmi2GetString(f.c(), &LABEL, 1, null_mut()),
+            fmi2SetReal(f.c(), null(), 1, &1.0),
+            fmi2SetReal(f.c(), &U, 1, null()),
+            fmi2SetInteger(f.c(), null(), 1, &2),
+            fmi2SetInteger(f.c(), &MODE, 1, null()),
+            fmi2SetBoolean(f.c(), null(), 1, &1),
+            fmi2SetBoolean(f.c(), &FLAG, 1, null()),
+            fmi2SetString(f.c(), null(), 1, &label.as_ptr()),
+            fmi2SetString(f.c(), &LABEL, 1, null()),
             // A NULL string inside a valid array.
-            fmi2SetString(f.c, &LABEL, 1, &null()),
+            fmi2SetString(f.c(), &LABEL, 1, &null()),
         ];
         for (k, st) in statuses.iter().enumerate() {
             assert_eq!(*st, ERROR, "call #{k}");
@@ -455,7 +455,7 @@ fn failed_gets_report_no_partial_results() {
     let f = in_init();
     let mut out = [123.0, 456.0];
     // SAFETY: arrays of two elements.
-    let s = unsafe { fmi2GetReal(f.c, [U, 999].as_ptr(), 2, out.as_mut_ptr()) };
+    let s = unsafe { fmi2GetReal(f.c(), [U, 999].as_ptr(), 2, out.as_mut_ptr()) };
     assert_eq!(s, ERROR);
     assert_eq!(
         out,
@@ -472,14 +472,14 @@ fn get_string_pointers_stay_valid_until_the_next_call() {
     // SAFETY: arrays of two elements; the strings are read before the next call.
     unsafe {
         assert_eq!(
-            fmi2GetString(f.c, [LABEL, LABEL].as_ptr(), 2, out.as_mut_ptr()),
+            fmi2GetString(f.c(), [LABEL, LABEL].as_ptr(), 2, out.as_mut_ptr()),
             OK
         );
         assert_eq!(std::ffi::CStr::from_ptr(out[0]).to_str(), Ok("first"));
         assert_eq!(std::ffi::CStr::from_ptr(out[1]).to_str(), Ok("first"));
         // A failing call must not invalidate them.
         assert_eq!(
-            fmi2GetString(f.c, [999].as_ptr(), 1, out.as_mut_ptr()),
+            fmi2GetString(f.c(), [999].as_ptr(), 1, out.as_mut_ptr()),
             ERROR
         );
         assert_eq!(std::ffi::CStr::from_ptr(out[0]).to_str(), Ok("first"));

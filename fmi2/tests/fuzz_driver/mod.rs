@@ -1,6 +1,9 @@
 //! The random FMI call-sequence driver shared by the seeded property test
 //! (`tests/fuzz_calls.rs`) and the cargo-fuzz target (`fuzz/fuzz_targets/fmi_calls.rs`).
 //! See `fuzz_calls.rs` for the properties it checks.
+//!
+//! Longer than the usual ~450 lines because it is one generator: a match over the 40 kinds of
+//! call, each with its argument choices and the property checks of its result.
 
 #![allow(dead_code)]
 
@@ -845,7 +848,7 @@ pub fn random_instantiate(r: &mut Rng, trace: &mut Trace) -> (fmi2Component, Str
         r.pick(&[0, 2, 77])
     };
     let valid_guid = !r.chance(5);
-    let good_guid = guid();
+    let good_guid = Fmu::guid();
     let bad_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let resources = string(r).map(|b| CString::new(b).unwrap());
     let valid_callbacks = !r.chance(3);
@@ -868,7 +871,7 @@ pub fn random_instantiate(r: &mut Rng, trace: &mut Trace) -> (fmi2Component, Str
         "fmi2Instantiate(name ok {valid_name}, kind {kind}, guid ok {valid_guid}, resources {:?}, callbacks ok {valid_callbacks}, logging {logging_on})",
         resources.as_ref().map(|s| s.as_bytes().len())
     ));
-    let c = instantiate_raw(
+    let c = Fmu::instantiate_raw(
         name_arg,
         kind,
         Some(if valid_guid { &good_guid } else { &bad_guid }),
