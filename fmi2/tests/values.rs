@@ -82,15 +82,37 @@ fn calculated_parameter_after_initialization() {
     assert_eq!(f.get_reals(&[X0, X, CALC]), (OK, vec![4.5, 4.5, 9.0]));
 }
 
+/// FMI 2.0 section 2.1.2 defines fmi2True = 1 and fmi2False = 0 only: any other value is
+/// refused with the value in the message, and (in a multi-value call) nothing changes.
 #[test]
-fn booleans_are_normalised() {
+fn booleans_other_than_true_and_false_are_refused() {
     let f = in_init();
-    assert_eq!(f.set_booleans(&[FLAG], &[42]), OK);
+    for bad in [2, -1, 255, 42, i32::MIN, i32::MAX] {
+        assert_eq!(f.set_booleans(&[FLAG], &[bad]), ERROR, "{bad}");
+        assert!(
+            has(
+                &f.logs(),
+                log::Level::Error,
+                &[
+                    "fmi2SetBoolean: 'flag'",
+                    &format!("= {bad} is not an fmi2Boolean"),
+                    "fmi2True = 1 and fmi2False = 0"
+                ]
+            ),
+            "{bad}"
+        );
+        assert_eq!(f.get_booleans(&[FLAG]), (OK, vec![0]), "{bad}: unchanged");
+    }
+    assert_eq!(f.set_booleans(&[FLAG, FLAG], &[1, 2]), ERROR);
     assert_eq!(
         f.get_booleans(&[FLAG]),
-        (OK, vec![1]),
-        "any non-zero fmi2Boolean is fmi2True"
+        (OK, vec![0]),
+        "atomic: nothing set"
     );
+    assert_eq!(f.set_booleans(&[FLAG], &[1]), OK);
+    assert_eq!(f.get_booleans(&[FLAG]), (OK, vec![1]));
+    assert_eq!(f.set_booleans(&[FLAG], &[0]), OK);
+    assert_eq!(f.get_booleans(&[FLAG]), (OK, vec![0]));
 }
 
 #[test]

@@ -168,9 +168,8 @@ pub unsafe fn set_boolean<M: CoSimModel>(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     let (f, t) = (Function::SetBoolean, ScalarType::Boolean);
-    let conv = |b: fmi2Boolean| SetValue::Boolean(b != 0);
     // SAFETY: the importer's arrays, checked there.
-    unsafe { set_values::<M, fmi2Boolean>(c, f, t, vr, nvr, value, conv) }
+    unsafe { set_values::<M, fmi2Boolean>(c, f, t, vr, nvr, value, SetValue::Boolean) }
 }
 
 /// `fmi2SetString`

@@ -1,5 +1,6 @@
 //! `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: every value is validated
-//! (reference, type, causality/variability in this state, finiteness, declared range, length)
+//! (reference, type, causality/variability in this state, finiteness, declared range, Boolean
+//! 0 or 1, length)
 //! before any is applied, so a rejected call changes nothing; tunable parameters changed after
 //! initialization are then offered to the model, which may reject the change.
 
@@ -21,8 +22,9 @@ pub(crate) enum SetValue<'a> {
     Real(f64),
     /// Integer
     Integer(i32),
-    /// Boolean
-    Boolean(bool),
+    /// Boolean as the importer passed it (only `fmi2True` = 1 and `fmi2False` = 0 are
+    /// accepted).
+    Boolean(i32),
     /// String (UTF-8 checked by the caller)
     Str(&'a str),
 }
@@ -33,7 +35,7 @@ impl SetValue<'_> {
         match self {
             SetValue::Real(x) => Value::Real(*x),
             SetValue::Integer(i) => Value::Integer(*i),
-            SetValue::Boolean(b) => Value::Boolean(*b),
+            SetValue::Boolean(b) => Value::Boolean(*b == 1),
             SetValue::Str(s) => Value::String((*s).to_string()),
         }
     }
@@ -94,6 +96,14 @@ impl<M: CoSimModel> Instance<M> {
                 Some(*x)
             }
             SetValue::Integer(i) => Some(f64::from(*i)),
+            SetValue::Boolean(b) if *b != 0 && *b != 1 => {
+                return Err(self.fail(&format!(
+                    "{}: '{}' = {b} is not an fmi2Boolean: FMI 2.0 (section 2.1.2) defines only \
+                     fmi2True = 1 and fmi2False = 0",
+                    f.c_name(),
+                    var.name
+                )));
+            }
             SetValue::Str(s) if s.len() > MAX_STRING_LEN => {
                 return Err(self.fail(&format!(
                     "{}: '{}' is {} bytes long, at most {MAX_STRING_LEN} are accepted",
