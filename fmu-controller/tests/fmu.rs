@@ -3,7 +3,7 @@
 //! golden XML, and bit-exact FMU state restore into another instance.
 
 use fmi2::sys::*;
-use fmi2::testing::Fmu;
+use fmi2::testing::{Fmu, Level, has};
 use fmu_controller::*;
 
 /// PathController driven through its exported C functions.
@@ -128,4 +128,24 @@ fn fmu_state_restores_into_another_instance_bit_exactly() {
             assert_eq!(a.real(n).to_bits(), b.real(n).to_bits(), "{n} at step {i}");
         }
     }
+}
+
+/// PathController's resources are optional (a relative `path` file is looked up there, then in
+/// the working directory): instantiated with the location an importer passes for an extracted
+/// FMU without a `resources/` folder, it logs no warning.
+#[test]
+fn an_absent_resources_folder_is_not_a_warning() {
+    let extracted = std::env::temp_dir().join(format!("pathfmu-ctrl-{}", std::process::id()));
+    let uri = format!("file://{}/resources", extracted.display());
+    let c = Ctrl::with("ctrl", true, Some(&uri));
+    let logs = c.logs();
+    assert!(!logs.iter().any(|r| r.level <= Level::Warn), "{logs:?}");
+    assert!(
+        has(
+            &logs,
+            Level::Info,
+            &["resource directory", "does not exist"]
+        ),
+        "{logs:?}"
+    );
 }

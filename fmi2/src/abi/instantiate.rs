@@ -1,5 +1,9 @@
 //! `fmi2Instantiate` (the logger sink over the importer's callback, the checks of name, type
 //! and GUID, the resource location), `fmi2FreeInstance`, and the library's unload hook.
+//!
+//! The resources folder is optional: a location naming a directory that does not exist is an
+//! info message, not a warning; only a location that cannot be used (not a local `file:` URI,
+//! invalid escapes, not UTF-8, not a directory) warns.
 
 use super::{fmu_state, text};
 use crate::Status;
@@ -8,7 +12,8 @@ use crate::interface::InterfaceCell;
 use crate::logger::{Logger, Sink};
 use crate::model::CoSimModel;
 use crate::sys::*;
-use std::ffi::{CString, c_void};
+use crate::uri::Resolved;
+use std::ffi::{CStr, CString, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
@@ -42,33 +47,84 @@ fn make_sink(logger: fmi2CallbackLogger, env: *mut c_void, instance: &str) -> Op
     ))
 }
 
-/// The resource directory of `fmuResourceLocation` (None, with a warning where it is
-/// unusable).
+/// The resource directory of `fmuResourceLocation`, logged: where the resources are (info),
+/// that the FMU has none (info: the folder is optional), or why the location is unusable
+/// (warning). None without a usable directory.
 ///
 /// # Safety
 /// `location` is NULL or a NUL-terminated C string.
 unsafe fn resource_dir(location: fmi2String, logger: &Logger) -> Option<PathBuf> {
     // SAFETY: C string from the importer.
-    match unsafe { text(location) } {
-        None if location.is_null() => None,
+    let uri = match unsafe { text(location) } {
+        None if location.is_null() => return None,
         None => {
             logger.warning("fmi2Instantiate: fmuResourceLocation is not valid UTF-8; no resources");
+            return None;
+        }
+        Some(uri) => uri,
+    };
+    match crate::uri::resolve(uri) {
+        Ok(Resolved::Dir {
+            path,
+            encoded: true,
+        }) => {
+            logger.event(&format!("fmi2Instantiate: resources in {}", path.display()));
+            Some(path)
+        }
+        Ok(Resolved::Dir {
+            path,
+            encoded: false,
+        }) => {
+            logger.event(&format!(
+                "fmi2Instantiate: fmuResourceLocation '{uri}' is not percent-encoded (RFC 8089); \
+                 read as written: resources in {}",
+                path.display()
+            ));
+            Some(path)
+        }
+        Ok(Resolved::Missing(path)) => {
+            logger.event(&format!(
+                "fmi2Instantiate: resource directory {} does not exist; running without resources",
+                path.display()
+            ));
             None
         }
-        Some(uri) => match crate::uri::resource_path(uri) {
-            Ok(p) if p.is_dir() => Some(p),
-            Ok(p) => {
-                logger.warning(&format!(
-                    "fmi2Instantiate: resource directory {} does not exist",
-                    p.display()
-                ));
-                None
-            }
-            Err(e) => {
-                logger.warning(&format!("fmi2Instantiate: {e}"));
-                None
-            }
-        },
+        Ok(Resolved::NotADirectory(path)) => {
+            logger.warning(&format!(
+                "fmi2Instantiate: resource location {} is not a directory; no resources",
+                path.display()
+            ));
+            None
+        }
+        Err(e) => {
+            logger.warning(&format!("fmi2Instantiate: {e}"));
+            None
+        }
+    }
+}
+
+/// The instance name, or why there is none that can be used.
+///
+/// # Safety
+/// `name` is NULL or a NUL-terminated C string.
+unsafe fn instance_name<'a>(name: fmi2String) -> Result<&'a str, String> {
+    if name.is_null() {
+        return Err("missing instance name".into());
+    }
+    // SAFETY: NUL-terminated C string from the importer.
+    let bytes = unsafe { CStr::from_ptr(name) }.to_bytes();
+    match std::str::from_utf8(bytes) {
+        Ok("") => Err("missing instance name".into()),
+        Ok(s) => Ok(s),
+        Err(e) => {
+            let at = e.valid_up_to();
+            Err(format!(
+                "instance name is not valid UTF-8 (byte 0x{:02x} at position {at} of {}: '{}')",
+                bytes[at],
+                bytes.len(),
+                String::from_utf8_lossy(&bytes[..bytes.len().min(64)])
+            ))
+        }
     }
 }
 
@@ -93,19 +149,23 @@ pub unsafe fn instantiate<M: CoSimModel>(
         super::create_runtime_buffers();
         // SAFETY: non-null pointer to the importer's callback struct (valid for the instance life).
         let cb = unsafe { &*functions };
-        // SAFETY: C strings from the importer.
-        let name = unsafe { text(instanceName) }.unwrap_or("");
+        // SAFETY: C string from the importer.
+        let name = unsafe { instance_name(instanceName) };
         let iface = interface.get(M::model_info);
+        // Without a usable name, the messages go out under "?".
         let sink = make_sink(
             cb.logger,
             cb.componentEnvironment,
-            if name.is_empty() { "?" } else { name },
+            name.as_deref().unwrap_or("?"),
         );
         let logger = Logger::new(sink, &iface.info.log_categories, loggingOn != 0);
-        if name.is_empty() {
-            logger.error("fmi2Instantiate: missing instance name");
-            return std::ptr::null_mut();
-        }
+        let name = match name {
+            Ok(n) => n,
+            Err(why) => {
+                logger.error(&format!("fmi2Instantiate: {why}"));
+                return std::ptr::null_mut();
+            }
+        };
         if fmuType != fmi2Type_fmi2CoSimulation {
             logger.error(&format!(
                 "fmi2Instantiate: {} supports Co-Simulation only",

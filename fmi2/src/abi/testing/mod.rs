@@ -18,6 +18,7 @@ mod state;
 mod values;
 
 pub use fmu::Fmu;
+pub use log::Level;
 pub use logs::{DELIBERATE_PANIC, Rec, has, init, peek_logs, take_logs};
 
 use crate::ExportedModel;
