@@ -48,7 +48,7 @@ pub use exported::{ExportedModel, Functions};
 pub use fmi_sys::fmi2 as sys;
 pub use interface::{Interface, InterfaceCell};
 pub use logger::{Logger, STANDARD_LOG_CATEGORIES};
-pub use model::{CoSimModel, Context, ModelError};
+pub use model::{CoSimModel, Context, ModelError, StepLimit};
 pub use state_machine::{Function, MachineState};
 pub use status::Status;
 pub use values::{Value, Values};

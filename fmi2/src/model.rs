@@ -58,6 +58,22 @@ impl ModelError {
     }
 }
 
+/// The largest communication step size `h` a model accepts per `fmi2DoStep`, so that the work
+/// of one call is bounded whatever the master passes (a master that passes milliseconds for
+/// seconds must get an error, not a call that runs for hours). Above it `fmi2DoStep` returns
+/// `fmi2Error` naming `h` and the limit, and the instance stays as it was.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepLimit {
+    /// No limit beyond `h` being finite and positive.
+    Unlimited,
+    /// A fixed limit in seconds.
+    Fixed(f64),
+    /// The current value (seconds) of the Real parameter with this value reference, so that a
+    /// user can raise or lower the limit; read at every `fmi2DoStep` (a tunable parameter's new
+    /// value applies from the next step).
+    Parameter(u32),
+}
+
 /// A Co-Simulation model. The export layer owns the [`Values`] (derived from the declaration)
 /// and calls these hooks at the matching points of the FMI call sequence.
 pub trait CoSimModel: Sized + Send + 'static {
@@ -69,6 +85,13 @@ pub trait CoSimModel: Sized + Send + 'static {
     /// (for tools and tests; the exported functions share one per loaded library).
     fn interface() -> Interface {
         Interface::new(Self::model_info())
+    }
+
+    /// The largest communication step the model accepts (see [`StepLimit`]). Default: no limit.
+    /// A [`StepLimit::Parameter`] must name a Real parameter of the declaration, else
+    /// `fmi2Instantiate` fails with that reason.
+    fn step_limit() -> StepLimit {
+        StepLimit::Unlimited
     }
 
     /// Creates the model at `fmi2Instantiate` and `fmi2Reset`; values are at their start values.

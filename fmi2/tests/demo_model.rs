@@ -1,7 +1,8 @@
 //! A small demonstration model used by the export-layer tests: an integrator
-//! x' = k·u (+ optional deliberate panic), with parameters of every type.
+//! x' = k·u (+ optional deliberate panic), with parameters of every type and a communication
+//! step limit backed by a tunable parameter.
 
-use fmi2::{CoSimModel, Context, ModelError, Values, fmu_state::f64s};
+use fmi2::{CoSimModel, Context, ModelError, StepLimit, Values, fmu_state::f64s};
 use model_description::{DefaultExperiment, ModelInfo, Variable};
 
 model_description::variables! {
@@ -25,6 +26,9 @@ model_description::variables! {
         PanicAt,
         /// `x0_twice`: calculated parameter 2·x0.
         Calc,
+        /// `h_max`: tunable, the largest communication step accepted (default: the largest
+        /// finite value, i.e. no practical limit).
+        HMax,
     }
 }
 
@@ -50,6 +54,14 @@ fn declare(v: DemoVar) -> Variable {
         DemoVar::Calc => {
             Variable::calculated("x0_twice", "m", "2·x0, computed at exit of initialization")
         }
+        DemoVar::HMax => Variable::parameter(
+            "h_max",
+            f64::MAX,
+            "s",
+            "largest communication step per fmi2DoStep",
+        )
+        .tunable()
+        .range(f64::MIN_POSITIVE, f64::MAX),
     }
 }
 
@@ -81,6 +93,10 @@ impl CoSimModel for Demo {
             declare,
         )
         .expect("valid declaration")
+    }
+
+    fn step_limit() -> StepLimit {
+        StepLimit::Parameter(DemoVar::HMax as u32)
     }
 
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String> {

@@ -268,7 +268,7 @@ fn out_of_range_values_are_refused_not_clamped() {
 #[test]
 fn unknown_value_references_are_refused() {
     let f = in_init();
-    for vr in [9, 10, 1000, u32::MAX] {
+    for vr in [10, 11, 1000, u32::MAX] {
         let msg = format!("unknown value reference {vr}");
         assert_eq!(f.get_reals(&[vr]).0, ERROR);
         assert!(has(&f.logs(), log::Level::Error, &["fmi2GetReal", &msg]));

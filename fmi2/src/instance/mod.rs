@@ -29,9 +29,10 @@ use crate::Status;
 use crate::clock::Clock;
 use crate::interface::Interface;
 use crate::logger::Logger;
-use crate::model::{CoSimModel, Context};
+use crate::model::{CoSimModel, Context, StepLimit};
 use crate::state_machine::{Function, MachineState};
 use crate::values::Values;
+use model_description::{Causality, ScalarType};
 use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -61,6 +62,23 @@ pub(crate) struct Instance<M: CoSimModel> {
     pub(crate) live_states: Vec<usize>,
 }
 
+/// A [`StepLimit::Parameter`] must name a Real parameter of the declaration.
+fn check_step_limit<M: CoSimModel>(iface: &Interface) -> Result<(), String> {
+    let StepLimit::Parameter(vr) = M::step_limit() else {
+        return Ok(());
+    };
+    match iface.info.variable(vr) {
+        Some(v) if v.scalar_type == ScalarType::Real && v.causality == Causality::Parameter => {
+            Ok(())
+        }
+        _ => Err(format!(
+            "the model's step limit names value reference {vr}, which is not a Real parameter \
+             of {}",
+            iface.info.model_name
+        )),
+    }
+}
+
 impl<M: CoSimModel> Instance<M> {
     /// `fmi2Instantiate` after the ABI checks (type, GUID, name); `Err` is logged by the caller.
     pub(crate) fn new(
@@ -69,6 +87,10 @@ impl<M: CoSimModel> Instance<M> {
         logger: Logger,
         resource_dir: Option<PathBuf>,
     ) -> Result<Self, String> {
+        if let Err(e) = check_step_limit::<M>(&iface) {
+            logger.error(&format!("fmi2Instantiate: {e}"));
+            return Err(e);
+        }
         let values = Values::from_start(&iface.info);
         let model = {
             let ctx = Context {
@@ -164,5 +186,93 @@ impl<M: CoSimModel> Instance<M> {
             &format!("{}: internal error (panic): {what}", f.c_name()),
         );
         Status::Fatal
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelError;
+    use model_description::{DefaultExperiment, ModelInfo, Variable};
+
+    /// A model whose step limit names value reference `VR` (0: a Real parameter, 1: a Real
+    /// output, 2: an Integer parameter, 3: none).
+    struct Limited<const VR: u32>;
+
+    impl<const VR: u32> CoSimModel for Limited<VR> {
+        fn model_info() -> ModelInfo {
+            ModelInfo::from_handles(
+                "Limited",
+                "Limited",
+                "step limit declaration test",
+                "0.1",
+                crate::STANDARD_LOG_CATEGORIES.to_vec(),
+                DefaultExperiment {
+                    start_time: 0.0,
+                    stop_time: 1.0,
+                    tolerance: 1e-6,
+                    step_size: 0.1,
+                },
+                &[0u32, 1, 2],
+                |i| match i {
+                    0 => Variable::parameter("h_max", 1.0, "s", "limit"),
+                    1 => Variable::output("y", "1", "output"),
+                    _ => Variable::parameter_integer("n", 1, "integer"),
+                },
+            )
+            .expect("valid declaration")
+        }
+        fn step_limit() -> StepLimit {
+            StepLimit::Parameter(VR)
+        }
+        fn instantiate(_: &Values, _: &Context<'_>) -> Result<Self, String> {
+            Ok(Limited)
+        }
+        fn exit_initialization(
+            &mut self,
+            _: &mut Values,
+            _: &Context<'_>,
+        ) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            _: &mut Values,
+            _: f64,
+            _: f64,
+            _: &Context<'_>,
+        ) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn save_state(&self, _: &mut Vec<u8>) {}
+        fn restore_state(
+            &mut self,
+            _: &Values,
+            _: bool,
+            _: &[u8],
+            _: &Context<'_>,
+        ) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    fn instantiate<M: CoSimModel>() -> Result<Instance<M>, String> {
+        Instance::<M>::new(Arc::new(M::interface()), "limited", Logger::silent(), None)
+    }
+
+    #[test]
+    fn a_step_limit_must_name_a_real_parameter() {
+        assert!(instantiate::<Limited<0>>().is_ok());
+        for e in [
+            instantiate::<Limited<1>>().err(),
+            instantiate::<Limited<2>>().err(),
+            instantiate::<Limited<3>>().err(),
+        ] {
+            let e = e.expect("refused");
+            assert!(
+                e.contains("which is not a Real parameter of Limited"),
+                "{e}"
+            );
+        }
     }
 }

@@ -1,12 +1,12 @@
 //! `fmi2DoStep`: the arguments are checked against the clock (communication point, step size,
-//! stop time) before the model runs; a step whose outputs are not finite is an error of the
+//! stop time) and the model's step limit ([`StepLimit`]) before the model runs; a step whose outputs are not finite is an error of the
 //! computation; a model error enters `stepFailed` (Discard), `error` or `fatal`.
 
 #![forbid(unsafe_code)]
 
 use super::Instance;
 use crate::Status;
-use crate::model::{CoSimModel, ModelError};
+use crate::model::{CoSimModel, ModelError, StepLimit};
 use crate::state_machine::{Function, MachineState};
 use crate::values::{Value, Values};
 
@@ -55,7 +55,28 @@ impl<M: CoSimModel> Instance<M> {
                 "fmi2DoStep: the step from {now} by {h} ends at a non-finite time"
             )));
         }
+        if let Some((limit, source)) = self.step_limit()
+            && h > limit
+        {
+            return Err(self.fail(&format!(
+                "fmi2DoStep: communicationStepSize {h} s exceeds the largest step this FMU \
+                 accepts, {limit} s ({source}); take smaller steps"
+            )));
+        }
         Ok(())
+    }
+
+    /// The model's current step limit and where it comes from (None: unlimited).
+    fn step_limit(&self) -> Option<(f64, String)> {
+        match M::step_limit() {
+            StepLimit::Unlimited => None,
+            StepLimit::Fixed(limit) => Some((limit, "fixed by the FMU".to_string())),
+            StepLimit::Parameter(vr) => {
+                let name = &self.iface.info.variables[vr as usize].name;
+                let limit = self.values.real(vr);
+                Some((limit, format!("parameter '{name}'")))
+            }
+        }
     }
 
     /// After the model's successful step: commit, unless an output is not finite (never

@@ -29,6 +29,7 @@ pub const MODE: u32 = DemoVar::Mode as u32;
 pub const FLAG: u32 = DemoVar::Flag as u32;
 pub const PANIC_AT: u32 = DemoVar::PanicAt as u32;
 pub const CALC: u32 = DemoVar::Calc as u32;
+pub const H_MAX: u32 = DemoVar::HMax as u32;
 
 /// Steps `n` times by `h` from the instance's current time; returns (time, x) after each,
 /// as bit patterns.
