@@ -232,13 +232,7 @@ pub(crate) fn sample(
     if count > limits.max_samples {
         return Err(too_many(count as f64, limits, total, spacing));
     }
-    let mut out: Vec<Sample> = Vec::new();
-    out.try_reserve_exact(count).map_err(|_| {
-        Error::new(ErrorKind::Allocation {
-            bytes: count.saturating_mul(std::mem::size_of::<Sample>()),
-            what: "line samples",
-        })
-    })?;
+    let mut out = alloc_samples(count)?;
     // Sampling pass.
     line.walker = Walker::new(reference);
     let mut s_line = 0.0;
@@ -290,6 +284,18 @@ pub(crate) fn sample(
     Ok(out)
 }
 
+/// An empty vector with room for `count` samples; an allocation failure is an error.
+fn alloc_samples(count: usize) -> Result<Vec<Sample>, Error> {
+    let mut out: Vec<Sample> = Vec::new();
+    out.try_reserve_exact(count).map_err(|_| {
+        Error::new(ErrorKind::Allocation {
+            bytes: count.saturating_mul(std::mem::size_of::<Sample>()),
+            what: "line samples",
+        })
+    })?;
+    Ok(out)
+}
+
 /// Reverses a sampled line in place: the last sample first, s measured from the new start,
 /// heading turned by π, curvature negated (a left turn one way is a right turn the other).
 pub(crate) fn reverse(samples: &mut [Sample]) {
@@ -299,5 +305,25 @@ pub(crate) fn reverse(samples: &mut [Sample]) {
         p.s = length - p.s;
         p.psi += std::f64::consts::PI;
         p.kappa = -p.kappa;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_allocation_is_an_error_with_its_size() {
+        let count = usize::MAX / 64;
+        let e = alloc_samples(count).unwrap_err();
+        assert_eq!(
+            *e.kind,
+            ErrorKind::Allocation {
+                bytes: count * std::mem::size_of::<Sample>(),
+                what: "line samples"
+            }
+        );
+        assert!(e.to_string().contains("cannot allocate"));
+        assert_eq!(alloc_samples(10).unwrap().capacity(), 10);
     }
 }
