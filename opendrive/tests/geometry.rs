@@ -239,10 +239,8 @@ fn check_param_poly3(
 fn param_poly3_normalized_matches_direct_evaluation() {
     let (cu, cv) = ([0.0, 30.0, 4.0, -1.0], [0.0, 2.0, 6.0, -3.0]);
     let arc = simpson(0.0, 1.0, 20_000, |t| cubic(cu, t)[1].hypot(cubic(cv, t)[1]));
-    let curve = format!(
-        "<paramPoly3 aU=\"0\" bU=\"30\" cU=\"4\" dU=\"-1\" aV=\"0\" bV=\"2\" cV=\"6\" dV=\"-3\" pRange=\"normalized\"/>"
-    );
-    let xml = single(arc, &geometry(0.0, 1.0, 2.0, 0.4, arc, &curve));
+    let curve = "<paramPoly3 aU=\"0\" bU=\"30\" cU=\"4\" dU=\"-1\" aV=\"0\" bV=\"2\" cV=\"6\" dV=\"-3\" pRange=\"normalized\"/>";
+    let xml = single(arc, &geometry(0.0, 1.0, 2.0, 0.4, arc, curve));
     check_param_poly3("paramPoly3 normalized", &xml, [1.0, 2.0, 0.4], cu, cv, 1.0);
 }
 
