@@ -60,9 +60,9 @@ pub(crate) fn gauss5_pair(a: f64, b: f64, n: usize, f: impl Fn(f64) -> (f64, f64
 }
 
 /// Solves g(x) = 0 on \[lo, hi\] for an increasing g with g(lo) ≤ 0 ≤ g(hi); `g` returns the value
-/// and the derivative. Newton steps from `x0`, replaced by bisection whenever a step would leave
-/// the bracket; stops when the step or the bracket is below `tol` (at most 200 iterations, enough
-/// for bisection alone to reach `tol` from any finite bracket of 1e8 m at 1e-12 m).
+/// and the derivative. Newton steps from `x0`; a step that would leave the bracket is replaced by
+/// bisection. Stops when a Newton step is below `tol`, or the bracket is (at most 200
+/// iterations: enough for bisection alone to reach 1e-12 m from a bracket of 1e8 m).
 pub(crate) fn solve_increasing<E>(
     mut lo: f64,
     mut hi: f64,
@@ -81,17 +81,21 @@ pub(crate) fn solve_increasing<E>(
         } else {
             hi = x;
         }
-        let newton = x - v / d;
-        let next = if d > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        let step = (next - x).abs();
-        x = next;
-        if step <= tol || hi - lo <= tol {
+        if d > 0.0 {
+            let step = v / d;
+            if step.abs() <= tol {
+                return Ok((x - step).clamp(lo, hi));
+            }
+            let newton = x - step;
+            if newton > lo && newton < hi {
+                x = newton;
+                continue;
+            }
+        }
+        if hi - lo <= tol {
             break;
         }
+        x = 0.5 * (lo + hi);
     }
     Ok(x)
 }

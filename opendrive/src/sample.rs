@@ -246,10 +246,16 @@ pub(crate) fn sample(
                 piece.a + (piece.b - piece.a) * j as f64 / piece.steps as f64
             } else {
                 let guess = prev + delta / line.point(prev, Limit::After, false, false)?.sigma;
-                solve_increasing(prev, piece.b, guess, 1e-12 * (1.0 + prev.abs()), |s| {
-                    let v = line.arc(prev, s, spacing)? - delta;
-                    Ok((v, line.point(s, Limit::After, false, false)?.sigma))
-                })?
+                solve_increasing(
+                    prev,
+                    piece.b,
+                    guess,
+                    4.0 * f64::EPSILON * (1.0 + prev.abs()),
+                    |s| {
+                        let v = line.arc(prev, s, spacing)? - delta;
+                        Ok((v, line.point(s, Limit::After, false, false)?.sigma))
+                    },
+                )?
             };
             if j > 0 {
                 s_line += line.arc(prev, s, spacing)?;

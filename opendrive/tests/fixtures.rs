@@ -194,3 +194,72 @@ fn files_are_read_from_disk() {
     assert_eq!(line.lane_id, -2);
     check_spacing(&line.samples, 0.5);
 }
+
+/// The long mixed road shipped in PathController.fmu's resources (scripts/make_mixed_road.py).
+fn mixed_road() -> String {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../fmu-controller/resources/mixed_road.xodr");
+    std::fs::read_to_string(file).expect("mixed road readable")
+}
+
+#[test]
+fn the_shipped_mixed_road_loads_with_its_designed_features() {
+    let xml = mixed_road();
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../fmu-controller/resources/mixed_road.xodr");
+    assert!(opendrive::read_lane_centre_line(&file, None, None, SPACING).is_ok());
+    let road = Road::parse(&xml, None).unwrap();
+    // Joints against the tool's placement (its clothoids computed by pyclothoids).
+    let mut e = MaxErr::default();
+    let geoms = tool_geometries(&xml, "1");
+    for w in geoms.windows(2) {
+        let p = road.reference_pose(w[1][0], Limit::Before).unwrap();
+        e.add(
+            (p.x - w[1][1]).hypot(p.y - w[1][2]),
+            wrap(p.theta - w[1][3]),
+            0.0,
+            0.0,
+        );
+    }
+    e.check("mixed road joints", 1e-9, 1e-12, 0.0, 0.0);
+    let reference = road.reference_line(SPACING, &Limits::default()).unwrap();
+    assert!(reference.length() > 2000.0);
+    // Constant-curvature stretches: R 500 left, 250 right, 120 left and right, 30 left, 60 right.
+    let radii: Vec<f64> = [
+        1.0 / 500.0,
+        -1.0 / 250.0,
+        1.0 / 120.0,
+        -1.0 / 120.0,
+        1.0 / 30.0,
+        -1.0 / 60.0,
+    ]
+    .into_iter()
+    .filter(|&k| {
+        reference
+            .samples
+            .iter()
+            .filter(|p| (p.kappa - k).abs() < 1e-12)
+            .count()
+            > 100
+    })
+    .collect();
+    assert_eq!(radii.len(), 6, "arcs found: {radii:?}");
+    let line = road
+        .lane_centre_line(None, SPACING, &Limits::default())
+        .unwrap();
+    assert_eq!((line.lane_id, line.reversed), (-2, false));
+    check_spacing(&line.samples, SPACING);
+    // Lane −2 (5.25 m right) runs outside the R 30 m hairpin: ρ = 1/35.25.
+    let kmax = line
+        .samples
+        .iter()
+        .map(|p| p.kappa)
+        .fold(f64::MIN, f64::max);
+    assert!((kmax - 1.0 / 35.25).abs() < 1e-12, "{kmax}");
+    for lane in [-1, 1, 2] {
+        let l = road
+            .lane_centre_line(Some(lane), SPACING, &Limits::default())
+            .unwrap();
+        assert_eq!(l.reversed, lane > 0);
+    }
+}
