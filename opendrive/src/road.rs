@@ -22,7 +22,8 @@ impl<'t> Road<'t> {
         Road::parse_with_limits(xml, road, &Limits::default())
     }
 
-    /// [`Road::parse`] with explicit limits (only `max_input_bytes` applies here).
+    /// [`Road::parse`] with explicit limits: `max_input_bytes`, and `max_samples` refuses roads
+    /// longer than 4·`max_samples`·[`MAX_SPACING`] before their curves are integrated.
     pub fn parse_with_limits(
         xml: &'t str,
         road: Option<&str>,
@@ -39,11 +40,22 @@ impl<'t> Road<'t> {
             return Err(Error::new(ErrorKind::Empty));
         }
         let record = crate::parse::read_road(text, road).map_err(|e| e.locate(text))?;
-        let reference = ReferenceLine::new(&record.geometries);
         let road = |mut e: Error| {
             e.road = Some(record.id.clone());
             e.locate(text)
         };
+        // Building the curves integrates spirals and polynomials over their whole length: a road
+        // too long to be sampled even at the largest spacing is refused before that work.
+        let total: f64 = record.geometries.iter().map(|g| g.length).sum();
+        if total > 4.0 * limits.max_samples as f64 * MAX_SPACING {
+            return Err(road(Error::new(ErrorKind::TooManySamples {
+                needed: total / MAX_SPACING,
+                limit: limits.max_samples,
+                length: total,
+                spacing: MAX_SPACING,
+            })));
+        }
+        let reference = ReferenceLine::new(&record.geometries);
         let reference = reference.map_err(road)?;
         let plan_view = reference.end() - reference.start();
         if (record.length - plan_view).abs() > JOINT_TOLERANCE {

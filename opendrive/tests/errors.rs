@@ -580,11 +580,12 @@ fn limits_on_work_and_memory() {
         let e = opendrive::lane_centre_line(&with(None, None), None, None, bad).unwrap_err();
         assert!(matches!(*e.kind, ErrorKind::InvalidSpacing { .. }), "{bad}");
     }
-    // A 3-record file of a 1e7 m road: refused before any sampling work, as too many samples.
+    // A 3-record file of a 2e6 m road: refused before any sampling work (at 0.25 m it would
+    // need 8e6 samples).
     let long = doc(&road(
         "r1",
-        1e7,
-        &geometry(0.0, 0.0, 0.0, 0.0, 1e7, "<line/>"),
+        2e6,
+        &geometry(0.0, 0.0, 0.0, 0.0, 2e6, "<line/>"),
         &simple_lanes(&[3.5], &[3.5]),
     ));
     let e = err(&long);
@@ -594,7 +595,25 @@ fn limits_on_work_and_memory() {
     );
     says(
         &e,
-        &["needs 40000000 samples, more than the limit of 800001"],
+        &["needs 8000000 samples, more than the limit of 800001"],
+    );
+    // A poly3 of 9e7 m (its end is found by integrating its arc length): refused at parsing,
+    // before that work, as too long even at the largest spacing.
+    let poly = geometry(
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        9e7,
+        "<poly3 a=\"0\" b=\"0\" c=\"1e-9\" d=\"0\"/>",
+    );
+    let e = err(&doc(&road("r1", 9e7, &poly, &simple_lanes(&[3.5], &[3.5]))));
+    says(
+        &e,
+        &[
+            "road 'r1'",
+            "a line of 90000000.0 m at spacing ≤ 1 m needs 90000000 samples",
+        ],
     );
     let small = Limits {
         max_samples: 100,
