@@ -2,6 +2,8 @@
 //! files, Simpson quadrature, and the error bookkeeping that the accuracy tests print.
 #![allow(dead_code)]
 
+pub mod broken;
+
 use std::path::PathBuf;
 
 /// A document with `roads` inside `<OpenDRIVE>` and a 1.6 header.
