@@ -431,6 +431,11 @@ impl<'l> Walker<'l> {
         (i, c, local, from)
     }
 
+    /// Byte offset of the `<geometry>` holding station s (to locate errors).
+    pub fn curve_byte(&self, s: f64, limit: Limit) -> usize {
+        self.line.curves[self.line.index(s, limit)].byte
+    }
+
     /// Pose at station s without moving the walker.
     pub fn peek(&self, s: f64, limit: Limit) -> Result<Pose, Error> {
         let (_, c, local, from) = self.locate(s, limit);

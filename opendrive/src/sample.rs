@@ -57,13 +57,17 @@ impl Line<'_, '_> {
                 sigma: pose.speed,
             };
             if check && !(p.kappa.abs() <= MAX_CURVATURE && p.x.is_finite() && p.y.is_finite()) {
-                return Err(Error::new(ErrorKind::Reference {
-                    s,
-                    what: format!(
-                        "curvature {} 1/m exceeds the limit of {MAX_CURVATURE} 1/m or a value is not finite",
-                        p.kappa
-                    ),
-                }));
+                return Err(Error::at(
+                    ErrorKind::Reference {
+                        s,
+                        what: format!(
+                            "curvature {} 1/m exceeds the limit of {MAX_CURVATURE} 1/m or a value is not finite",
+                            p.kappa
+                        ),
+                    },
+                    None,
+                    Some(self.walker.curve_byte(s, limit)),
+                ));
             }
             return Ok(p);
         };

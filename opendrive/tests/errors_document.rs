@@ -304,6 +304,15 @@ fn road_selection() {
     let e = err(&doc(&format!("{body}{body}")));
     assert!(matches!(*e.kind, ErrorKind::DuplicateRoad));
     says(&e, &["road 'r1'", "line 20", "two roads have this id"]);
+    // A road without `junction` first: the default cannot skip or take it; asked for by id, the
+    // other road is followed.
+    let other = body.replace("id=\"r1\" junction=\"-1\"", "id=\"r0\"");
+    let xml = doc(&format!("{other}{body}"));
+    says(
+        &err(&xml),
+        &["road 'r0'", "<road> has no attribute 'junction'", "line 4"],
+    );
+    assert!(opendrive::lane_centre_line(&xml, Some("r1"), None, SPACING).is_ok());
 }
 
 #[test]

@@ -245,7 +245,10 @@ fn reference_line_errors() {
         "<poly3 a=\"0\" b=\"0\" c=\"5\" d=\"0\"/>",
     );
     let e = opendrive::reference_line(&with(Some(&sharp), None), None, SPACING).unwrap_err();
-    says(&e, &["reference line at s = 0.000 m", "curvature 10"]);
+    says(
+        &e,
+        &["reference line at s = 0.000 m", "curvature 10", "line 6"],
+    );
 }
 
 #[test]

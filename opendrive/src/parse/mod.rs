@@ -263,7 +263,10 @@ impl<'a> Parser<'a> {
         if search.known.len() < LISTED_IDS {
             push(&mut search.known, id.clone(), "road ids")?;
         }
-        let junction = a.str("junction").map_err(with_road)?.trim().to_string();
+        // `junction` is needed of the road asked for, and of every road looked at for the default.
+        let junction = || -> Result<String, Error> {
+            Ok(a.str("junction").map_err(with_road)?.trim().to_string())
+        };
         let selected = match (wanted, &search.found) {
             (_, Some(found)) if found.id == id => {
                 return Err(with_road(Error::at(
@@ -273,11 +276,12 @@ impl<'a> Parser<'a> {
                 )));
             }
             (Some(w), _) => w == id,
-            (None, found) => found.is_none() && junction == "-1",
+            (None, found) => found.is_none() && junction()? == "-1",
         };
         if !selected {
             return self.skip(&c);
         }
+        let junction = junction()?;
         if junction != "-1" {
             return Err(with_road(Error::at(
                 ErrorKind::JunctionRoad { junction },
