@@ -2,16 +2,16 @@
 //! declared ranges are exactly what initialization accepts (both models, each bound), and
 //! parameters the selected model ignores are reported at initialization (issue 14 items 3, 5).
 
-mod support;
-
 use fmi2::model_description::{Causality, ScalarType, Start, Variable};
 use fmi2::{CoSimModel, Context, Logger, Status, Value, Values};
 use fmu_plant::PlantModel;
 use fmu_plant::declaration::{PARAMETERS, model_info};
 use fmu_plant::model::params_from;
 use std::sync::{Arc, Mutex};
-use support::Plant;
 use vehicle::PlantParams;
+
+/// VehiclePlant driven through its exported C functions.
+type Plant = fmi2::testing::Fmu<PlantModel>;
 
 fn parameters() -> Vec<Variable> {
     model_info()
@@ -167,14 +167,14 @@ fn every_declared_bound_initialises_and_steps_in_both_models() {
     for var in parameters() {
         for bound in [var.min.unwrap(), var.max.unwrap()] {
             for model in [1, 2] {
-                let p = Plant::new();
-                assert_eq!(p.set_int("model", model), 0);
+                let p = Plant::with("plant", false, None);
+                assert_eq!(p.set_integer("model", model), 0);
                 let status = match var.scalar_type {
-                    ScalarType::Real => p.set(&var.name, bound),
-                    _ => p.set_int(&var.name, bound as i32),
+                    ScalarType::Real => p.set_real(var.name.as_str(), bound),
+                    _ => p.set_integer(var.name.as_str(), bound as i32),
                 };
                 assert_eq!(status, 0, "set {} = {bound}", var.name);
-                let init = p.init();
+                let init = p.try_init();
                 assert_eq!(init, 0, "model {model}: {} = {bound} refused", var.name);
                 assert_eq!(
                     p.step(0.0, 0.01),
@@ -183,7 +183,7 @@ fn every_declared_bound_initialises_and_steps_in_both_models() {
                     var.name
                 );
                 for o in &outputs {
-                    let x = p.get(o);
+                    let x = p.real(*o);
                     assert!(
                         x.is_finite(),
                         "model {model}, {} = {bound}: {o} = {x}",
