@@ -1,5 +1,8 @@
 //! `PathController::step` allocates nothing (issue 4: allocation-free step), checked with a
-//! counting global allocator. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
+//! counting global allocator. Controller 5 (MPC) is the exception that the test pins: each
+//! clarabel 0.11.1 QP solve makes exactly one allocation of its own (its timers' per-solve map,
+//! freed by the next solve), so a step allocates once per QP and never more, and the memory in
+//! use does not grow. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
 //! forwards to the system allocator); the library itself is `#!\[deny(unsafe_code)\]`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -14,6 +17,15 @@ struct Counting;
 thread_local! {
     // Per thread: the test harness's other threads may allocate while the test runs.
     static ALLOCS: Cell<usize> = const { Cell::new(0) };
+    static LIVE: Cell<isize> = const { Cell::new(0) };
+}
+
+fn live() -> isize {
+    LIVE.with(Cell::get)
+}
+
+fn add_live(bytes: isize) {
+    LIVE.with(|c| c.set(c.get() + bytes));
 }
 
 fn allocs() -> usize {
@@ -28,13 +40,16 @@ fn count() {
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         count();
+        add_live(layout.size() as isize);
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        add_live(-(layout.size() as isize));
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
         count();
+        add_live(new_size as isize - layout.size() as isize);
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -74,4 +89,35 @@ fn step_save_restore_do_not_allocate() {
             after - before
         );
     }
+}
+
+#[test]
+fn mpc_step_allocates_only_clarabels_one_block_per_qp() {
+    use control::lateral::LateralLaw;
+    let (mut c, meas) = support::dlc_setup(5, 400);
+    let solves = |c: &control::PathController| match c.lateral() {
+        LateralLaw::Mpc(m) => m.stats().solves as usize,
+        _ => unreachable!(),
+    };
+    let mut saved = Vec::with_capacity(c.state_len());
+    // The first QP's allocation stays live until the second solve frees it.
+    c.step(&meas[0], 0.01).unwrap();
+    let (before, live_before, solves_before) = (allocs(), live(), solves(&c));
+    for m in &meas[1..] {
+        std::hint::black_box(c.step(m, 0.01).unwrap());
+    }
+    saved.clear();
+    c.save(&mut saved);
+    c.restore(&saved).unwrap();
+    let _ = c.step(
+        &Measurement {
+            x: f64::NAN,
+            ..meas[0]
+        },
+        0.01,
+    );
+    let (n, qps) = (allocs() - before, solves(&c) - solves_before);
+    assert_eq!(qps, meas.len() - 1);
+    assert_eq!(n, qps, "{n} allocations in {qps} MPC steps");
+    assert_eq!(live(), live_before, "memory in use grew");
 }

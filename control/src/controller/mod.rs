@@ -249,6 +249,7 @@ impl PathController {
             kappa: proj.kappa,
             feedforward: &ff,
             dt,
+            profile: &self.profile,
         };
         let delta_fb = self.lateral.feedback(&ctx);
         let steer = self.limits.command(ff.delta_ffw, delta_fb, meas.vx);

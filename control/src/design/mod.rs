@@ -9,6 +9,7 @@
 //! | 2 | LMI-scheduled state feedback (eq. 36) | [`design_model`]: Cf, Cr ± `C_unc`, m = `m_nom`, Iz = `Iz_nom` fixed |
 //! | 3 | LQR, scheduled over speed | the nominal point (`m_nom`, `Iz_nom`, `Cf0`, `Cr0`) and the `lqr_*` weights |
 //! | 4 | Stanley | `k_stanley`, `k_soft`, `k_yaw`, `lf` |
+//! | 5 | LTV MPC (QP per sample) | the nominal point, `steer_tau`, `steer_delay`, `steer_rate_max`, the limits and the `mpc_*` parameters ([`MpcLaw::design`]: model and terminal-cost table, solver) |
 //!
 //! The longitudinal law, the feedforward, the limits and the speed profile need no design; the
 //! controller reads them off the parameters ([`PathController::new`]).
@@ -24,6 +25,7 @@ use std::fmt;
 use crate::controller::PathController;
 use crate::lateral::LateralLaw;
 use crate::lateral::lqr::{LqrError, LqrSchedule};
+use crate::lateral::mpc::{MpcError, MpcLaw, QpForm};
 use crate::lateral::scheduling::ScheduledGains;
 use crate::lateral::stanley::Stanley;
 use crate::lmi::{DesignModel, Formulation, SynthesisError, SynthesisOptions, SynthesisResult};
@@ -61,6 +63,8 @@ pub enum DesignError {
     },
     /// The LQR design failed.
     Lqr(LqrError),
+    /// The MPC design failed (controller 5).
+    Mpc(MpcError),
     /// Given gains are not finite or not scheduled over the parameters' speed range.
     BadGains {
         /// What is wrong.
@@ -76,6 +80,7 @@ impl fmt::Display for DesignError {
                 write!(f, "LMI synthesis for controller {controller}: {error}")
             }
             DesignError::Lqr(e) => write!(f, "{e}"),
+            DesignError::Mpc(e) => write!(f, "{e}"),
             DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
         }
     }
@@ -209,6 +214,12 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
                 k_yaw: params.k_yaw,
                 lf: params.lf,
             }),
+            None,
+        ),
+        ControllerKind::Mpc => (
+            LateralLaw::Mpc(Box::new(
+                MpcLaw::design(&params, QpForm::default()).map_err(DesignError::Mpc)?,
+            )),
             None,
         ),
     };

@@ -124,6 +124,7 @@ fn laws_per_controller() {
         (2, "LmiScheduled"),
         (3, "Lqr"),
         (4, "Stanley"),
+        (5, "Mpc"),
     ] {
         let c = from_gains(ControllerParams { controller: k, ..d }, straight(), gains()).unwrap();
         let name = match c.lateral() {
@@ -136,6 +137,7 @@ fn laws_per_controller() {
                 assert_eq!((s.k, s.k_soft, s.k_yaw, s.lf), (1.0, 1.0, 0.05, 1.06));
                 "Stanley"
             }
+            LateralLaw::Mpc(_) => "Mpc",
         };
         assert_eq!(name, want, "controller {k}");
     }

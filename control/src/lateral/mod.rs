@@ -7,7 +7,9 @@
 //!   δ_fb = Σ h_i(vx) K_i x (eq. 18–19, 22, 36, [`scheduling`]) with vertex gains from the robust
 //!   LMI synthesis ([`crate::lmi`]);
 //! - [`LateralLaw::Lqr`] (controller 3): LQR on the same error model ([`lqr`]);
-//! - [`LateralLaw::Stanley`] (controller 4): the Stanley steering law ([`stanley`]).
+//! - [`LateralLaw::Stanley`] (controller 4): the Stanley steering law ([`stanley`]);
+//! - [`LateralLaw::Mpc`] (controller 5): linear time-varying MPC with the steering actuator
+//!   ([`mpc`]), which has internal state (saved after the common part).
 //!
 //! A law is designed before the controller is built ([`crate::design`]). At each sample the
 //! controller hands it a [`LateralContext`] (errors, measurement, path and s for a preview, the
@@ -15,20 +17,24 @@
 //! the law's own state); after the limits it tells the law the command actually applied
 //! ([`LateralLaw::applied`]). A law's internal state is saved and restored with the controller's
 //! ([`LateralLaw::save_state`], [`LateralLaw::restore_state`]): it is appended after the
-//! [`crate::controller::STATE_LEN`] values every controller writes. Today's laws are stateless,
-//! so their state is empty and the saved layout is the same for all four controllers.
+//! [`crate::controller::STATE_LEN`] values every controller writes. The laws of controllers 1–4
+//! are stateless (empty state); the MPC's state is its command history, actuator estimate and
+//! previous plan ([`mpc`]).
 
 pub mod feedforward;
 pub mod limits;
 pub mod lqr;
+pub mod mpc;
 pub mod scheduling;
 pub mod stanley;
 
 use feedforward::FeedforwardOutput;
 use lqr::LqrSchedule;
+use mpc::MpcLaw;
 use scheduling::ScheduledGains;
 use stanley::Stanley;
 
+use crate::longitudinal::speed_profile::SpeedProfile;
 use crate::model::error_model::NX;
 use crate::path::Path;
 use crate::signals::Measurement;
@@ -52,6 +58,8 @@ pub struct LateralContext<'a> {
     pub feedforward: &'a FeedforwardOutput,
     /// Sample time \[s\].
     pub dt: f64,
+    /// The safe speed profile (the speeds along a prediction horizon).
+    pub profile: &'a SpeedProfile,
 }
 
 impl LateralContext<'_> {
@@ -72,6 +80,8 @@ pub enum LateralLaw {
     Lqr(LqrSchedule),
     /// Stanley steering law (controller 4).
     Stanley(Stanley),
+    /// Linear time-varying MPC (controller 5).
+    Mpc(Box<MpcLaw>),
 }
 
 impl LateralLaw {
@@ -83,13 +93,15 @@ impl LateralLaw {
             LateralLaw::Stanley(s) => {
                 s.feedback(ctx.e_y, ctx.e_psi, ctx.meas.vx, ctx.meas.r, ctx.kappa)
             }
+            LateralLaw::Mpc(m) => m.feedback(ctx, ctx.profile),
         }
     }
 
     /// Told the steering command actually applied this sample, δ_cmd after the limits \[rad\].
-    pub fn applied(&mut self, _ctx: &LateralContext<'_>, _delta_cmd: f64) {
+    pub fn applied(&mut self, ctx: &LateralContext<'_>, delta_cmd: f64) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.applied(ctx, delta_cmd),
         }
     }
 
@@ -97,13 +109,15 @@ impl LateralLaw {
     pub fn state_len(&self) -> usize {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => 0,
+            LateralLaw::Mpc(m) => m.state_len(),
         }
     }
 
     /// Append the internal state ([`LateralLaw::state_len`] values) to `out`.
-    pub fn save_state(&self, _out: &mut Vec<f64>) {
+    pub fn save_state(&self, out: &mut Vec<f64>) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.save_state(out),
         }
     }
 
@@ -114,6 +128,7 @@ impl LateralLaw {
         debug_assert_eq!(data.len(), self.state_len());
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => Ok(()),
+            LateralLaw::Mpc(m) => m.restore_state(data),
         }
     }
 
@@ -121,6 +136,7 @@ impl LateralLaw {
     pub fn reset(&mut self) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.reset(),
         }
     }
 }

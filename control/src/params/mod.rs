@@ -10,6 +10,8 @@
 mod groups;
 mod validate;
 
+pub use validate::MPC_RANGES;
+
 use std::fmt;
 
 /// Which controller `PathController` runs (`controller` parameter).
@@ -25,6 +27,9 @@ pub enum ControllerKind {
     Lqr = 3,
     /// 4: Stanley steering law + feedforward.
     Stanley = 4,
+    /// 5: linear time-varying MPC on the error model with the steering actuator (QP per sample)
+    /// + the RBF-SMC speed loop ([`crate::lateral::mpc`]).
+    Mpc = 5,
 }
 
 impl ControllerKind {
@@ -35,6 +40,7 @@ impl ControllerKind {
             2 => Some(Self::Comparison),
             3 => Some(Self::Lqr),
             4 => Some(Self::Stanley),
+            5 => Some(Self::Mpc),
             _ => None,
         }
     }
@@ -72,8 +78,8 @@ impl std::error::Error for ParamError {}
 /// Controller parameters (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControllerParams {
-    /// `controller`: 1 integrated (paper), 2 comparison (paper eq. 58), 3 LQR, 4 Stanley.
-    /// Default 1.
+    /// `controller`: 1 integrated (paper), 2 comparison (paper eq. 58), 3 LQR, 4 Stanley,
+    /// 5 MPC. Default 1.
     pub controller: i32,
     /// `v_cruise`: desired speed where curvature allows \[m/s\]. Default 25 (paper Sect. 4.1 DLC).
     pub v_cruise: f64,
@@ -209,6 +215,31 @@ pub struct ControllerParams {
     /// `steer_rate_max`: road-wheel steering-rate limit the controller is told about \[rad/s\].
     /// Default 0.5236 (30°/s) = the plant's `steer_rate_max`.
     pub steer_rate_max: f64,
+    /// `mpc_q_ey`: MPC weight on e_y² per prediction step \[1/m²\]. Default 400 = 1/(0.05 m)²
+    /// (Bryson's rule, tolerance 0.05 m; see [`crate::lateral::mpc`]).
+    pub mpc_q_ey: f64,
+    /// `mpc_q_epsi`: MPC weight on (Δψ − Δψ_ref)² per step \[1/rad²\]. Default 1/(0.5°)² ≈ 13131
+    /// (Bryson, tolerance 0.5°).
+    pub mpc_q_epsi: f64,
+    /// `mpc_r`: MPC weight on (u − u_ref)² per step \[1/rad²\]. Default 400 = 1/(0.05 rad)²
+    /// (Bryson, tolerance 0.05 rad).
+    pub mpc_r: f64,
+    /// `mpc_r_rate`: MPC weight on the planned steering rate ((u_k − u_{k−1})/dt_p)² per step
+    /// \[s²/rad²\]. Default 1/(30°/s)² ≈ 3.648 (Bryson, tolerance = the actuator's rate limit).
+    pub mpc_r_rate: f64,
+    /// `mpc_horizon`: prediction horizon N \[steps\] (a whole number). Default 40 (2 s at
+    /// `mpc_dt` = 0.05 s).
+    pub mpc_horizon: f64,
+    /// `mpc_dt`: prediction step dt_p \[s\]. Default 0.05 (= the default dead time, half the
+    /// lag).
+    pub mpc_dt: f64,
+    /// `mpc_max_iter`: interior-point iteration budget of one QP (a whole number). Default 50;
+    /// a QP not solved within it gives the fallback command.
+    pub mpc_max_iter: f64,
+    /// `mpc_time_limit`: wall-clock budget of one QP \[s\]; 0 = none. Default 0: a simulation's
+    /// result must not depend on the machine's load; a real-time target sets it (e.g. to the
+    /// sample time).
+    pub mpc_time_limit: f64,
 }
 
 impl Default for ControllerParams {
@@ -267,9 +298,22 @@ impl Default for ControllerParams {
             k_yaw: 0.05,
             steer_tau: 0.1,
             steer_delay: 0.05,
-            steer_rate_max: 0.5236,
+            steer_rate_max: 30f64.to_radians(),
+            mpc_q_ey: bryson(0.05),
+            mpc_q_epsi: bryson(0.5f64.to_radians()),
+            mpc_r: bryson(0.05),
+            mpc_r_rate: bryson(30f64.to_radians()),
+            mpc_horizon: 40.0,
+            mpc_dt: 0.05,
+            mpc_max_iter: 50.0,
+            mpc_time_limit: 0.0,
         }
     }
+}
+
+/// Bryson's rule: the weight 1/x_max² of a quantity whose largest acceptable value is `x_max`.
+pub fn bryson(x_max: f64) -> f64 {
+    1.0 / (x_max * x_max)
 }
 
 impl ControllerParams {
@@ -332,6 +376,14 @@ impl ControllerParams {
             "steer_tau" => self.steer_tau = value,
             "steer_delay" => self.steer_delay = value,
             "steer_rate_max" => self.steer_rate_max = value,
+            "mpc_q_ey" => self.mpc_q_ey = value,
+            "mpc_q_epsi" => self.mpc_q_epsi = value,
+            "mpc_r" => self.mpc_r = value,
+            "mpc_r_rate" => self.mpc_r_rate = value,
+            "mpc_horizon" => self.mpc_horizon = value,
+            "mpc_dt" => self.mpc_dt = value,
+            "mpc_max_iter" => self.mpc_max_iter = value,
+            "mpc_time_limit" => self.mpc_time_limit = value,
             _ => return false,
         }
         true

@@ -25,7 +25,7 @@ impl ControllerParams {
             "controller",
             p.controller as f64,
             p.kind().is_some(),
-            "must be 1, 2, 3 or 4",
+            "must be 1, 2, 3, 4 or 5",
         )?;
         check(
             "v_cruise",
@@ -164,6 +164,7 @@ impl ControllerParams {
                 &format!("must be in [{lo}, {hi}]"),
             )?;
         }
+        p.validate_mpc()?;
         for (n, v) in [("lqr_q_ey", p.lqr_q_ey), ("lqr_q_epsi", p.lqr_q_epsi)] {
             check(
                 n,
@@ -171,6 +172,50 @@ impl ControllerParams {
                 v > 0.0,
                 "must be > 0 (the LQR needs e_y and Δψ weighted to be detectable)",
             )?;
+        }
+        Ok(())
+    }
+}
+
+/// The MPC's parameters (controller 5) with their declared ranges (the FMU declares the same
+/// bounds); `mpc_horizon` and `mpc_max_iter` must also be whole numbers.
+pub const MPC_RANGES: [(&str, f64, f64); 8] = [
+    ("mpc_q_ey", 1e-6, 1e9),
+    ("mpc_q_epsi", 0.0, 1e9),
+    ("mpc_r", 1e-6, 1e9),
+    ("mpc_r_rate", 0.0, 1e9),
+    ("mpc_horizon", 1.0, 200.0),
+    ("mpc_dt", 0.005, 0.5),
+    ("mpc_max_iter", 1.0, 1000.0),
+    ("mpc_time_limit", 0.0, 10.0),
+];
+
+impl ControllerParams {
+    fn validate_mpc(&self) -> Result<(), ParamError> {
+        let p = self;
+        let values = [
+            p.mpc_q_ey,
+            p.mpc_q_epsi,
+            p.mpc_r,
+            p.mpc_r_rate,
+            p.mpc_horizon,
+            p.mpc_dt,
+            p.mpc_max_iter,
+            p.mpc_time_limit,
+        ];
+        for ((n, lo, hi), v) in MPC_RANGES.into_iter().zip(values) {
+            check(
+                n,
+                v,
+                (lo..=hi).contains(&v),
+                &format!("must be in [{lo}, {hi}]"),
+            )?;
+        }
+        for (n, v) in [
+            ("mpc_horizon", p.mpc_horizon),
+            ("mpc_max_iter", p.mpc_max_iter),
+        ] {
+            check(n, v, v.fract() == 0.0, "must be a whole number")?;
         }
         Ok(())
     }

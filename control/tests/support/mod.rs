@@ -17,7 +17,7 @@ pub const TEST_GAINS: ScheduledGains = ScheduledGains {
     k: [[-0.05, -0.6, -0.01, -0.05]; 4],
 };
 
-/// Controller `kind` (1..=4, FMU defaults otherwise) on the `dlc` path with [`TEST_GAINS`], and
+/// Controller `kind` (1..=5, FMU defaults otherwise) on the `dlc` path with [`TEST_GAINS`], and
 /// `n` measurements 0.25 m apart from s = 50 m on: 0.1 m left of the path, 0.01 rad heading
 /// error, vx = 24.8 m/s, vy = 0.1 m/s, r = 0.05 rad/s.
 pub fn dlc_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {

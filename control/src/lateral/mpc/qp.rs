@@ -1,0 +1,285 @@
+//! The MPC's QP solver: clarabel's interior-point method on a solver built once at design time,
+//! each sample's data written with clarabel's data-update functions (`update_P`, `update_q`,
+//! `update_A`, `update_b`: values only, the sparsity patterns and the equilibration of the
+//! design-time data are kept; presolve and zero dropping are off so that updates are accepted).
+//!
+//! Budget per sample: `mpc_max_iter` iterations and, if `mpc_time_limit` > 0, a wall-clock limit.
+//! Anything but `Solved`/`AlmostSolved` with finite values, or data that is not finite, is a
+//! failure ([`QpFailure`]) which the law turns into its fallback command.
+//!
+//! Allocation: the update functions and the solve work in the solver's own storage. Measured with
+//! the counting allocator of `tests/alloc_free.rs`: each `solve` of clarabel 0.11.1 makes exactly
+//! one heap allocation (about 400 bytes), which the next solve frees: clarabel's internal timers
+//! keep a map per timed section, and the per-solve reset drops the nested one. Nothing in
+//! clarabel's API avoids it; the test pins that count (one per QP, no growth).
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
+    ZeroConeT,
+};
+
+use super::horizon::{Horizon, Weights};
+use super::{condensed, sparse};
+
+/// How the QP is posed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum QpForm {
+    /// States eliminated: N variables, dense P, constant A ([`condensed`]).
+    #[default]
+    Condensed,
+    /// States kept: 6N variables, dynamics as equality rows ([`sparse`]).
+    Sparse,
+}
+
+/// Why a sample's QP gave no usable plan.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum QpFailure {
+    /// The problem data are not finite (nothing was solved).
+    NonFiniteData,
+    /// clarabel refused the data update (a dimension mismatch: a bug).
+    UpdateRejected,
+    /// clarabel stopped with this status (iteration or time budget, numerical trouble, …).
+    Status(SolverStatus),
+    /// Solved, but the plan is not finite.
+    NonFiniteSolution,
+}
+
+impl std::fmt::Display for QpFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            QpFailure::NonFiniteData => write!(f, "QP data not finite"),
+            QpFailure::UpdateRejected => write!(f, "QP data update rejected"),
+            QpFailure::Status(s) => write!(f, "QP solver status {s:?}"),
+            QpFailure::NonFiniteSolution => write!(f, "QP solution not finite"),
+        }
+    }
+}
+
+/// Solver budget.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Budget {
+    /// Interior-point iterations.
+    pub max_iter: u32,
+    /// Wall-clock limit \[s\]; 0 = none.
+    pub time_limit: f64,
+}
+
+/// The design-time problem the solver was built from (kept to rebuild it for a clone).
+#[derive(Clone)]
+struct Template {
+    p: CscMatrix<f64>,
+    q: Vec<f64>,
+    a: CscMatrix<f64>,
+    b: Vec<f64>,
+    cones: Vec<SupportedConeT<f64>>,
+    settings: DefaultSettings<f64>,
+}
+
+impl Template {
+    fn solver(&self) -> DefaultSolver<f64> {
+        DefaultSolver::new(
+            &self.p,
+            &self.q,
+            &self.a,
+            &self.b,
+            &self.cones,
+            self.settings.clone(),
+        )
+        .expect("the template's dimensions were checked when it was built")
+    }
+}
+
+/// A solver built once plus the buffers of one sample's data.
+pub struct Qp {
+    form: QpForm,
+    n: usize,
+    template: Template,
+    solver: DefaultSolver<f64>,
+    buffers: Buffers,
+    scratch: condensed::Scratch,
+    /// Iterations of the last solve.
+    pub iterations: u32,
+}
+
+impl Clone for Qp {
+    fn clone(&self) -> Self {
+        Qp {
+            form: self.form,
+            n: self.n,
+            template: self.template.clone(),
+            solver: self.template.solver(),
+            buffers: self.buffers.clone(),
+            scratch: self.scratch.clone(),
+            iterations: self.iterations,
+        }
+    }
+}
+
+impl std::fmt::Debug for Qp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Qp")
+            .field("form", &self.form)
+            .field("n", &self.n)
+            .field("variables", &self.buffers.q.len())
+            .field("rows", &self.buffers.b.len())
+            .finish()
+    }
+}
+
+fn csc(rows: usize, cols: Vec<Vec<(usize, f64)>>) -> CscMatrix<f64> {
+    let mut colptr = vec![0];
+    let (mut rowval, mut nzval) = (Vec::new(), Vec::new());
+    for c in &cols {
+        for &(r, v) in c {
+            rowval.push(r);
+            nzval.push(v);
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(rows, cols.len(), colptr, rowval, nzval)
+}
+
+/// Columns of (row, value) from a visitor `visit(f)` calling `f(column, row, value)`.
+fn columns(
+    ncols: usize,
+    visit: impl FnOnce(&mut dyn FnMut(usize, usize, f64)),
+) -> Vec<Vec<(usize, f64)>> {
+    let mut cols = vec![Vec::new(); ncols];
+    visit(&mut |c, r, v| cols[c].push((r, v)));
+    cols
+}
+
+impl Qp {
+    /// Build the solver for horizon `hz.n` in `form`, with `hz` as the representative data that
+    /// fix clarabel's equilibration.
+    pub fn new(form: QpForm, hz: &Horizon, w: &Weights, budget: Budget) -> Self {
+        let n = hz.n;
+        let (nv, m) = match form {
+            QpForm::Condensed => (n, condensed::rows(n)),
+            QpForm::Sparse => (sparse::vars(n), sparse::rows(n)),
+        };
+        let (p_cols, a_cols, cones) = match form {
+            QpForm::Condensed => {
+                let p = condensed::p_pattern(n)
+                    .into_iter()
+                    .map(|c| c.into_iter().map(|r| (r, 0.0)).collect())
+                    .collect();
+                (p, condensed::a_matrix(n), vec![NonnegativeConeT(m)])
+            }
+            QpForm::Sparse => (
+                columns(nv, |f| sparse::visit_p(hz, w, f)),
+                columns(nv, |f| sparse::visit_a(hz, f)),
+                vec![ZeroConeT(sparse::eq_rows(n)), NonnegativeConeT(4 * n)],
+            ),
+        };
+        let p = csc(nv, p_cols);
+        let a = csc(m, a_cols);
+        let settings = DefaultSettings {
+            max_iter: budget.max_iter,
+            time_limit: if budget.time_limit > 0.0 {
+                budget.time_limit
+            } else {
+                f64::INFINITY
+            },
+            verbose: false,
+            presolve_enable: false,
+            input_sparse_dropzeros: false,
+            ..DefaultSettings::default()
+        };
+        let mut scratch = condensed::Scratch::new(n);
+        let mut buffers = Buffers {
+            p: p.nzval.clone(),
+            q: vec![0.0; nv],
+            a: a.nzval.clone(),
+            b: vec![0.0; m],
+        };
+        buffers.fill(form, hz, w, &mut scratch);
+        // The representative data are the template, so that clarabel's equilibration is
+        // computed on realistic magnitudes.
+        let mut template = Template {
+            p,
+            q: buffers.q.clone(),
+            a,
+            b: buffers.b.clone(),
+            cones,
+            settings,
+        };
+        template.p.nzval.copy_from_slice(&buffers.p);
+        template.a.nzval.copy_from_slice(&buffers.a);
+        Qp {
+            form,
+            n,
+            solver: template.solver(),
+            template,
+            buffers,
+            scratch,
+            iterations: 0,
+        }
+    }
+
+    /// The form.
+    pub fn form(&self) -> QpForm {
+        self.form
+    }
+
+    /// Number of decision variables.
+    pub fn variables(&self) -> usize {
+        self.buffers.q.len()
+    }
+
+    /// Solve for `hz`; on success the optimal inputs u_0 … u_{N−1} are written to `plan`.
+    pub fn solve(&mut self, hz: &Horizon, w: &Weights, plan: &mut [f64]) -> Result<(), QpFailure> {
+        self.iterations = 0;
+        let d = &mut self.buffers;
+        d.fill(self.form, hz, w, &mut self.scratch);
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&d.p) && finite(&d.q) && finite(&d.a) && finite(&d.b)) {
+            return Err(QpFailure::NonFiniteData);
+        }
+        let s = &mut self.solver;
+        let updated = s
+            .update_P(&d.p)
+            .and_then(|_| s.update_q(&d.q))
+            .and_then(|_| match self.form {
+                QpForm::Condensed => Ok(()),
+                QpForm::Sparse => s.update_A(&d.a),
+            })
+            .and_then(|_| s.update_b(&d.b));
+        if updated.is_err() {
+            return Err(QpFailure::UpdateRejected);
+        }
+        s.solve();
+        self.iterations = s.solution.iterations;
+        match s.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+            other => return Err(QpFailure::Status(other)),
+        }
+        let u = &s.solution.x[..self.n];
+        if !finite(u) {
+            return Err(QpFailure::NonFiniteSolution);
+        }
+        plan.copy_from_slice(u);
+        Ok(())
+    }
+}
+
+/// The values of one sample's QP data (P and A in their patterns' order).
+#[derive(Debug, Clone, PartialEq)]
+struct Buffers {
+    p: Vec<f64>,
+    q: Vec<f64>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl Buffers {
+    fn fill(&mut self, form: QpForm, hz: &Horizon, w: &Weights, sc: &mut condensed::Scratch) {
+        match form {
+            QpForm::Condensed => condensed::fill(hz, w, sc, &mut self.p, &mut self.q, &mut self.b),
+            QpForm::Sparse => {
+                sparse::fill(hz, w, &mut self.p, &mut self.q, &mut self.a, &mut self.b)
+            }
+        }
+    }
+}
