@@ -465,7 +465,91 @@ pub const REAL_PARAMETERS: &[RealParam] = &[
         10.0,
         "Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant's)"
     ),
+    p!(
+        "mpc_q_ey",
+        mpc_q_ey,
+        "1",
+        1.0e-6,
+        1.0e9,
+        "MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson's rule)"
+    ),
+    p!(
+        "mpc_q_epsi",
+        mpc_q_epsi,
+        "1",
+        0.0,
+        1.0e9,
+        "MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2"
+    ),
+    p!(
+        "mpc_r",
+        mpc_r,
+        "1",
+        1.0e-6,
+        1.0e9,
+        "MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2"
+    ),
+    p!(
+        "mpc_r_rate",
+        mpc_r_rate,
+        "1",
+        0.0,
+        1.0e9,
+        "MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2"
+    ),
+    p!(
+        "mpc_horizon",
+        mpc_horizon,
+        "1",
+        1.0,
+        200.0,
+        "MPC prediction horizon N in steps of mpc_dt (a whole number)"
+    ),
+    p!(
+        "mpc_dt",
+        mpc_dt,
+        "s",
+        0.005,
+        0.5,
+        "MPC prediction step (exact zero-order-hold discretisation per speed)"
+    ),
+    p!(
+        "mpc_max_iter",
+        mpc_max_iter,
+        "1",
+        1.0,
+        1000.0,
+        "MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command"
+    ),
+    p!(
+        "mpc_time_limit",
+        mpc_time_limit,
+        "s",
+        0.0,
+        10.0,
+        "MPC wall-clock budget per QP, 0 = none (a simulation's result then does not depend on the machine's load)"
+    ),
 ];
+
+/// Real outputs declared after the Real parameters (added after the parameter table; the value
+/// references before them stay): name, unit, description.
+pub const LATE_OUTPUTS: &[(&str, &str, &str)] = &[
+    (
+        "mpc_fallbacks",
+        "1",
+        "MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4",
+    ),
+    (
+        "mpc_iterations",
+        "1",
+        "MPC (controller 5): interior-point iterations of this sample's QP; 0 for controllers 1-4",
+    ),
+];
+
+/// Value reference of the i-th of [`LATE_OUTPUTS`].
+pub fn late_output_vr(i: usize) -> u32 {
+    real_param_vr(REAL_PARAMETERS.len() + i)
+}
 
 /// Value reference of the i-th Real parameter.
 pub fn real_param_vr(i: usize) -> u32 {
@@ -503,7 +587,7 @@ pub fn declare(v: CtrlVar) -> Variable {
         Sliding => Variable::output("S", "m/s", "Sliding variable S = e_x + xi * int(e_x) (eq. 44)"),
         IntEx => Variable::output("int_ex", "m", "Integral of the speed error (anti-windup clamped)"),
         PathEnd => Variable::output_boolean("path_end", "The vehicle has reached the end of the path (the next doStep returns fmi2Discard with fmi2Terminated = true)"),
-        Controller => Variable::parameter_integer("controller", d.controller, "1 = the paper's integrated controller (robust LMI + RBF-SMC), 2 = the paper's controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward").range(1.0, 4.0),
+        Controller => Variable::parameter_integer("controller", d.controller, "1 = the paper's integrated controller (robust LMI + RBF-SMC), 2 = the paper's controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward, 5 = linear time-varying MPC of the steering (QP per sample, curvature preview, steering actuator model) + the RBF-SMC speed loop").range(1.0, 5.0),
         PathSpec => Variable::parameter_string("path", "dlc", "Reference path: 'dlc' (double lane change), 'ramp' (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU's resources, then the working directory)"),
         Formulation => Variable::parameter_integer("formulation", 1, "LMI formulation: 1 = exact vertex LMIs (errata 11), 2 = the paper's Theorem 1 as printed (eq. 28; infeasible for the paper's uncertainty set, errata 10)").range(1.0, 2.0),
         Smc2Literal => Variable::parameter_boolean("smc2_literal", d.smc2_literal, "Controller 2 uses eq. 58 literally (eta, k_s in N) instead of the fair reading scaled by m_nom (errata 21)"),
@@ -536,6 +620,9 @@ pub fn variables() -> Vec<Variable> {
         vars.push(
             Variable::parameter(rp.name, start, rp.unit, rp.description).range(rp.min, rp.max),
         );
+    }
+    for (name, unit, description) in LATE_OUTPUTS {
+        vars.push(Variable::output(name, unit, description));
     }
     vars
 }

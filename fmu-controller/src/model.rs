@@ -8,13 +8,19 @@
 //! - `fmi2DoStep(t, h)`: one control sample from the inputs at t (sample-and-hold: the outputs
 //!   are the commands for [t, t + h]). After the step that reaches the path end, the next
 //!   `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
-//! - FMU state: the controller's internal state (∫e_x, RBF weights, τ̂, last s, …); a restore
+//! - Controller 5 (MPC): a sample whose QP fails uses the law's fallback command; the count is
+//!   the output `mpc_fallbacks` and a warning is logged at most once per 100 samples.
+//! - FMU state: the controller's internal state (∫e_x, RBF weights, τ̂, last s, …, and the MPC's
+//!   command history, actuator estimate and previous plan); a restore
 //!   rebuilds the controller from the snapshot's parameters and its calculated gains
 //!   (`control::design::from_gains`, no new synthesis), so a restored instance continues
 //!   bit-identically.
 
-use crate::declaration::{CtrlVar, DEFAULT_STEP_SIZE, REAL_PARAMETERS, model_info, real_param_vr};
+use crate::declaration::{
+    CtrlVar, DEFAULT_STEP_SIZE, REAL_PARAMETERS, late_output_vr, model_info, real_param_vr,
+};
 use control::design::{self, DesignOptions};
+use control::lateral::LateralLaw;
 use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::lmi::{Formulation, SynthesisResult};
 use control::params::ControllerParams;
@@ -90,6 +96,24 @@ fn write_command(v: &mut Values, c: &Command) {
         v.set_real(h, x);
     }
     v.set_boolean(PathEnd, c.path_end_reached);
+}
+
+/// The MPC's outputs (`mpc_fallbacks`, `mpc_iterations`; 0 for controllers 1–4) and its
+/// fallback warning, which the law raises at most once per `control::lateral::mpc::WARN_EVERY`
+/// samples so that a long failure does not flood the log.
+fn write_mpc(v: &mut Values, ctrl: &PathController, ctx: &Context<'_>) {
+    let (fallbacks, iterations) = match ctrl.lateral() {
+        LateralLaw::Mpc(m) => {
+            if let Some(w) = m.warning() {
+                ctx.logger.warning(&w.to_string());
+            }
+            let st = m.stats();
+            (st.fallbacks as f64, f64::from(st.iterations))
+        }
+        _ => (0.0, 0.0),
+    };
+    v.set_real(late_output_vr(0), fallbacks);
+    v.set_real(late_output_vr(1), iterations);
 }
 
 fn write_synthesis(v: &mut Values, r: &SynthesisResult) {
@@ -190,7 +214,7 @@ impl CoSimModel for ControllerModel {
         values: &mut Values,
         _t: f64,
         h: f64,
-        _ctx: &Context<'_>,
+        ctx: &Context<'_>,
     ) -> Result<(), ModelError> {
         let ctrl = self
             .ctrl
@@ -206,6 +230,7 @@ impl CoSimModel for ControllerModel {
             .step(&measurement(values), h)
             .map_err(|e| ModelError::discard(e.to_string()))?;
         write_command(values, &c);
+        write_mpc(values, ctrl, ctx);
         Ok(())
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{ab84a596-b60b-d198-ab87-e015d93bdf90}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{6b2cb4ad-62a1-593d-ab29-d80ef3aea99d}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -148,8 +148,8 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="controller" valueReference="24" description="1 = the paper&apos;s integrated controller (robust LMI + RBF-SMC), 2 = the paper&apos;s controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="1"/>
+    <ScalarVariable name="controller" valueReference="24" description="1 = the paper&apos;s integrated controller (robust LMI + RBF-SMC), 2 = the paper&apos;s controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward, 5 = linear time-varying MPC of the steering (QP per sample, curvature preview, steering actuator model) + the RBF-SMC speed loop" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="path" valueReference="25" description="Reference path: &apos;dlc&apos; (double lane change), &apos;ramp&apos; (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU&apos;s resources, then the working directory)" causality="parameter" variability="fixed" initial="exact">
@@ -457,7 +457,47 @@
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.01" max="10" start="0.5236"/>
+      <Real unit="rad/s" min="0.01" max="10" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="mpc_q_ey" valueReference="102" description="MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="mpc_q_epsi" valueReference="103" description="MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000" start="13131.225400046977"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="mpc_r" valueReference="104" description="MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="mpc_r_rate" valueReference="105" description="MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000" start="3.6475626111241604"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="mpc_horizon" valueReference="106" description="MPC prediction horizon N in steps of mpc_dt (a whole number)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="200" start="40"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="mpc_dt" valueReference="107" description="MPC prediction step (exact zero-order-hold discretisation per speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="mpc_max_iter" valueReference="108" description="MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="1000" start="50"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="mpc_time_limit" valueReference="109" description="MPC wall-clock budget per QP, 0 = none (a simulation&apos;s result then does not depend on the machine&apos;s load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="mpc_fallbacks" valueReference="110" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="mpc_iterations" valueReference="111" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -480,6 +520,8 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -522,6 +564,8 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
