@@ -185,6 +185,11 @@ impl Qp {
             verbose: false,
             presolve_enable: false,
             input_sparse_dropzeros: false,
+            // Iterative refinement of the KKT solves costs a third of the solve time here
+            // (measured with the controller benchmark) and changes the plans by less than the
+            // solver's tolerance (the LQ and condensed/sparse comparisons of tests/mpc.rs are the
+            // same with and without it).
+            iterative_refinement_enable: false,
             ..DefaultSettings::default()
         };
         let mut scratch = condensed::Scratch::new(n);
