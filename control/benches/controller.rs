@@ -1,6 +1,10 @@
-//! Controller doStep time (target ≤ 2 µs, issue 4): one `PathController::step` on the `dlc` path
-//! with a vehicle moving along it, for each controller kind. Controllers 1 and 2 use fixed test
-//! gains (the synthesis is benchmarked in `synthesis.rs`; gains do not change the step's cost).
+//! Controller doStep time (target ≤ 2 µs for controllers 1–4, issue 4; ≤ 200 µs for the MPC of
+//! controller 5, issue 10): one `PathController::step` on the `dlc` path with a vehicle moving
+//! along it, for each controller kind, and controller 5 with its QP in the sparse form too.
+//! Controllers 1 and 2 use fixed test gains (the synthesis is benchmarked in `synthesis.rs`; gains
+//! do not change the step's cost). After criterion's figures, a table of controller 5's single
+//! steps timed one by one (min, median, p99, max over 20 passes along the path): the QP's
+//! iteration count varies from sample to sample, so its distribution matters.
 
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
@@ -8,17 +12,60 @@
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
+use control::lateral::LateralLaw;
+use control::lateral::mpc::{MpcLaw, QpForm};
+use control::{ControllerParams, Measurement, PathController};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
 
+/// Controller 5 with its QP posed in `form`, and the measurements of [`support::dlc_setup`].
+fn mpc_setup(form: QpForm) -> (PathController, Vec<Measurement>) {
+    let (ctrl, meas) = support::dlc_setup(5, 1000);
+    let p = ControllerParams {
+        controller: 5,
+        ..ControllerParams::default()
+    };
+    let law = MpcLaw::design(&p, form).unwrap();
+    let ctrl = PathController::new(p, ctrl.path().clone(), LateralLaw::Mpc(Box::new(law))).unwrap();
+    (ctrl, meas)
+}
+
+/// Each step of 20 passes timed alone: (min, median, p99, max) \[µs\].
+fn single_steps(ctrl: &mut PathController, meas: &[Measurement]) -> [f64; 4] {
+    let mut t = Vec::with_capacity(20 * meas.len());
+    for _ in 0..20 {
+        ctrl.reset();
+        ctrl.step(&meas[0], 0.01).unwrap();
+        for m in &meas[1..] {
+            let t0 = Instant::now();
+            black_box(ctrl.step(black_box(m), 0.01).unwrap());
+            t.push(t0.elapsed().as_secs_f64() * 1e6);
+        }
+    }
+    t.sort_by(f64::total_cmp);
+    let q = |f: f64| t[((t.len() - 1) as f64 * f).round() as usize];
+    [t[0], q(0.5), q(0.99), t[t.len() - 1]]
+}
+
 fn bench(c: &mut Criterion) {
-    for kind in 1..=4 {
-        let (mut ctrl, meas) = support::dlc_setup(kind, 1000);
+    let setups: Vec<(String, (PathController, Vec<Measurement>))> = (1..=5)
+        .map(|kind| {
+            (
+                format!("controller_{kind}_step"),
+                support::dlc_setup(kind, 1000),
+            )
+        })
+        .chain([(
+            "controller_5_sparse_step".to_string(),
+            mpc_setup(QpForm::Sparse),
+        )])
+        .collect();
+    for (name, (mut ctrl, meas)) in setups {
         // Time only the steps: the reset at the end of each pass along the path (and the first
         // step's global projection and speed-profile forward pass) are outside the timing.
-        c.bench_function(&format!("controller_{kind}_step"), |b| {
+        c.bench_function(&name, |b| {
             b.iter_custom(|iters| {
                 let mut total = Duration::ZERO;
                 let mut done = 0;
@@ -39,5 +86,16 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+fn table(_: &mut Criterion) {
+    println!("controller 5, single steps [µs]:  form       min   median    p99      max");
+    for form in [QpForm::Condensed, QpForm::Sparse] {
+        let (mut ctrl, meas) = mpc_setup(form);
+        let [lo, med, p99, hi] = single_steps(&mut ctrl, &meas);
+        println!(
+            "                                  {form:<9?} {lo:7.1} {med:7.1} {p99:7.1} {hi:8.1}"
+        );
+    }
+}
+
+criterion_group!(benches, bench, table);
 criterion_main!(benches);
