@@ -185,10 +185,10 @@ impl Qp {
             verbose: false,
             presolve_enable: false,
             input_sparse_dropzeros: false,
-            // Iterative refinement of the KKT solves costs a third of the solve time here
-            // (measured with the controller benchmark) and changes the plans by less than the
-            // solver's tolerance (the LQ and condensed/sparse comparisons of tests/mpc.rs are the
-            // same with and without it).
+            // Without iterative refinement of the KKT solves the controller benchmark's step went
+            // from 2.5 ms to 0.8 ms (docs/controller.md §2.10), and the plans change by less than
+            // the solver's tolerance (the LQ and condensed/sparse comparisons of tests/mpc.rs
+            // print the same figures with and without it).
             iterative_refinement_enable: false,
             ..DefaultSettings::default()
         };
