@@ -1,6 +1,7 @@
 //! Path-following controller maths for pathfmu (pure Rust, no C symbols).
 #![deny(unsafe_code)]
 
+pub mod aware;
 pub mod controller;
 pub mod feedforward;
 pub mod gains;
