@@ -1,0 +1,373 @@
+//! One PSD block inside the solver: its (scaled) data in *support form*, its iterate (S, Z), its
+//! Nesterov–Todd scaling and the per-block pieces of the Newton step.
+//!
+//! ## Support form of a coefficient matrix
+//! A symmetric F whose non-zeros all lie in the rows or columns of an index set J (|J| = r) is
+//! F = U Y + Yᵀ Uᵀ with U = I[:, J] and Y = F[J, :] (entries in the J × J part halved). J is a
+//! greedy vertex cover of F's non-zero pattern. For an LMI coefficient such as
+//! Q_ab ↦ A Q + Q Aᵀ (a 2-entry change of Q) r = 2 whatever n is, so
+//! * F(x) costs 2 r n per term instead of n², ⟨F, U⟩ costs r n,
+//! * G F G (the Schur complement's inner product) costs 3 r n² instead of 2 n³.
+//!
+//! ## Scaling
+//! With S = L Lᵀ and Lᵀ Z L = V Ω Vᵀ, λ = √Ω, R = L V Λ^{−½}: R⁻¹ S R⁻ᵀ = Rᵀ Z R = Λ, and
+//! W = R Rᵀ is the NT scaling point (W Z W = S). G = W⁻¹ = R⁻ᵀ R⁻¹ defines the Schur
+//! complement M_ij = Σ_k ⟨F_ki, G_k F_kj G_k⟩.
+
+use crate::dense;
+use crate::eig::EigWork;
+
+/// One coefficient matrix F = U Y + Yᵀ Uᵀ in support form.
+#[derive(Debug, Clone)]
+pub(crate) struct Term {
+    /// Variable index (`usize::MAX` for F₀).
+    pub var: usize,
+    /// The support J.
+    pub rows: Vec<usize>,
+    /// Y, r × n, row-major (row a is `y[a*n..(a+1)*n]`).
+    pub y: Vec<f64>,
+}
+
+impl Term {
+    /// Support form of the symmetric column-major n × n `f` (entries with |f| ≤ 0 ignored).
+    pub fn new(var: usize, n: usize, f: &[f64]) -> Self {
+        let nz = |i: usize, j: usize| f[i + j * n] != 0.0;
+        let mut in_j = vec![false; n];
+        // Diagonal non-zeros must be covered by their own index.
+        for (p, covered) in in_j.iter_mut().enumerate() {
+            *covered = nz(p, p);
+        }
+        // Greedy cover of the remaining off-diagonal pattern (largest uncovered degree first,
+        // ties to the smaller index: deterministic).
+        loop {
+            let degree = |p: usize, in_j: &[bool]| {
+                (0..n).filter(|&q| q != p && !in_j[q] && nz(p, q)).count()
+            };
+            let best = (0..n)
+                .filter(|&p| !in_j[p])
+                .map(|p| (degree(p, &in_j), p))
+                .filter(|(d, _)| *d > 0)
+                .max_by(|a, b| a.0.cmp(&b.0).then(b.1.cmp(&a.1)));
+            match best {
+                Some((_, p)) => in_j[p] = true,
+                None => break,
+            }
+        }
+        let rows: Vec<usize> = (0..n).filter(|&p| in_j[p]).collect();
+        let mut y = vec![0.0; rows.len() * n];
+        for (a, &p) in rows.iter().enumerate() {
+            for q in 0..n {
+                let half = if in_j[q] { 0.5 } else { 1.0 };
+                y[a * n + q] = half * f[p + q * n];
+            }
+        }
+        Self { var, rows, y }
+    }
+
+    /// Rank bound r = |J|.
+    pub fn r(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// U += β F.
+    pub fn add_to(&self, n: usize, beta: f64, u: &mut [f64]) {
+        if beta == 0.0 {
+            return;
+        }
+        for (a, &p) in self.rows.iter().enumerate() {
+            let ya = &self.y[a * n..(a + 1) * n];
+            for (q, &v) in ya.iter().enumerate() {
+                let t = beta * v;
+                u[p + q * n] += t;
+                u[q + p * n] += t;
+            }
+        }
+    }
+
+    /// ⟨F, U⟩ = tr(F U) for symmetric U.
+    pub fn inner(&self, n: usize, u: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for (a, &p) in self.rows.iter().enumerate() {
+            s += dense::dot(&self.y[a * n..(a + 1) * n], &u[p * n..(p + 1) * n]);
+        }
+        2.0 * s
+    }
+}
+
+/// A PSD block: data, iterate, scaling and work space (all allocated once).
+#[derive(Debug, Clone)]
+pub(crate) struct Block {
+    /// Size n.
+    pub n: usize,
+    /// F₀ (dense, scaled).
+    pub f0: Vec<f64>,
+    /// F₀ in support form (for G F₀ G in the Schur pass).
+    pub f0_term: Term,
+    /// The coefficient matrices F_i of the variables that appear (increasing variable index).
+    pub terms: Vec<Term>,
+    /// Primal slack S.
+    pub s: Vec<f64>,
+    /// Dual Z.
+    pub z: Vec<f64>,
+    /// NT eigenvalues λ (scaled S and Z are diag(λ)).
+    pub lam: Vec<f64>,
+    /// R (W = R Rᵀ).
+    pub r: Vec<f64>,
+    /// R⁻¹.
+    pub rinv: Vec<f64>,
+    /// G = W⁻¹ = R⁻ᵀ R⁻¹.
+    pub g: Vec<f64>,
+    /// G F₀ G.
+    pub gf0g: Vec<f64>,
+    /// Residual r_z = S − F̂(x) − F₀ τ.
+    pub rz: Vec<f64>,
+    /// G r_z G.
+    pub grzg: Vec<f64>,
+    /// X = λ \ d_s of the current right-hand side.
+    pub xc: Vec<f64>,
+    /// Y = R⁻ᵀ X R⁻¹.
+    pub yc: Vec<f64>,
+    /// Scaled step directions R⁻¹ΔS R⁻ᵀ and Rᵀ ΔZ R of the current solve.
+    pub ds: Vec<f64>,
+    /// See `ds`.
+    pub dz: Vec<f64>,
+    /// Scaled directions of the affine (predictor) step.
+    pub ds_aff: Vec<f64>,
+    /// See `ds_aff`.
+    pub dz_aff: Vec<f64>,
+    /// Unscaled ΔS (= −V of the solve).
+    pub d_s: Vec<f64>,
+    /// Scratch.
+    pub t1: Vec<f64>,
+    /// Scratch.
+    pub t2: Vec<f64>,
+    /// Scratch.
+    pub t3: Vec<f64>,
+    /// Scratch vector.
+    pub w: Vec<f64>,
+    /// Previous iterate (S, Z) for a step back.
+    pub s_prev: Vec<f64>,
+    /// See `s_prev`.
+    pub z_prev: Vec<f64>,
+}
+
+impl Block {
+    /// A block of size n with dense scaled F₀ and terms (var, dense F).
+    pub fn new(n: usize, f0: Vec<f64>, terms: Vec<(usize, Vec<f64>)>) -> Self {
+        let sq = || vec![0.0; n * n];
+        let f0_term = Term::new(usize::MAX, n, &f0);
+        let terms = terms
+            .into_iter()
+            .map(|(v, f)| Term::new(v, n, &f))
+            .filter(|t| t.r() > 0)
+            .collect();
+        Self {
+            n,
+            f0,
+            f0_term,
+            terms,
+            s: sq(),
+            z: sq(),
+            lam: vec![0.0; n],
+            r: sq(),
+            rinv: sq(),
+            g: sq(),
+            gf0g: sq(),
+            rz: sq(),
+            grzg: sq(),
+            xc: sq(),
+            yc: sq(),
+            ds: sq(),
+            dz: sq(),
+            ds_aff: sq(),
+            dz_aff: sq(),
+            d_s: sq(),
+            t1: sq(),
+            t2: sq(),
+            t3: sq(),
+            w: vec![0.0; n],
+            s_prev: sq(),
+            z_prev: sq(),
+        }
+    }
+
+    /// NT scaling of the current (S, Z); `false` if S or Z is not positive definite.
+    pub fn nt_scaling(&mut self, eig: &mut EigWork) -> bool {
+        let n = self.n;
+        let l = &mut self.t1;
+        l.copy_from_slice(&self.s);
+        if !dense::cholesky(n, l) {
+            return false;
+        }
+        // T = Lᵀ Z L (into t3), eigenvectors into r (temporarily).
+        dense::congruence_t(n, l, &self.z, &mut self.t3, &mut self.t2);
+        if !eig.decompose(n, &self.t3, &mut self.lam, Some(&mut self.g)) {
+            return false;
+        }
+        let v = &self.g;
+        for w in self.lam.iter_mut() {
+            if !(*w > 0.0 && w.is_finite()) {
+                return false;
+            }
+            *w = w.sqrt();
+        }
+        // R = L V Λ^{-1/2}.
+        dense::mul(n, l, v, &mut self.r);
+        for j in 0..n {
+            let f = 1.0 / self.lam[j].sqrt();
+            self.r[j * n..(j + 1) * n].iter_mut().for_each(|x| *x *= f);
+        }
+        // R⁻¹ = Λ^{1/2} Vᵀ L⁻¹.
+        dense::lower_inverse(n, l, &mut self.t2);
+        dense::mul_tn(n, v, &self.t2, &mut self.rinv);
+        for j in 0..n {
+            for i in 0..n {
+                self.rinv[i + j * n] *= self.lam[i].sqrt();
+            }
+        }
+        // G = R⁻ᵀ R⁻¹.
+        let rinv = &self.rinv;
+        dense::mul_tn(n, rinv, rinv, &mut self.g);
+        dense::symmetrise(n, &mut self.g);
+        true
+    }
+
+    /// The unit scaling (G = I, R = I, λ = 1), used for the initial point.
+    pub fn unit_scaling(&mut self) {
+        let n = self.n;
+        for m in [&mut self.g, &mut self.r, &mut self.rinv] {
+            m.fill(0.0);
+            for i in 0..n {
+                m[i + i * n] = 1.0;
+            }
+        }
+        self.lam.fill(1.0);
+    }
+
+    /// Adds this block's part of the Schur complement to the upper triangle of `m` (m × m,
+    /// column-major), of h = 𝓕*(G F₀ G) and of φ = ⟨F₀, G F₀ G⟩; stores G F₀ G.
+    pub fn schur(&mut self, m: &mut [f64], dim: usize, h: &mut [f64], phi: &mut f64) {
+        let n = self.n;
+        let nt = self.terms.len();
+        for j in 0..=nt {
+            let tj = if j < nt { &self.terms[j] } else { &self.f0_term };
+            let x = if j < nt { &mut self.t3 } else { &mut self.gf0g };
+            gfg(n, &self.g, tj, &mut self.t2, x);
+            let x = if j < nt { &self.t3 } else { &self.gf0g };
+            if j < nt {
+                let vj = tj.var;
+                for ti in &self.terms[..=j] {
+                    let (a, b) = (ti.var.min(vj), ti.var.max(vj));
+                    m[a + b * dim] += ti.inner(n, x);
+                }
+            } else {
+                for ti in &self.terms {
+                    h[ti.var] += ti.inner(n, x);
+                }
+                *phi += tj.inner(n, x);
+            }
+        }
+    }
+
+    /// Largest α ≤ ∞ with Λ + α D ⪰ 0 for the scaled direction `d` (∞ if D ⪰ 0).
+    pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork) -> f64 {
+        let n = self.n;
+        for j in 0..n {
+            for i in 0..n {
+                self.t1[i + j * n] = d_scaled[i + j * n] / (self.lam[i] * self.lam[j]).sqrt();
+            }
+        }
+        let m = eig.min_eigenvalue(n, &self.t1, &mut self.w);
+        if m.is_nan() {
+            0.0
+        } else if m >= 0.0 {
+            f64::INFINITY
+        } else {
+            -1.0 / m
+        }
+    }
+}
+
+/// U += β Σ_i x_i F_i over `terms` (the linear part 𝓕(x) of a block, not F₀).
+pub(crate) fn apply(terms: &[Term], n: usize, x: &[f64], beta: f64, u: &mut [f64]) {
+    for t in terms {
+        t.add_to(n, beta * x[t.var], u);
+    }
+}
+
+/// out_i += β ⟨F_i, U⟩ over `terms` (the adjoint 𝓕*(U) of a block).
+pub(crate) fn adjoint(terms: &[Term], n: usize, u: &[f64], beta: f64, out: &mut [f64]) {
+    for t in terms {
+        out[t.var] += beta * t.inner(n, u);
+    }
+}
+
+/// X = G F G for F in support form: P = Y G (r × n), X = G[:, J] P + Pᵀ G[J, :].
+fn gfg(n: usize, g: &[f64], t: &Term, p: &mut [f64], x: &mut [f64]) {
+    let r = t.r();
+    for a in 0..r {
+        let ya = &t.y[a * n..(a + 1) * n];
+        for q in 0..n {
+            p[a * n + q] = dense::dot(ya, &g[q * n..(q + 1) * n]);
+        }
+    }
+    x.fill(0.0);
+    for q in 0..n {
+        let xq = &mut x[q * n..(q + 1) * n];
+        for (a, &ja) in t.rows.iter().enumerate() {
+            let gcol = &g[ja * n..(ja + 1) * n];
+            let paq = p[a * n + q];
+            let gq = g[ja + q * n];
+            let pa = &p[a * n..(a + 1) * n];
+            for i in 0..n {
+                xq[i] += gcol[i] * paq + pa[i] * gq;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    #[test]
+    fn support_form_reproduces_the_matrix_with_small_rank() {
+        // F = A E + E Aᵀ with E = e_1 e_3ᵀ + e_3 e_1ᵀ: non-zeros in rows/columns 1 and 3 only.
+        let n = 6;
+        let a = DMatrix::from_fn(n, n, |i, j| (1 + i + 2 * j) as f64);
+        let mut e = DMatrix::zeros(n, n);
+        e[(1, 3)] = 1.0;
+        e[(3, 1)] = 1.0;
+        let f = &a * &e + &e * a.transpose();
+        let t = Term::new(0, n, f.as_slice());
+        assert_eq!(t.rows, vec![1, 3]);
+        let mut u = vec![0.0; n * n];
+        t.add_to(n, 1.0, &mut u);
+        assert!((DMatrix::from_column_slice(n, n, &u) - &f).amax() < 1e-14);
+        let w = DMatrix::from_fn(n, n, |i, j| ((i * j) as f64).cos() + ((j * i) as f64).cos());
+        assert!((t.inner(n, w.as_slice()) - (&f * &w).trace()).abs() < 1e-12);
+        let g = &w * w.transpose();
+        let (mut p, mut x) = (vec![0.0; n * n], vec![0.0; n * n]);
+        gfg(n, g.as_slice(), &t, &mut p, &mut x);
+        assert!((DMatrix::from_column_slice(n, n, &x) - &g * &f * &g).amax() < 1e-9);
+    }
+
+    #[test]
+    fn nt_scaling_maps_s_and_z_to_the_same_diagonal() {
+        let n = 4;
+        let s = DMatrix::from_fn(n, n, |i, j| if i == j { 2.0 + i as f64 } else { 0.3 });
+        let z = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 } else { -0.1 * (i + j) as f64 / 6.0 });
+        let mut b = Block::new(n, vec![0.0; n * n], vec![]);
+        b.s.copy_from_slice(s.as_slice());
+        b.z.copy_from_slice(z.as_slice());
+        assert!(b.nt_scaling(&mut EigWork::new(n)));
+        let r = DMatrix::from_column_slice(n, n, &b.r);
+        let ri = DMatrix::from_column_slice(n, n, &b.rinv);
+        let lam = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&b.lam));
+        assert!((&ri * &s * ri.transpose() - &lam).amax() < 1e-13);
+        assert!((r.transpose() * &z * &r - &lam).amax() < 1e-13);
+        let w = &r * r.transpose();
+        assert!((&w * &z * &w - &s).amax() < 1e-12);
+    }
+}

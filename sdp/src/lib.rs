@@ -1,0 +1,54 @@
+//! A small dense SDP interior-point solver for block-diagonal LMI problems, with a clarabel
+//! backend for cross-checks. Pure Rust (nalgebra for the API), no `unsafe`, no C symbols.
+//!
+//! # Problem form
+//! minimise cᵀx subject to F_k(x) = F_k0 + Σ_i x_i F_ki ⪰ 0 (k = 1..K), each block a small dense
+//! symmetric n_k × n_k matrix; x is free; a linear inequality aᵀx ≤ b is a 1 × 1 block. Build it
+//! with [`ProblemBuilder`] and [`Lmi`] (or fill the plain data of [`Problem`]); each block lists
+//! only the variables that appear in it.
+//!
+//! # Algorithm (native backend, [`Solver`])
+//! * Homogeneous self-dual embedding (x, s, z, τ, κ), so that infeasibility and unboundedness end
+//!   in certificates instead of divergence; see [`solution`] for the stopping tests (clarabel's
+//!   criteria and tolerances).
+//! * Nesterov–Todd scaling per block (Cholesky of S, eigen-decomposition of Lᵀ Z L) and
+//!   Mehrotra's predictor–corrector with σ = (1 − α_aff)³.
+//! * A dense m × m Schur complement M_ij = Σ_k ⟨F_ki, G_k F_kj G_k⟩ (G_k = W_k⁻¹), summed block
+//!   by block over the variable pairs that share a block; each F_ki is held in a low-rank
+//!   *support form* F = U Y + Yᵀ Uᵀ (`block.rs`) so that G F G costs O(r n²) with r the number
+//!   of rows F touches. Two right-hand sides per iteration share one Cholesky factorisation
+//!   (tiny pivots regularised, iterative refinement).
+//! * Ruiz-type equilibration (a scalar per block, one per variable, one for the objective).
+//! * All work space allocated by [`Solver::new`]; [`Solver::solve`] does not allocate
+//!   (test `alloc_free`). Deterministic: no threads, fixed summation order.
+//!
+//! # Backends
+//! [`Backend::Native`] and (feature `clarabel`, on by default) [`Backend::Clarabel`] solve the
+//! same [`Problem`] and return the same [`Solution`] form, so every problem can be cross-checked.
+//!
+//! See `sdp/README.md` for measured figures.
+#![forbid(unsafe_code)]
+
+mod backend;
+mod block;
+mod builder;
+mod dense;
+mod eig;
+mod equilibrate;
+mod finish;
+mod info;
+mod ipm;
+mod problem;
+mod schur;
+mod settings;
+pub mod solution;
+
+#[cfg(feature = "clarabel")]
+pub mod clarabel_backend;
+
+pub use backend::Backend;
+pub use builder::{Lmi, ProblemBuilder, SymVar, Var};
+pub use ipm::Solver;
+pub use problem::{LmiBlock, Problem, SdpError};
+pub use settings::Settings;
+pub use solution::{Solution, Status};
