@@ -104,7 +104,11 @@ mod tests {
         let g0 = -(c * ainv * b)[0];
         let g1 = -(c * ainv * ainv * b)[0];
         assert!((g0 - 1.0).abs() < 1e-12, "DC gain {g0}");
-        assert!((-g1 / g0 - (t + ACT.tau)).abs() < 1e-12, "mean delay {}", -g1 / g0);
+        assert!(
+            (-g1 / g0 - (t + ACT.tau)).abs() < 1e-12,
+            "mean delay {}",
+            -g1 / g0
+        );
     }
 
     #[test]

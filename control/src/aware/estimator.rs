@@ -234,7 +234,8 @@ impl StiffnessEstimator {
         self.p_lat = p_lat;
         self.p_yaw = p_yaw;
         self.f.copy_from_slice(&d[10..10 + SIGNALS]);
-        self.prev.copy_from_slice(&d[10 + SIGNALS..10 + 2 * SIGNALS]);
+        self.prev
+            .copy_from_slice(&d[10 + SIGNALS..10 + 2 * SIGNALS]);
         self.started = d[i_started] == 1.0;
         self.updates = d[i_updates] as u64;
         Ok(())
@@ -313,7 +314,12 @@ mod tests {
         // Measured: 0.23 %, 0.31 %, 1.26 %, 1.22 % (the residual is the O(h²) midpoint rule).
         for i in 0..4 {
             let rel = (th[i] - truth[i]).abs() / truth[i];
-            assert!(rel < 0.02, "component {i}: {} vs {} ({rel})", th[i], truth[i]);
+            assert!(
+                rel < 0.02,
+                "component {i}: {} vs {} ({rel})",
+                th[i],
+                truth[i]
+            );
         }
         assert!(e.updates() > 500);
     }

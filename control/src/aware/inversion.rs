@@ -119,8 +119,14 @@ impl ReferenceModel {
         let mut s = s0;
         for _ in 0..SUBSTEPS {
             let k1 = f(z, s);
-            let k2 = f([z[0] + 0.5 * hs * k1[0], z[1] + 0.5 * hs * k1[1]], s + 0.5 * v * hs);
-            let k3 = f([z[0] + 0.5 * hs * k2[0], z[1] + 0.5 * hs * k2[1]], s + 0.5 * v * hs);
+            let k2 = f(
+                [z[0] + 0.5 * hs * k1[0], z[1] + 0.5 * hs * k1[1]],
+                s + 0.5 * v * hs,
+            );
+            let k3 = f(
+                [z[0] + 0.5 * hs * k2[0], z[1] + 0.5 * hs * k2[1]],
+                s + 0.5 * v * hs,
+            );
             let k4 = f([z[0] + hs * k3[0], z[1] + hs * k3[1]], s + v * hs);
             for i in 0..2 {
                 z[i] += hs / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -162,7 +168,10 @@ mod tests {
         let (delta, ddelta) = zd.steering(z, rho, 0.0);
         let l = LF + LR;
         let g = M * (CR * LR - CF * LF) / (CF * CR * l);
-        assert!((delta - (l + g * v * v) * rho).abs() < 1e-12, "δ_ss {delta}");
+        assert!(
+            (delta - (l + g * v * v) * rho).abs() < 1e-12,
+            "δ_ss {delta}"
+        );
         assert!(ddelta.abs() < 1e-12);
         // Independent steady state of eq. (12): solve A x + B δ + E ρ = 0 with e_y = 0.
         let a33 = -(CF + CR) / (M * v);
@@ -175,7 +184,12 @@ mod tests {
         let sol = m.try_inverse().unwrap() * rhs;
         assert!((sol[1] - delta).abs() < 1e-12, "δ {} vs {}", sol[1], delta);
         // Δψ_ss = −v_y/v.
-        assert!((z[0] + sol[0] / v).abs() < 1e-12, "Δψ_ss {} vs {}", z[0], -sol[0] / v);
+        assert!(
+            (z[0] + sol[0] / v).abs() < 1e-12,
+            "Δψ_ss {} vs {}",
+            z[0],
+            -sol[0] / v
+        );
     }
 
     struct Ramp;

@@ -3,6 +3,9 @@
 //! states, and the online cornering-stiffness estimate.
 
 pub mod actuator;
+pub mod certificate;
+pub mod design_model;
 pub mod estimator;
 pub mod inversion;
 pub mod sampled;
+pub mod synthesis;

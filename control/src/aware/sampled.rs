@@ -180,7 +180,10 @@ mod tests {
     #[test]
     fn open_loop_is_marginally_stable_and_zero_gain_keeps_the_plant_modes() {
         // K = 0: e_y and Δψ integrate (two eigenvalues at 1), the rest is stable.
-        let told = SteeringActuator { tau: 0.1, delay: 0.05 };
+        let told = SteeringActuator {
+            tau: 0.1,
+            delay: 0.05,
+        };
         let a = closed_loop(&plant(0.05, 0.1), &[0.0; NK], &told, 0.01);
         let r = spectral_radius(&a);
         assert!((r - 1.0).abs() < 1e-9, "spectral radius {r}");
@@ -188,7 +191,10 @@ mod tests {
 
     #[test]
     fn register_length_follows_the_dead_time() {
-        let told = SteeringActuator { tau: 0.1, delay: 0.05 };
+        let told = SteeringActuator {
+            tau: 0.1,
+            delay: 0.05,
+        };
         for (d, n) in [(0.0, 8), (0.05, 13), (0.055, 14), (0.1, 18)] {
             let a = closed_loop(&plant(d, 0.1), &[0.0; NK], &told, 0.01);
             assert_eq!(a.nrows(), n, "delay {d}");
@@ -200,7 +206,10 @@ mod tests {
         // Plain simulation of the sampled loop (plant sampled with 1000 substeps, explicit
         // command history) against powers of the closed-loop matrix, for a fractional delay.
         let p = plant(0.037, 0.12);
-        let told = SteeringActuator { tau: 0.1, delay: 0.05 };
+        let told = SteeringActuator {
+            tau: 0.1,
+            delay: 0.05,
+        };
         let k = [-0.3, -0.8, -2.0, -0.05, -0.2, -0.5, -1.0];
         let h = 0.01;
         let a = closed_loop(&p, &k, &told, h);
