@@ -7,7 +7,13 @@ use crate::params::{G, PlantParams};
 #[inline]
 pub fn pose_rates(psi: f64, vx: f64, vy: f64) -> (f64, f64) {
     let (s, c) = psi.sin_cos();
-    (vx * c - vy * s, vx * s + vy * c)
+    pose_rates_from(s, c, vx, vy)
+}
+
+/// [`pose_rates`] from (sin ψ, cos ψ).
+#[inline]
+pub fn pose_rates_from(sin_psi: f64, cos_psi: f64, vx: f64, vy: f64) -> (f64, f64) {
+    (vx * cos_psi - vy * sin_psi, vx * sin_psi + vy * cos_psi)
 }
 
 /// Aerodynamic drag along body x \[N\]: −½ ρ CdA vx |vx| (drag acts at CG height: no pitch

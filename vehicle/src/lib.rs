@@ -14,6 +14,7 @@
 pub mod actuators;
 pub mod chassis;
 pub mod drivetrain;
+pub mod fast_math;
 pub mod integrator;
 pub mod load_transfer;
 pub mod params;

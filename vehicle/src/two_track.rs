@@ -22,8 +22,9 @@
 //! Body (ISO 8855): m(v̇x − r vy) = ΣFx,b − ½ρCdA vx|vx| − m g sin θ; m(v̇y + r vx) = ΣFy,b;
 //! Iz ṙ = Σ(xᵢ Fy,b,i − yᵢ Fx,b,i); τ_load Ḟ_lag = ΣF_b − F_lag for both load-transfer lags.
 
-use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates, smooth_sign};
+use crate::chassis::{aero_drag, grade_force, normal_force, pose_rates_from, smooth_sign};
 use crate::drivetrain::wheel_torques;
+use crate::fast_math::{self, F4};
 use crate::load_transfer::{static_axle_loads, wheel_loads_from_static};
 use crate::params::PlantParams;
 use crate::tyre::SIGMA_MIN;
@@ -68,7 +69,7 @@ pub struct Held {
 impl Held {
     /// Held inputs from the actuator outputs and road inputs.
     pub fn new(p: &PlantParams, delta: f64, fx: f64, mu: f64, grade: f64) -> Held {
-        let (sin_delta, cos_delta) = delta.sin_cos();
+        let (sin_delta, cos_delta) = fast_math::sin_cos(delta);
         let normal = normal_force(p, grade);
         Held {
             sin_delta,
@@ -84,7 +85,7 @@ impl Held {
     /// The same road inputs with other actuator outputs (front road-wheel angle `delta`,
     /// force `fx`).
     pub fn with_actuators(&self, delta: f64, fx: f64) -> Held {
-        let (sin_delta, cos_delta) = delta.sin_cos();
+        let (sin_delta, cos_delta) = fast_math::sin_cos(delta);
         Held {
             sin_delta,
             cos_delta,
@@ -132,89 +133,88 @@ pub fn initial_state(p: &PlantParams) -> State {
 }
 
 /// Evaluates the two-track equations (module docs).
+///
+/// Written with [`F4`] (one lane per wheel, fl, fr, rl, rr), so that the four wheels are
+/// evaluated side by side.
 #[inline]
 pub fn eval(p: &PlantParams, x: &State, u: &Held) -> Eval {
     let (psi, vx, vy, r) = (x[2], x[3], x[4], x[5]);
+    let lanes = |first: usize| F4(std::array::from_fn(|i| x[first + i]));
+    let (omega, kappa_rel, tan_rel) = (lanes(I_OMEGA), lanes(I_KAPPA), lanes(I_ALPHA));
     let fz = wheel_loads_from_static(p, u.axle_static, x[I_FX_LAG], x[I_FY_LAG]);
     let torques = wheel_torques(p, u.fx, &fz);
+    let fz = F4(fz);
     let pos = wheel_positions(p);
-    let (sd, cd) = (u.sin_delta, u.cos_delta);
-    let mut dx = State::zeros();
+    let (px, py) = (F4(pos.map(|(x, _)| x)), F4(pos.map(|(_, y)| y)));
+    // Steer of each wheel: δ at the front pair, 0 at the rear.
+    let sin_steer = F4([u.sin_delta, u.sin_delta, 0.0, 0.0]);
+    let cos_steer = F4([u.cos_delta, u.cos_delta, 1.0, 1.0]);
+    // Contact-point velocities in wheel axes, slip velocity, speed.
+    let vxb = vx - r * py;
+    let vyb = vy + r * px;
+    let vxw = vxb * cos_steer + vyb * sin_steer;
+    let vyw = -vxb * sin_steer + vyb * cos_steer;
+    let vsx = vxw - omega * p.r_wheel;
+    let speed = vxw.abs();
+    let (sin_psi, cos_psi) = fast_math::sin_cos(psi);
+    let (xd, yd) = pose_rates_from(sin_psi, cos_psi, vx, vy);
+    // All four tyres side by side (see `TyreParams::forces_and_secants_4`).
     let tyre = &p.tyre;
-    // Contact-point velocities in wheel axes, slip velocity, speed; the steer of the front pair.
-    let steer = |i: usize| if i < 2 { (sd, cd) } else { (0.0, 1.0) };
-    let vw: [(f64, f64); 4] = std::array::from_fn(|i| {
-        let (xi, yi) = pos[i];
-        let (s, c) = steer(i);
-        let vxb = vx - r * yi;
-        let vyb = vy + r * xi;
-        (vxb * c + vyb * s, -vxb * s + vyb * c)
-    });
-    let vsx: [f64; 4] = std::array::from_fn(|i| vw[i].0 - x[I_OMEGA + i] * p.r_wheel);
-    let speed = vw.map(|(vxw, _)| vxw.abs());
-    // Independent of the tyres: here its sin/cos overlaps with their exponentials.
-    let (xd, yd) = pose_rates(psi, vx, vy);
-    // All four tyres side by side (see `TyreParams::forces_and_secants_n`).
-    let lt = tyre.load_terms_n(&fz);
-    let mut kappa_in = [0.0; 4];
-    let mut tan_in = [0.0; 4];
-    for i in 0..4 {
-        let (kap, tan_a) = (x[I_KAPPA + i], x[I_ALPHA + i]);
-        (kappa_in[i], tan_in[i]) = if speed[i] < p.v_low {
-            let w = 0.5 * (1.0 + (PI * speed[i] / p.v_low).cos());
-            (
-                kap - w * p.c_low * vsx[i] / lt[i].kx.max(1.0),
-                tan_a - w * p.c_low * vw[i].1 / lt[i].ky.max(1.0),
-            )
-        } else {
-            (kap, tan_a)
-        };
+    let lt = tyre.load_terms_4(fz);
+    let mut kappa_in = kappa_rel;
+    let mut tan_in = tan_rel;
+    let slow = speed.lt(F4::splat(p.v_low));
+    if slow.any() {
+        let [c] = fast_math::cos([PI * speed / p.v_low]);
+        let w = 0.5 * (1.0 + c);
+        let one = F4::splat(1.0);
+        kappa_in -= slow.and(w * p.c_low * vsx / lt.kx.max(one));
+        tan_in -= slow.and(w * p.c_low * vyw / lt.ky.max(one));
     }
-    let forces = tyre.forces_and_secants_n(&lt, &kappa_in, &tan_in, u.mu);
-    let mut fxw = [0.0; 4];
-    let mut fyw = [0.0; 4];
-    let mut fxb = [0.0; 4];
-    let mut fyb = [0.0; 4];
-    let mut mz = [0.0; 4];
-    for i in 0..4 {
-        let (xi, yi) = pos[i];
-        let (s, c) = steer(i);
-        let omega = x[I_OMEGA + i];
-        let (f, gx, gy) = forces[i];
-        let sigma_k = (lt[i].sigma_kappa * gx).max(SIGMA_MIN);
-        let sigma_a = (lt[i].sigma_alpha * gy).max(SIGMA_MIN);
-        dx[I_KAPPA + i] = (-vsx[i] - speed[i] * x[I_KAPPA + i]) / sigma_k;
-        dx[I_ALPHA + i] = (-vw[i].1 - speed[i] * x[I_ALPHA + i]) / sigma_a;
-        let t_brake = if torques.brake[i] > 0.0 {
-            torques.brake[i] * smooth_sign(omega, p.brake_omega_eps)
+    let f = tyre.forces_and_secants_4(&lt, kappa_in, tan_in, u.mu);
+    let sigma_min = F4::splat(SIGMA_MIN);
+    let sigma_k = (lt.sigma_kappa * f.gx).max(sigma_min);
+    let sigma_a = (lt.sigma_alpha * f.gy).max(sigma_min);
+    let d_kappa = (-vsx - speed * kappa_rel) / sigma_k;
+    let d_tan = (-vyw - speed * tan_rel) / sigma_a;
+    let fxb = f.fx * cos_steer - f.fy * sin_steer;
+    let fyb = f.fx * sin_steer + f.fy * cos_steer;
+    let mz = px * fyb - py * fxb;
+    let t_brake = F4(std::array::from_fn(|i| {
+        if torques.brake[i] > 0.0 {
+            torques.brake[i] * smooth_sign(omega.0[i], p.brake_omega_eps)
         } else {
             0.0
-        };
-        let t_roll = p.f_roll * fz[i] * p.r_wheel * smooth_sign(omega * p.r_wheel, p.v_roll);
-        dx[I_OMEGA + i] = (torques.drive[i] - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;
-        fxw[i] = f.fx;
-        fyw[i] = f.fy;
-        fxb[i] = f.fx * c - f.fy * s;
-        fyb[i] = f.fx * s + f.fy * c;
-        mz[i] = xi * fyb[i] - yi * fxb[i];
-    }
+        }
+    }));
+    let roll_sign = F4(std::array::from_fn(|i| {
+        smooth_sign(omega.0[i] * p.r_wheel, p.v_roll)
+    }));
+    let t_roll = p.f_roll * fz * p.r_wheel * roll_sign;
+    let d_omega = (F4(torques.drive) - t_brake - p.r_wheel * f.fx - t_roll) / p.iw;
     // Left/right pairs first, so that mirrored states give exactly mirrored sums.
-    let sum_fx = (fxb[0] + fxb[1]) + (fxb[2] + fxb[3]);
-    let sum_fy = (fyb[0] + fyb[1]) + (fyb[2] + fyb[3]);
-    let sum_mz = (mz[0] + mz[1]) + (mz[2] + mz[3]);
+    let sum_fx = fxb.pair_sum();
+    let sum_fy = fyb.pair_sum();
+    let sum_mz = mz.pair_sum();
+    let mut dx = State::zeros();
     dx[0] = xd;
     dx[1] = yd;
     dx[2] = r;
     dx[3] = r * vy + (sum_fx + aero_drag(p, vx) + u.grade_force) / p.m;
     dx[4] = -r * vx + sum_fy / p.m;
     dx[5] = sum_mz / p.iz;
+    for i in 0..4 {
+        dx[I_OMEGA + i] = d_omega.0[i];
+        dx[I_KAPPA + i] = d_kappa.0[i];
+        dx[I_ALPHA + i] = d_tan.0[i];
+    }
     dx[I_FX_LAG] = (sum_fx - x[I_FX_LAG]) / p.tau_load;
     dx[I_FY_LAG] = (sum_fy - x[I_FY_LAG]) / p.tau_load;
     Eval {
         dx,
-        fz,
-        fx: fxw,
-        fy: fyw,
+        fz: fz.0,
+        fx: f.fx.0,
+        fy: f.fy.0,
         fx_body: sum_fx,
         fy_body: sum_fy,
     }
