@@ -154,6 +154,15 @@ fn poly<const K: usize, const M: usize>(c: &[f64; K], x: &[F4; M]) -> [F4; M] {
 /// Arc tangent of every lane, results in \[−π/2, π/2\] (see the module docs).
 #[inline(always)]
 pub fn atan<const M: usize>(x: [F4; M]) -> [F4; M] {
+    let mut y = x;
+    for b in &mut y {
+        *b = atan_block([*b])[0];
+    }
+    y
+}
+
+#[inline(always)]
+fn atan_block<const M: usize>(x: [F4; M]) -> [F4; M] {
     let a = map(&x, F4::abs);
     // |x| > tan(3π/8): t = −1/|x|, + π/2; |x| > tan(π/8): t = (|x| − 1)/(|x| + 1), + π/4;
     // else t = |x|.
@@ -191,6 +200,15 @@ fn sin_reduced<const M: usize>(psi: &[F4; M]) -> [F4; M] {
 /// odd polynomial serves both functions; the sine then takes the sign of x, the cosine does not.
 #[inline(always)]
 pub fn sin_or_cos<const M: usize>(x: [F4; M], cos: [M4; M]) -> [F4; M] {
+    let mut y = x;
+    for (b, cos) in y.iter_mut().zip(cos) {
+        *b = sin_or_cos_block([*b], [cos])[0];
+    }
+    y
+}
+
+#[inline(always)]
+fn sin_or_cos_block<const M: usize>(x: [F4; M], cos: [M4; M]) -> [F4; M] {
     let a = map(&x, F4::abs);
     let pi = F4::splat(PI);
     // NaN fails the comparison and takes the general path (and there `std`).
@@ -218,21 +236,44 @@ pub fn sin_or_cos<const M: usize>(x: [F4; M], cos: [M4; M]) -> [F4; M] {
         ((a[j] - m * PIO2_1) - m * PIO2_2) - m * PIO2_3
     });
     let y = sin_reduced(&psi);
-    std::array::from_fn(|j| {
+    let mut out: [F4; M] = std::array::from_fn(|j| {
         // (−1)ᵏ from the lowest bit of k.
         let flip = shifted[j].to_bits().and(U4::splat(1)).shift_left(63);
-        let fast = F4::from_bits(y[j].to_bits() ^ flip ^ sign_x[j]);
-        F4(std::array::from_fn(|i| {
-            let v = x[j].0[i];
-            if v.abs() <= TRIG_MAX {
-                fast.0[i]
-            } else if cos[j].0[i] == 0 {
-                v.sin()
-            } else {
-                v.cos()
-            }
-        }))
-    })
+        F4::from_bits(y[j].to_bits() ^ flip ^ sign_x[j])
+    });
+    if !a.iter().all(|a| a.le(F4::splat(TRIG_MAX)).all()) {
+        for j in 0..M {
+            out[j] = std_outside(x[j], out[j], cos[j], |v| v.abs() <= TRIG_MAX);
+        }
+    }
+    out
+}
+
+/// `fast` where `inside` holds, else sin or cos (where `cos` is set) from `std`. Kept out of line and cold: the compiler would otherwise evaluate the
+/// `std` calls speculatively for every lane.
+#[cold]
+#[inline(never)]
+fn std_outside(x: F4, fast: F4, cos: M4, inside: impl Fn(f64) -> bool) -> F4 {
+    F4(std::array::from_fn(|i| {
+        let v = x.0[i];
+        if inside(v) {
+            fast.0[i]
+        } else if cos.0[i] == 0 {
+            v.sin()
+        } else {
+            v.cos()
+        }
+    }))
+}
+
+/// [`std_outside`] for the exponential.
+#[cold]
+#[inline(never)]
+fn std_exp_outside(x: F4, fast: F4, inside: impl Fn(f64) -> bool) -> F4 {
+    F4(std::array::from_fn(|i| {
+        let v = x.0[i];
+        if inside(v) { fast.0[i] } else { v.exp() }
+    }))
 }
 
 /// Sine of every lane.
@@ -257,6 +298,15 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// Exponential of every lane, with `std` for the arguments the reduction does not cover.
 #[inline(always)]
 pub fn exp<const M: usize>(x: [F4; M]) -> [F4; M] {
+    let mut y = x;
+    for b in &mut y {
+        *b = exp_block([*b])[0];
+    }
+    y
+}
+
+#[inline(always)]
+fn exp_block<const M: usize>(x: [F4; M]) -> [F4; M] {
     // x = n ln 2 + r; the low bits of `shifted` hold n.
     let shifted = map(&x, |x| x * LOG2_E + ROUND_MAGIC);
     let r: [F4; M] = std::array::from_fn(|j| {
@@ -264,21 +314,22 @@ pub fn exp<const M: usize>(x: [F4; M]) -> [F4; M] {
         (x[j] - n * LN2_HI) - n * LN2_LO
     });
     let p = poly(&EXP_C, &r);
-    let covered = |v: f64| (EXP_MIN..=EXP_MAX).contains(&v);
-    let all_covered = x.iter().all(|b| b.0.iter().all(|&v| covered(v)));
-    std::array::from_fn(|j| {
+    let mut out: [F4; M] = std::array::from_fn(|j| {
         // 2ⁿ: the biased exponent n + 1023 goes to bits 52..63.
-        let scale = F4::from_bits(shifted[j].to_bits().wrapping_add(U4::splat(1023)).shift_left(52));
-        let fast = p[j] * scale;
-        if all_covered {
-            fast
-        } else {
-            F4(std::array::from_fn(|i| {
-                let v = x[j].0[i];
-                if covered(v) { fast.0[i] } else { v.exp() }
-            }))
+        p[j] * F4::from_bits(
+            shifted[j]
+                .to_bits()
+                .wrapping_add(U4::splat(1023))
+                .shift_left(52),
+        )
+    });
+    let covered = |v: f64| (EXP_MIN..=EXP_MAX).contains(&v);
+    if !x.iter().all(|b| b.0.iter().all(|&v| covered(v))) {
+        for j in 0..M {
+            out[j] = std_exp_outside(x[j], out[j], covered);
         }
-    })
+    }
+    out
 }
 
 #[cfg(test)]
