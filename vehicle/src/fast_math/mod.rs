@@ -1,12 +1,12 @@
-//! `atan`, `sin`, `cos` and `exp` of several values at once, to within about one unit in the
-//! last place (ulp) of the correctly rounded result.
+//! `atan`, `sin`, `cos` and `exp` of several values at once, to within 2 units in the last
+//! place (ulp) of the standard library's result.
 //!
 //! The two-track model evaluates 32 arc tangents, 16 sines and cosines and 8 exponentials per
 //! derivative evaluation (four Magic Formula tyres, [`crate::tyre`]). The platform's libm
-//! evaluates them one call at a time; the functions here take an array `[f64; N]` and run the
-//! same branch-free arithmetic on every element, so that the compiler keeps two elements per
+//! evaluates them one call at a time; the functions here take blocks of four lanes ([`F4`]) and
+//! run the same branch-free arithmetic on every lane, so that the compiler keeps two lanes per
 //! SSE2 register (the x86_64 baseline, no wider instruction set required) and the processor
-//! overlaps the independent elements.
+//! overlaps the independent lanes.
 //!
 //! Every function is a range reduction followed by a polynomial:
 //!
@@ -17,7 +17,8 @@
 //!   `fit_atan.py` in this directory (approximation error 0.032·2⁻⁵² relative);
 //! - [`sin`], [`cos`]: |x| = m·π/2 + ψ with |ψ| ≤ π/2, m even for sin and odd for cos (π/2 in
 //!   three parts, exact products for |m| < 2²⁰), so that both are ± sin ψ: one Taylor series of
-//!   sin ψ to ψ²¹ (truncation below 1.3e-18) for every element;
+//!   sin ψ to ψ²¹ (truncation below 1.3e-18) for every element; when every lane has |x| ≤ π (the
+//!   tyre's angles), ψ is simply |x|, π − |x| or π/2 − |x| with two-part constants;
 //! - [`exp`]: x = n·ln 2 + r with |r| ≤ ln 2/2 (ln 2 in two parts), the Taylor series of eʳ to
 //!   r¹³ (truncation 6e-18 relative) and the exact scaling by 2ⁿ.
 //!
