@@ -239,6 +239,37 @@ fn brl(
     m
 }
 
+/// The reduced bounded-real matrix actually solved (≺ 0 wanted), scaled units: the disturbance
+/// block eliminated by a Schur complement,
+/// `[He(A Q + B Y) + c_e E Eᵀ, (C Q + D Y)ᵀ; C Q + D Y, −c_z I]`.
+/// Step 1 uses (Q̂, Ŷ) = γ²(Q, Y) with c_e = 1, c_z = γ² (multiply the Schur form by γ²); step 2
+/// uses c_e = γ⁻², c_z = 1 at fixed γ. 11×11 instead of the 13×13 of eq. (25).
+#[allow(clippy::too_many_arguments)]
+fn brl_reduced(
+    vd: &VertexData,
+    eet: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    y: &DMatrix<f64>,
+    c_e: f64,
+    c_z: f64,
+) -> DMatrix<f64> {
+    let aq = &vd.a * q + &vd.b * y;
+    let cq = c * q + d * y;
+    let nz = c.nrows();
+    let n = NX + nz;
+    let mut m = DMatrix::zeros(n, n);
+    m.view_mut((0, 0), (NX, NX))
+        .copy_from(&(&aq + aq.transpose() + eet * c_e));
+    m.view_mut((0, NX), (NX, nz)).copy_from(&cq.transpose());
+    m.view_mut((NX, 0), (nz, NX)).copy_from(&cq);
+    for k in 0..nz {
+        m[(NX + k, NX + k)] = -c_z;
+    }
+    m
+}
+
 /// Solves the design for the told actuator `act` at sample time `h`.
 pub fn synthesize(
     model: &AwareModel,
@@ -279,6 +310,7 @@ pub fn synthesize(
         }
     }
     let eps = opts.margin;
+    let eet = &e * e.transpose();
     let build = |step2: Option<f64>| -> Result<sdp::Problem, AwareError> {
         let mut pb = ProblemBuilder::new();
         let _ = pb.vars(NVAR);
@@ -286,8 +318,11 @@ pub fn synthesize(
         for (i, vd) in &verts {
             let i = *i;
             let lmi = Lmi::from_affine(NVAR, |x| {
-                let g2 = step2.unwrap_or(x[IS]);
-                let m = brl(vd, &e, &c, &d, &q_of(x), &y_of(x, i), g2);
+                let (q, y) = (q_of(x), y_of(x, i));
+                let m = match step2 {
+                    None => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0, x[IS]),
+                    Some(g2) => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0 / g2, 1.0),
+                };
                 let n = m.nrows();
                 // F(x) = −M − εI ⪰ 0 (affine: −εI is part of F₀).
                 -m - DMatrix::identity(n, n) * eps
