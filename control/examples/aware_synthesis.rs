@@ -1,8 +1,8 @@
 //! Prints the actuator-aware design for the default box: γ*, γ, the vertex gains, K at a few
 //! speeds, the verification margins and the time. `cargo run --release -p control --example
 //! aware_synthesis [native|clarabel]`.
-use control::aware::actuator::SteeringActuator;
-use control::aware::certificate::{ActuatorBox, verify};
+use control::model::actuator::SteeringActuator;
+use control::aware::certificate::verify;
 use control::aware::design_model::{AwareModel, SpeedTriangle};
 use control::aware::synthesis::{AwareOptions, synthesize};
 
@@ -20,16 +20,33 @@ fn main() {
         inv_m: [1.0 / 1700.0, 1.0 / 1200.0],
         inv_iz: [1.0 / 2000.0, 1.0 / 1081.0],
         speeds: SpeedTriangle {
-            vx_min: 8.0,
+            vx_min: std::env::var("VMIN").ok().and_then(|v| v.parse().ok()).unwrap_or(8.0),
             vx_max: 30.0,
         },
     };
     let act = SteeringActuator {
-        tau: 0.1,
-        delay: 0.05,
+        tau: std::env::var("TAU").ok().and_then(|v| v.parse().ok()).unwrap_or(0.1),
+        delay: std::env::var("DELAY").ok().and_then(|v| v.parse().ok()).unwrap_or(0.05),
     };
+    let structure = if std::env::var("VEHICLE_ONLY").is_ok() {
+        control::aware::synthesis::GainStructure::VehicleOnly
+    } else {
+        control::aware::synthesis::GainStructure::Full
+    };
+    let actuator_box = std::env::var("ACT_BOX").ok().map(|s| {
+        let v: Vec<f64> = s.split(',').map(|x| x.parse().unwrap()).collect();
+        ([v[0], v[1]], [v[2], v[3]])
+    });
     let opts = AwareOptions {
         backend,
+        structure,
+        actuator_box,
+        gamma_factor: std::env::var("GF").ok().and_then(|v| v.parse().ok()).unwrap_or(1.5),
+        tolerances: control::aware::synthesis::Tolerances {
+            e_psi: std::env::var("TOL_PSI").ok().and_then(|v| v.parse().ok()).unwrap_or(0.5f64.to_radians()),
+            t_int: std::env::var("TINT").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0),
+            ..Default::default()
+        },
         ..AwareOptions::default()
     };
     let t0 = std::time::Instant::now();
@@ -51,18 +68,8 @@ fn main() {
             sol.gains.gain(v).map(|x| (x * 1e4).round() / 1e4)
         );
     }
-    let arg = |i: usize, d: f64| -> f64 {
-        std::env::args()
-            .nth(i)
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(d)
-    };
-    let abox = ActuatorBox {
-        tau: [arg(2, 0.05), arg(3, 0.2)],
-        delay: [arg(4, 0.0), arg(5, 0.1)],
-    };
     let t1 = std::time::Instant::now();
-    match verify(&model, &act, 0.01, &opts, &sol, &abox) {
+    match verify(&model, &act, 0.01, &opts, &sol) {
         Ok(v) => println!(
             "verification {:.1} ms: {v:#?}",
             1e3 * t1.elapsed().as_secs_f64()

@@ -57,4 +57,6 @@ pub struct Command {
     pub int_ex: f64,
     /// The vehicle has reached (or passed) the end of the path.
     pub path_end_reached: bool,
+    /// Diagnostics of the actuator-aware law (controllers 1 and 2 with `lateral_design = 2`).
+    pub aware: Option<crate::lateral::aware::AwareDiagnostics>,
 }

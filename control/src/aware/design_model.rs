@@ -1,7 +1,7 @@
 //! The design model of the actuator-aware synthesis (issue 11 item 2): the error model of
-//! eq. (11)–(13) in deviations from the reference of [`super::inversion`], augmented with the
+//! eq. (11)–(13) in deviations from the reference of [`crate::lateral::inverse_feedforward`], augmented with the
 //! integral of e_y and the steering actuator the controller is told about
-//! ([`super::actuator`]), and the polytope it is certified over.
+//! ([`crate::model::actuator`]), and the polytope it is certified over.
 //!
 //! State x = [∫e_y, e_y, Δψ̃, ṽ_y, r̃, p, δ̃] (tildes: deviations from the reference states; p, δ̃:
 //! the actuator's Padé and lag states of the feedback part of the command), input u = δ_fb:

@@ -1,11 +1,11 @@
-//! The actuator-aware robust lateral design (issue 11): the controller's own copy of the
-//! steering actuator, the inverse-model feedforward with steady-state-compensated reference
-//! states, and the online cornering-stiffness estimate.
+//! The actuator-aware robust design of controllers 1 and 2 (`lateral_design = 2`, issue 11):
+//! the design model (the error model in deviations from the reference, with the integral of e_y
+//! and the steering actuator the controller is told about, [`design_model`]), the two-step H∞
+//! synthesis over the uncertainty box and the triangle speed polytope ([`synthesis`]), and its
+//! a-posteriori verification ([`certificate`], [`sampled`]). The law it designs runs in
+//! [`crate::lateral::aware`].
 
-pub mod actuator;
 pub mod certificate;
 pub mod design_model;
-pub mod estimator;
-pub mod inversion;
 pub mod sampled;
 pub mod synthesis;

@@ -2,7 +2,7 @@
 //! the plant's single-track error dynamics (eq. 12) with the *true* steering actuator — an exact
 //! dead time d and a first-order lag τ driven by the zero-order-held command — sampled exactly,
 //! and the controller as it runs: the integral of e_y, its own actuator copy
-//! ([`super::actuator::ActuatorModel`], the *told* τ and d) and the gain row
+//! ([`crate::model::actuator::ActuatorModel`], the *told* τ and d) and the gain row
 //! K = [K_∫, K_ey, K_Δψ, K_vy, K_r, K_p, K_δ].
 //!
 //! Sampling of the dead time: with d = n·h + f (0 ≤ f < h) the lag sees u_{k−n−1} on
@@ -13,7 +13,7 @@
 
 use nalgebra::DMatrix;
 
-use super::actuator::{ActuatorModel, SteeringActuator};
+use crate::model::actuator::{ActuatorModel, SteeringActuator};
 
 /// The plant of one frozen grid point.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -27,7 +27,7 @@ use std::time::Instant;
 use nalgebra::{DMatrix, SymmetricEigen};
 use sdp::{Backend, Lmi, ProblemBuilder, Settings, Status};
 
-use super::actuator::SteeringActuator;
+use crate::model::actuator::SteeringActuator;
 use super::design_model::{AwareModel, NX, SpeedTriangle};
 
 /// Performance tolerances (Bryson's rule) of the design.
@@ -66,6 +66,11 @@ pub struct AwareOptions {
     pub gamma_factor: f64,
     /// Strictness margin ε of every LMI (scaled units).
     pub margin: f64,
+    /// Which states the feedback uses.
+    pub structure: GainStructure,
+    /// Actuator range [τ_lo, τ_hi], [d_lo, d_hi] the LMIs cover (vertices of (1/τ, 1/T)); `None`:
+    /// the told actuator only.
+    pub actuator_box: Option<([f64; 2], [f64; 2])>,
     /// Which solver.
     pub backend: Backend,
     /// Solver settings.
@@ -77,7 +82,9 @@ impl Default for AwareOptions {
         AwareOptions {
             tolerances: Tolerances::default(),
             gamma_factor: 1.5,
-            margin: 1e-7,
+            margin: 1e-6,
+            structure: GainStructure::Full,
+            actuator_box: None,
             backend: Backend::Native,
             settings: Settings::default(),
         }
@@ -189,22 +196,69 @@ pub fn disturbance() -> DMatrix<f64> {
     e
 }
 
-/// Layout of the decision variables: Q (28), Y_1..Y_3 (7 each), and one scalar: γ² in step 1,
-/// t in step 2 (where γ² is fixed).
-const NQ: usize = NX * (NX + 1) / 2;
-const IY: usize = NQ;
-const IS: usize = NQ + 3 * NX;
-const NVAR: usize = IS + 1;
-
-fn q_of(x: &[f64]) -> DMatrix<f64> {
-    DMatrix::from_fn(NX, NX, |i, j| {
-        let (i, j) = if i <= j { (i, j) } else { (j, i) };
-        x[j * (j + 1) / 2 + i]
-    })
+/// Which states the feedback may use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainStructure {
+    /// All seven states, the actuator copy included.
+    Full,
+    /// Only [∫e_y, e_y, Δψ̃, ṽ_y, r̃]: K has zeros on the actuator states, obtained with Q
+    /// block-diagonal (vehicle 5×5, actuator 2×2) and Y zero on the actuator columns, so that
+    /// K = Y Q⁻¹ inherits the zeros. The law then needs no copy of the actuator in the loop and the
+    /// certificate covers an actuator box exactly (the true actuator states are not fed back).
+    VehicleOnly,
 }
 
-fn y_of(x: &[f64], i: usize) -> DMatrix<f64> {
-    DMatrix::from_row_slice(1, NX, &x[IY + NX * i..IY + NX * (i + 1)])
+/// Number of vehicle states (those before the actuator's).
+const NV: usize = 5;
+
+/// Layout of the decision variables: the free entries of Q (i ≤ j), of Y_1..Y_3, and one scalar
+/// (γ² in step 1, t in step 2, where γ² is fixed).
+struct Layout {
+    q: Vec<(usize, usize)>,
+    y: Vec<usize>,
+}
+
+impl Layout {
+    fn new(structure: GainStructure) -> Self {
+        let keep = |i: usize, j: usize| match structure {
+            GainStructure::Full => true,
+            GainStructure::VehicleOnly => (i < NV) == (j < NV),
+        };
+        let q = (0..NX)
+            .flat_map(|j| (0..=j).map(move |i| (i, j)))
+            .filter(|&(i, j)| keep(i, j))
+            .collect();
+        let y = (0..NX)
+            .filter(|&j| structure == GainStructure::Full || j < NV)
+            .collect();
+        Layout { q, y }
+    }
+
+    fn n_vars(&self) -> usize {
+        self.q.len() + 3 * self.y.len() + 1
+    }
+
+    fn scalar(&self) -> usize {
+        self.n_vars() - 1
+    }
+
+    fn q_of(&self, x: &[f64]) -> DMatrix<f64> {
+        let mut q = DMatrix::zeros(NX, NX);
+        for (k, &(i, j)) in self.q.iter().enumerate() {
+            q[(i, j)] = x[k];
+            q[(j, i)] = x[k];
+        }
+        q
+    }
+
+    fn y_of(&self, x: &[f64], vertex: usize) -> DMatrix<f64> {
+        let mut y = DMatrix::zeros(1, NX);
+        let o = self.q.len() + vertex * self.y.len();
+        for (k, &j) in self.y.iter().enumerate() {
+            y[(0, j)] = x[o + k];
+        }
+        y
+    }
 }
 
 /// The bounded-real matrix (≺ 0 wanted) of vertex data `vd` at x, scaled units.
@@ -295,32 +349,44 @@ pub fn synthesize(
     let speeds = model.speeds.vertices();
     let corners = model.corners();
     let mut verts: Vec<(usize, VertexData)> = Vec::new();
+    let acts: Vec<(f64, f64)> = match opts.actuator_box {
+        None => vec![(act.tau, t_pade)],
+        Some((tau, d)) => tau
+            .iter()
+            .flat_map(|&t| d.iter().map(move |&dd| (t, dd + 0.5 * h)))
+            .collect(),
+    };
     for (i, &(v, w)) in speeds.iter().enumerate() {
         for c in &corners {
-            let (a, b) = model.matrices(v, w, c, act.tau, t_pade);
-            let a = DMatrix::from_column_slice(NX, NX, a.as_slice());
-            let b = DMatrix::from_column_slice(NX, 1, b.as_slice());
-            verts.push((
-                i,
-                VertexData {
-                    a: &dinv * a * &dsc,
-                    b: &dinv * b * su,
-                },
-            ));
+            for &(tau, tp) in &acts {
+                let (a, b) = model.matrices(v, w, c, tau, tp);
+                let a = DMatrix::from_column_slice(NX, NX, a.as_slice());
+                let b = DMatrix::from_column_slice(NX, 1, b.as_slice());
+                verts.push((
+                    i,
+                    VertexData {
+                        a: &dinv * a * &dsc,
+                        b: &dinv * b * su,
+                    },
+                ));
+            }
         }
     }
     let eps = opts.margin;
     let eet = &e * e.transpose();
+    let lay = Layout::new(opts.structure);
+    let nvar = lay.n_vars();
+    let is = lay.scalar();
     let build = |step2: Option<f64>| -> Result<sdp::Problem, AwareError> {
         let mut pb = ProblemBuilder::new();
-        let _ = pb.vars(NVAR);
-        pb.minimise(sdp::Var(IS), 1.0);
+        let _ = pb.vars(nvar);
+        pb.minimise(sdp::Var(is), 1.0);
         for (i, vd) in &verts {
             let i = *i;
-            let lmi = Lmi::from_affine(NVAR, |x| {
-                let (q, y) = (q_of(x), y_of(x, i));
+            let lmi = Lmi::from_affine(nvar, |x| {
+                let (q, y) = (lay.q_of(x), lay.y_of(x, i));
                 let m = match step2 {
-                    None => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0, x[IS]),
+                    None => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0, x[is]),
                     Some(g2) => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0 / g2, 1.0),
                 };
                 let n = m.nrows();
@@ -330,18 +396,18 @@ pub fn synthesize(
             pb.lmi(lmi);
         }
         // Q − εI ⪰ 0.
-        pb.lmi(Lmi::from_affine(NVAR, |x| {
-            q_of(x) - DMatrix::identity(NX, NX) * eps
+        pb.lmi(Lmi::from_affine(nvar, |x| {
+            lay.q_of(x) - DMatrix::identity(NX, NX) * eps
         }));
         if step2.is_some() {
             for i in 0..3 {
-                pb.lmi(Lmi::from_affine(NVAR, |x| {
+                pb.lmi(Lmi::from_affine(nvar, |x| {
                     let mut m = DMatrix::zeros(NX + 1, NX + 1);
-                    m[(0, 0)] = x[IS];
-                    let y = y_of(x, i);
+                    m[(0, 0)] = x[is];
+                    let y = lay.y_of(x, i);
                     m.view_mut((0, 1), (1, NX)).copy_from(&y);
                     m.view_mut((1, 0), (NX, 1)).copy_from(&y.transpose());
-                    m.view_mut((1, 1), (NX, NX)).copy_from(&q_of(x));
+                    m.view_mut((1, 1), (NX, NX)).copy_from(&lay.q_of(x));
                     m
                 }));
             }
@@ -369,18 +435,18 @@ pub fn synthesize(
     };
     let p1 = build(None)?;
     let s1 = solve(&p1, "step 1: min gamma^2")?;
-    let gamma_star = s1.x[IS].max(0.0).sqrt();
+    let gamma_star = s1.x[is].max(0.0).sqrt();
     let gamma = opts.gamma_factor * gamma_star;
     let p2 = build(Some(gamma * gamma))?;
     let s2 = solve(&p2, "step 2: min gain energy")?;
-    let q_s = q_of(&s2.x);
+    let q_s = lay.q_of(&s2.x);
     let q_inv = q_s
         .clone()
         .try_inverse()
         .ok_or_else(|| AwareError::Verification("Q is singular".into()))?;
     let mut k = [[0.0; NX]; 3];
     for (i, ki) in k.iter_mut().enumerate() {
-        let kk = (y_of(&s2.x, i) * &q_inv) * su * &dinv;
+        let kk = (lay.y_of(&s2.x, i) * &q_inv) * su * &dinv;
         for j in 0..NX {
             ki[j] = kk[(0, j)];
         }

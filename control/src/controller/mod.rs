@@ -250,8 +250,9 @@ impl PathController {
             feedforward: &ff,
             dt,
         };
-        let delta_fb = self.lateral.feedback(&ctx);
-        let steer = self.limits.command(ff.delta_ffw, delta_fb, meas.vx);
+        let lat = self.lateral.command(&ctx);
+        let delta_fb = lat.delta_fb;
+        let steer = self.limits.command(lat.delta_ffw, delta_fb, meas.vx);
         self.lateral.applied(&ctx, steer.delta_cmd);
 
         let inp = LongitudinalInput {
@@ -269,11 +270,11 @@ impl PathController {
             e_psi,
             s: proj.s,
             kappa: proj.kappa,
-            kappa_preview: ff.kappa_preview,
+            kappa_preview: lat.kappa_preview,
             vx_ref,
             ax_ref,
             e_x: lo.e_x,
-            delta_ffw: ff.delta_ffw,
+            delta_ffw: lat.delta_ffw,
             delta_fb,
             delta_limit: steer.delta_limit,
             m_hat: lo.m_hat,
@@ -281,6 +282,7 @@ impl PathController {
             sliding: lo.sliding,
             int_ex: st.rbf.surface.int_ex,
             path_end_reached: proj.beyond_end || proj.s >= self.path.length() - 1e-6,
+            aware: self.lateral.aware_diagnostics(),
         })
     }
 

@@ -21,7 +21,14 @@
 
 use std::fmt;
 
+use crate::aware::certificate::{AwareVerification, verify as verify_aware};
+use crate::aware::design_model::{AwareModel, SpeedTriangle};
+use crate::aware::synthesis::{AwareError, AwareGains, AwareOptions, AwareSolution, Tolerances};
 use crate::controller::PathController;
+use crate::aware::design_model::Corner;
+use crate::lateral::aware::{AwareLaw, FeedforwardMode, LawGains};
+use crate::lateral::stiffness_estimator::{EstimatorSettings, Stiffness, StiffnessEstimator};
+use crate::model::actuator::SteeringActuator;
 use crate::lateral::LateralLaw;
 use crate::lateral::lqr::{LqrError, LqrSchedule};
 use crate::lateral::scheduling::ScheduledGains;
@@ -43,8 +50,20 @@ pub struct DesignOptions {
 pub struct Design {
     /// The controller, ready to step.
     pub controller: PathController,
-    /// The verified LMI synthesis behind its gains (controllers 1 and 2), `None` otherwise.
+    /// The verified LMI synthesis behind its gains (controllers 1 and 2 with
+    /// `lateral_design = 1`), `None` otherwise.
     pub synthesis: Option<SynthesisResult>,
+    /// The verified actuator-aware synthesis (controllers 1 and 2 with `lateral_design = 2`).
+    pub aware: Option<AwareReport>,
+}
+
+/// The actuator-aware synthesis behind a controller and its verification.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AwareReport {
+    /// The solved design.
+    pub solution: AwareSolution,
+    /// What the verification measured.
+    pub verification: AwareVerification,
 }
 
 /// Why no controller could be designed.
@@ -58,6 +77,13 @@ pub enum DesignError {
         controller: i32,
         /// What failed.
         error: SynthesisError,
+    },
+    /// The actuator-aware synthesis or its verification failed.
+    Aware {
+        /// The `controller` parameter.
+        controller: i32,
+        /// What failed.
+        error: AwareError,
     },
     /// The LQR design failed.
     Lqr(LqrError),
@@ -74,6 +100,9 @@ impl fmt::Display for DesignError {
             DesignError::Param(e) => write!(f, "{e}"),
             DesignError::Synthesis { controller, error } => {
                 write!(f, "LMI synthesis for controller {controller}: {error}")
+            }
+            DesignError::Aware { controller, error } => {
+                write!(f, "actuator-aware synthesis for controller {controller}: {error}")
             }
             DesignError::Lqr(e) => write!(f, "{e}"),
             DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
@@ -181,16 +210,172 @@ pub fn lqr_nominal(params: &ControllerParams) -> (ErrorModel, NominalParams) {
     )
 }
 
+/// Rebuild the controller for `params` (`lateral_design = 2`) on `path` with already calculated
+/// actuator-aware vertex gains (no new synthesis: the FMU's state restore).
+pub fn from_aware_gains(
+    params: ControllerParams,
+    path: Path,
+    gains: AwareGains,
+) -> Result<PathController, DesignError> {
+    assemble(params, path, Gains::GivenAware(gains)).map(|d| d.controller)
+}
+
+/// The actuator-aware design model of controller `kind`: the uncertainty box of
+/// [`design_model`] (controller 2: m, Iz fixed) and the speed triangle [aware_vx_min,
+/// aware_vx_max].
+pub fn aware_model(params: &ControllerParams, kind: ControllerKind) -> AwareModel {
+    let dm = design_model(params, kind);
+    AwareModel {
+        lf: dm.lf,
+        lr: dm.lr,
+        cf: [dm.cf0 * (1.0 - dm.c_unc), dm.cf0 * (1.0 + dm.c_unc)],
+        cr: [dm.cr0 * (1.0 - dm.c_unc), dm.cr0 * (1.0 + dm.c_unc)],
+        inv_m: [1.0 / dm.m_max, 1.0 / dm.m_min],
+        inv_iz: [1.0 / dm.iz_max, 1.0 / dm.iz_min],
+        speeds: SpeedTriangle {
+            vx_min: params.aware_vx_min,
+            vx_max: params.aware_vx_max,
+        },
+    }
+}
+
+/// The actuator the controller is told about.
+pub fn told_actuator(params: &ControllerParams) -> SteeringActuator {
+    SteeringActuator {
+        tau: params.steer_tau,
+        delay: params.steer_delay,
+    }
+}
+
+/// The actuator-aware synthesis options from the parameters.
+pub fn aware_options(params: &ControllerParams) -> AwareOptions {
+    AwareOptions {
+        tolerances: Tolerances {
+            e_y: params.aware_tol_ey,
+            e_psi: params.aware_tol_epsi,
+            delta: params.aware_tol_delta,
+            t_int: params.aware_tol_tint,
+        },
+        gamma_factor: params.aware_gamma_factor,
+        ..AwareOptions::default()
+    }
+}
+
+/// The actuator-aware synthesis of `params`' controller, verified.
+pub fn aware_synthesis(
+    params: &ControllerParams,
+    kind: ControllerKind,
+) -> Result<AwareReport, DesignError> {
+    let model = aware_model(params, kind);
+    let told = told_actuator(params);
+    let opts = aware_options(params);
+    let err = |error| DesignError::Aware {
+        controller: params.controller,
+        error,
+    };
+    let solution = crate::aware::synthesis::synthesize(&model, &told, params.sample_time, &opts)
+        .map_err(err)?;
+    let verification =
+        verify_aware(&model, &told, params.sample_time, &opts, &solution).map_err(err)?;
+    Ok(AwareReport {
+        solution,
+        verification,
+    })
+}
+
+/// The nominal model ratios [C_f0/m_nom, C_r0/m_nom, C_f0/Iz_nom, C_r0/Iz_nom] and the
+/// certified box of `model` in the same ratios (lower and upper corners).
+pub fn stiffness_box(params: &ControllerParams, model: &AwareModel) -> (Stiffness, Stiffness, Stiffness) {
+    let nominal = [
+        params.cf0 / params.m_nom,
+        params.cr0 / params.m_nom,
+        params.cf0 / params.iz_nom,
+        params.cr0 / params.iz_nom,
+    ];
+    let lo = [
+        model.cf[0] * model.inv_m[0],
+        model.cr[0] * model.inv_m[0],
+        model.cf[0] * model.inv_iz[0],
+        model.cr[0] * model.inv_iz[0],
+    ];
+    let hi = [
+        model.cf[1] * model.inv_m[1],
+        model.cr[1] * model.inv_m[1],
+        model.cf[1] * model.inv_iz[1],
+        model.cr[1] * model.inv_iz[1],
+    ];
+    (nominal, lo, hi)
+}
+
+/// The actuator-aware law for designed `gains` (controllers 1 and 2) or the LQR's gain table
+/// (controller 3 with `lqr_actuator`; no adaptation, steady-state feedforward).
+pub fn aware_law(params: &ControllerParams, kind: ControllerKind, gains: LawGains) -> AwareLaw {
+    let lqr = matches!(gains, LawGains::Lqr(_));
+    let model = aware_model(params, kind);
+    let (nominal, lo, hi) = stiffness_box(params, &model);
+    let estimator = (params.adapt_stiffness && !lqr).then(|| {
+        StiffnessEstimator::new(
+            nominal,
+            nominal.map(|x| x * params.adapt_min),
+            nominal.map(|x| x * params.adapt_max),
+            params.lf,
+            params.lr,
+            params.sample_time,
+            EstimatorSettings {
+                t_forget: params.adapt_t_forget,
+                alpha_min: params.adapt_alpha_min,
+                ..EstimatorSettings::default()
+            },
+        )
+    });
+    let mode = if params.ff_inverse && !lqr {
+        FeedforwardMode::Inverse
+    } else {
+        FeedforwardMode::SteadyState
+    };
+    AwareLaw::new(
+        gains,
+        params.lf,
+        params.lr,
+        told_actuator(params),
+        params.sample_time,
+        mode,
+        nominal,
+        (lo, hi),
+        estimator,
+    )
+}
+
 /// Where the LMI gains of controllers 1 and 2 come from.
 enum Gains<'a> {
     Synthesize(&'a DesignOptions),
     Given(ScheduledGains),
+    GivenAware(AwareGains),
 }
 
 fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<Design, DesignError> {
     params.validate()?;
     let kind = params.kind().expect("validated");
+    let mut aware = None;
     let (lateral, synthesis) = match kind {
+        ControllerKind::Integrated | ControllerKind::Comparison if params.lateral_design == 2 => {
+            let g = match gains {
+                Gains::GivenAware(g) => {
+                    check_aware_gains(&g, &params)?;
+                    g
+                }
+                _ => {
+                    let r = aware_synthesis(&params, kind)?;
+                    let g = r.solution.gains;
+                    aware = Some(r);
+                    g
+                }
+            };
+            (
+                LateralLaw::Aware(Box::new(aware_law(&params, kind, LawGains::Certified(g)))),
+                None,
+            )
+        }
         ControllerKind::Integrated | ControllerKind::Comparison => match gains {
             Gains::Synthesize(opts) => {
                 let r = synthesize(&params, kind, opts)?;
@@ -200,7 +385,33 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
                 check_gains(&g, &params)?;
                 (LateralLaw::LmiScheduled(g), None)
             }
+            Gains::GivenAware(_) => {
+                return Err(DesignError::BadGains {
+                    what: "actuator-aware gains given for lateral_design = 1".into(),
+                });
+            }
         },
+        ControllerKind::Lqr if params.lqr_actuator => {
+            let model = aware_model(&params, kind);
+            let nominal = Corner {
+                cf: params.cf0,
+                cr: params.cr0,
+                a: 1.0 / params.m_nom,
+                b: 1.0 / params.iz_nom,
+            };
+            let table = crate::lateral::lqr_aware::design(
+                &model,
+                &nominal,
+                &told_actuator(&params),
+                params.sample_time,
+                &aware_options(&params).tolerances,
+            )
+            .map_err(DesignError::Lqr)?;
+            (
+                LateralLaw::Aware(Box::new(aware_law(&params, kind, LawGains::Lqr(table)))),
+                None,
+            )
+        }
         ControllerKind::Lqr => (LateralLaw::Lqr(lqr_schedule(&params)?), None),
         ControllerKind::Stanley => (
             LateralLaw::Stanley(Stanley {
@@ -216,6 +427,7 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
     Ok(Design {
         controller,
         synthesis,
+        aware,
     })
 }
 
@@ -251,6 +463,24 @@ fn lqr_schedule(params: &ControllerParams) -> Result<LqrSchedule, DesignError> {
         params.vx_max,
     )
     .map_err(DesignError::Lqr)
+}
+
+fn check_aware_gains(g: &AwareGains, p: &ControllerParams) -> Result<(), DesignError> {
+    if g.k.iter().flatten().any(|v| !v.is_finite()) {
+        return Err(DesignError::BadGains {
+            what: format!("non-finite actuator-aware vertex gain in {:?}", g.k),
+        });
+    }
+    let tol = 1e-9 * p.aware_vx_max;
+    if (g.speeds.vx_min - p.aware_vx_min).abs() > tol || (g.speeds.vx_max - p.aware_vx_max).abs() > tol {
+        return Err(DesignError::BadGains {
+            what: format!(
+                "scheduled over [{}, {}] m/s but the parameters give aware_vx_min = {}, aware_vx_max = {}",
+                g.speeds.vx_min, g.speeds.vx_max, p.aware_vx_min, p.aware_vx_max
+            ),
+        });
+    }
+    Ok(())
 }
 
 fn check_gains(g: &ScheduledGains, p: &ControllerParams) -> Result<(), DesignError> {

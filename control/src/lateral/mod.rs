@@ -18,12 +18,17 @@
 //! [`crate::controller::STATE_LEN`] values every controller writes. Today's laws are stateless,
 //! so their state is empty and the saved layout is the same for all four controllers.
 
+pub mod aware;
 pub mod feedforward;
+pub mod inverse_feedforward;
 pub mod limits;
 pub mod lqr;
+pub mod lqr_aware;
 pub mod scheduling;
 pub mod stanley;
+pub mod stiffness_estimator;
 
+use aware::AwareLaw;
 use feedforward::FeedforwardOutput;
 use lqr::LqrSchedule;
 use scheduling::ScheduledGains;
@@ -72,12 +77,45 @@ pub enum LateralLaw {
     Lqr(LqrSchedule),
     /// Stanley steering law (controller 4).
     Stanley(Stanley),
+    /// The actuator-aware robust law with its own feedforward (controllers 1 and 2 with
+    /// `lateral_design = 2`, [`aware`]).
+    Aware(Box<AwareLaw>),
+}
+
+/// The steering angles of one sample before the limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralOutput {
+    /// Feedforward angle \[rad\] (the common δ_ffw of eq. 7–9, or the law's own).
+    pub delta_ffw: f64,
+    /// Feedback angle δ_fb \[rad\].
+    pub delta_fb: f64,
+    /// The curvature the feedforward previewed \[1/m\].
+    pub kappa_preview: f64,
 }
 
 impl LateralLaw {
+    /// Feedforward and feedback of this sample (advances the law's own state). Every law but
+    /// [`LateralLaw::Aware`] uses the common feedforward of the context.
+    pub fn command(&mut self, ctx: &LateralContext<'_>) -> LateralOutput {
+        if let LateralLaw::Aware(a) = self {
+            let (delta_ffw, delta_fb) = a.command(ctx);
+            return LateralOutput {
+                delta_ffw,
+                delta_fb,
+                kappa_preview: a.diagnostics().kappa_preview,
+            };
+        }
+        LateralOutput {
+            delta_ffw: ctx.feedforward.delta_ffw,
+            delta_fb: self.feedback(ctx),
+            kappa_preview: ctx.feedforward.kappa_preview,
+        }
+    }
+
     /// δ_fb \[rad\] for this sample.
     pub fn feedback(&mut self, ctx: &LateralContext<'_>) -> f64 {
         match self {
+            LateralLaw::Aware(a) => a.command(ctx).1,
             LateralLaw::LmiScheduled(g) => g.feedback(ctx.meas.vx, &ctx.error_state()),
             LateralLaw::Lqr(l) => l.feedback(ctx.meas.vx, &ctx.error_state()),
             LateralLaw::Stanley(s) => {
@@ -87,9 +125,10 @@ impl LateralLaw {
     }
 
     /// Told the steering command actually applied this sample, δ_cmd after the limits \[rad\].
-    pub fn applied(&mut self, _ctx: &LateralContext<'_>, _delta_cmd: f64) {
+    pub fn applied(&mut self, _ctx: &LateralContext<'_>, delta_cmd: f64) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Aware(a) => a.applied(delta_cmd),
         }
     }
 
@@ -97,13 +136,15 @@ impl LateralLaw {
     pub fn state_len(&self) -> usize {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => 0,
+            LateralLaw::Aware(a) => a.state_len(),
         }
     }
 
     /// Append the internal state ([`LateralLaw::state_len`] values) to `out`.
-    pub fn save_state(&self, _out: &mut Vec<f64>) {
+    pub fn save_state(&self, out: &mut Vec<f64>) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Aware(a) => a.save_state(out),
         }
     }
 
@@ -114,6 +155,7 @@ impl LateralLaw {
         debug_assert_eq!(data.len(), self.state_len());
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => Ok(()),
+            LateralLaw::Aware(a) => a.restore_state(data),
         }
     }
 
@@ -121,6 +163,15 @@ impl LateralLaw {
     pub fn reset(&mut self) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Aware(a) => a.reset(),
+        }
+    }
+
+    /// The actuator-aware law's diagnostics, if this is one.
+    pub fn aware_diagnostics(&self) -> Option<aware::AwareDiagnostics> {
+        match self {
+            LateralLaw::Aware(a) => Some(a.diagnostics()),
+            _ => None,
         }
     }
 }

@@ -209,6 +209,57 @@ pub struct ControllerParams {
     /// `steer_rate_max`: road-wheel steering-rate limit the controller is told about \[rad/s\].
     /// Default 0.5236 (30°/s) = the plant's `steer_rate_max`.
     pub steer_rate_max: f64,
+    /// `lateral_design`: the lateral design of controllers 1 and 2: 1 = the paper's robust LMI
+    /// state feedback as corrected by the errata ([`crate::lmi`]), 2 = the actuator-aware design
+    /// ([`crate::aware`], issue 11). Default 2.
+    pub lateral_design: i32,
+    /// `aware_vx_min`: lower end of design 2's speed polytope \[m/s\]. Default 8: over
+    /// [5, 30] m/s no gains of design 2 are both accurate and robust (γ* 88 instead of 15;
+    /// measured with `cargo run -p control --example aware_synthesis`).
+    pub aware_vx_min: f64,
+    /// `aware_vx_max`: upper end of design 2's speed polytope \[m/s\]. Default 30.
+    pub aware_vx_max: f64,
+    /// `aware_gamma_factor`: f in γ = f·γ* of design 2's minimum-gain-energy step (errata 12).
+    /// Default 1.5.
+    pub aware_gamma_factor: f64,
+    /// `aware_tol_ey`: lateral-error tolerance of design 2's performance output (Bryson's rule)
+    /// \[m\]. Default 0.05.
+    pub aware_tol_ey: f64,
+    /// `aware_tol_epsi`: heading-error tolerance (Bryson's rule) \[rad\]. Default 0.008727
+    /// (0.5°).
+    pub aware_tol_epsi: f64,
+    /// `aware_tol_delta`: feedback-steering tolerance (Bryson's rule) \[rad\]. Default 0.05.
+    pub aware_tol_delta: f64,
+    /// `aware_tol_tint`: time scale of the integral of e_y in the performance output \[s\].
+    /// Default 1.
+    pub aware_tol_tint: f64,
+    /// `adapt_stiffness`: design 2 estimates the cornering stiffness online for its feedforward
+    /// ([`crate::lateral::stiffness_estimator`]). Default true.
+    pub adapt_stiffness: bool,
+    /// `adapt_min`: lower bound of the stiffness estimate as a factor of the nominal ratios
+    /// (C_f0/m_nom, …) \[-\]. Default 0.15: reaches below the certified box, see
+    /// [`crate::lateral::aware`].
+    pub adapt_min: f64,
+    /// `adapt_max`: upper bound of the stiffness estimate as a factor of the nominal ratios
+    /// \[-\]. Default 1.5.
+    pub adapt_max: f64,
+    /// `adapt_t_forget`: forgetting time constant of the stiffness estimate \[s\]. Default 5.
+    pub adapt_t_forget: f64,
+    /// `adapt_alpha_min`: smallest filtered slip angle that updates the estimate \[rad\].
+    /// Default 0.004.
+    pub adapt_alpha_min: f64,
+    /// `ff_inverse`: design 2's feedforward inverts the single-track model along the path
+    /// (transient and steady state); false: the steady state of the previewed curvature only.
+    /// Default true.
+    pub ff_inverse: bool,
+    /// `lqr_actuator`: controller 3 is the LQR "made fair" (issue 10 item 3): designed on the
+    /// error model augmented with the told actuator and the integral of e_y, fed back on
+    /// steady-state-compensated errors ([`crate::lateral::lqr_aware`]); false: the plain LQR on
+    /// the 4-state error model with the `lqr_*` weights. Default true.
+    pub lqr_actuator: bool,
+    /// `sample_time`: the sample time (communication step) design 2 is certified for \[s\].
+    /// Default 0.01.
+    pub sample_time: f64,
 }
 
 impl Default for ControllerParams {
@@ -268,6 +319,22 @@ impl Default for ControllerParams {
             steer_tau: 0.1,
             steer_delay: 0.05,
             steer_rate_max: 0.5236,
+            lateral_design: 2,
+            aware_vx_min: 8.0,
+            aware_vx_max: 30.0,
+            aware_gamma_factor: 1.5,
+            aware_tol_ey: 0.05,
+            aware_tol_epsi: 0.008727,
+            aware_tol_delta: 0.05,
+            aware_tol_tint: 1.0,
+            adapt_stiffness: true,
+            adapt_min: 0.15,
+            adapt_max: 1.5,
+            adapt_t_forget: 5.0,
+            adapt_alpha_min: 0.004,
+            ff_inverse: true,
+            lqr_actuator: true,
+            sample_time: 0.01,
         }
     }
 }
@@ -332,6 +399,22 @@ impl ControllerParams {
             "steer_tau" => self.steer_tau = value,
             "steer_delay" => self.steer_delay = value,
             "steer_rate_max" => self.steer_rate_max = value,
+            "lateral_design" => self.lateral_design = value as i32,
+            "aware_vx_min" => self.aware_vx_min = value,
+            "aware_vx_max" => self.aware_vx_max = value,
+            "aware_gamma_factor" => self.aware_gamma_factor = value,
+            "aware_tol_ey" => self.aware_tol_ey = value,
+            "aware_tol_epsi" => self.aware_tol_epsi = value,
+            "aware_tol_delta" => self.aware_tol_delta = value,
+            "aware_tol_tint" => self.aware_tol_tint = value,
+            "adapt_stiffness" => self.adapt_stiffness = value != 0.0,
+            "adapt_min" => self.adapt_min = value,
+            "adapt_max" => self.adapt_max = value,
+            "adapt_t_forget" => self.adapt_t_forget = value,
+            "adapt_alpha_min" => self.adapt_alpha_min = value,
+            "ff_inverse" => self.ff_inverse = value != 0.0,
+            "lqr_actuator" => self.lqr_actuator = value != 0.0,
+            "sample_time" => self.sample_time = value,
             _ => return false,
         }
         true

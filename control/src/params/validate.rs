@@ -152,7 +152,32 @@ impl ControllerParams {
         ] {
             check(n, v, v >= 0.0, "must be ≥ 0")?;
         }
+        if !matches!(p.lateral_design, 1 | 2) {
+            return Err(ParamError {
+                name: "lateral_design",
+                value: f64::from(p.lateral_design),
+                requirement: "must be 1 (the paper's LMI design) or 2 (actuator-aware)".into(),
+            });
+        }
+        check(
+            "aware_vx_max",
+            p.aware_vx_max,
+            p.aware_vx_max > p.aware_vx_min,
+            "must exceed aware_vx_min",
+        )?;
         for (n, v, lo, hi) in [
+            ("aware_vx_min", p.aware_vx_min, 0.5, 100.0),
+            ("aware_vx_max", p.aware_vx_max, 0.5, 100.0),
+            ("aware_gamma_factor", p.aware_gamma_factor, 1.01, 20.0),
+            ("aware_tol_ey", p.aware_tol_ey, 1e-4, 10.0),
+            ("aware_tol_epsi", p.aware_tol_epsi, 1e-5, 1.0),
+            ("aware_tol_delta", p.aware_tol_delta, 1e-4, 1.0),
+            ("aware_tol_tint", p.aware_tol_tint, 0.01, 100.0),
+            ("adapt_min", p.adapt_min, 0.01, 1.0),
+            ("adapt_max", p.adapt_max, 1.0, 10.0),
+            ("adapt_t_forget", p.adapt_t_forget, 0.1, 1000.0),
+            ("adapt_alpha_min", p.adapt_alpha_min, 0.0, 0.5),
+            ("sample_time", p.sample_time, 1e-4, 1.0),
             ("steer_tau", p.steer_tau, 0.001, 2.0),
             ("steer_delay", p.steer_delay, 0.0, 1.0),
             ("steer_rate_max", p.steer_rate_max, 0.01, 10.0),

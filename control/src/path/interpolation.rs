@@ -47,6 +47,16 @@ impl Path {
         self.lerp(&self.kappa, s)
     }
 
+    /// Curvature slope dρ/ds(s) \[1/m²\] of the linear interpolation (constant on a segment);
+    /// 0 beyond either end.
+    pub fn kappa_slope_at(&self, s: f64) -> f64 {
+        if s < 0.0 || s > self.length() {
+            return 0.0;
+        }
+        let i = self.segment_index(s);
+        (self.kappa[i + 1] - self.kappa[i]) / (self.s[i + 1] - self.s[i])
+    }
+
     /// Heading ψ_d(s) \[rad\], unwrapped; constant beyond either end.
     pub fn heading_at(&self, s: f64) -> f64 {
         let s = s.clamp(0.0, self.length());

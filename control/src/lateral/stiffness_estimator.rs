@@ -12,7 +12,7 @@
 //! with δ the road-wheel angle the controller's own actuator model gives for the commands it
 //! sent (the plant's angle is not an input of the controller). θ_lat = [C_f/m, C_r/m] and
 //! θ_yaw = [C_f/I_z, C_r/I_z] are estimated by two recursive least-squares filters with
-//! exponential forgetting. Both sides pass the same first-order low-pass F (time constant T_f,
+//! directional forgetting (see [`rls`]). Both sides pass the same first-order low-pass F (time constant T_f,
 //! exact discretisation): the derivatives as backward differences (x_k − x_{k−1})/h, which are
 //! centred half a sample back, and every other signal as the mean of its last two samples, which
 //! is centred at the same time — so regressand and regressors agree to O(h²). (Forming
@@ -242,12 +242,28 @@ impl StiffnessEstimator {
     }
 }
 
-/// One RLS step with forgetting λ: k = Pφ/(λ + φᵀPφ), θ += k(y − φᵀθ), P = (P − kφᵀP)/λ.
+/// One RLS step with *directional* forgetting, on the information matrix R = P⁻¹:
+/// R ← R − (1 − λ) (Rφ)(Rφ)ᵀ/(φᵀRφ) + φφᵀ, then θ ← θ + R⁻¹φ (y − φᵀθ).
+///
+/// Only the information along the direction being measured again is forgotten; what the
+/// regressor does not excite is kept. With plain exponential forgetting, a steady turn (φ nearly
+/// constant) lets P grow in the unexcited direction, and the estimate then wanders along it (both
+/// lateral ratios swept the whole box on the ramp's arc, measured).
 fn rls(theta: &mut Vector2<f64>, p: &mut Matrix2<f64>, phi: &Vector2<f64>, y: f64, lambda: f64) {
-    let pphi = *p * phi;
-    let k = pphi / (lambda + phi.dot(&pphi));
-    *theta += k * (y - phi.dot(theta));
-    *p = (*p - k * pphi.transpose()) / lambda;
+    let Some(mut r) = p.try_inverse() else {
+        return;
+    };
+    let rphi = r * phi;
+    let q = phi.dot(&rphi);
+    if q > 0.0 {
+        r -= (1.0 - lambda) * rphi * rphi.transpose() / q;
+    }
+    r += phi * phi.transpose();
+    let Some(pn) = r.try_inverse() else {
+        return;
+    };
+    *theta += pn * phi * (y - phi.dot(theta));
+    *p = pn;
     // Keep P exactly symmetric against round-off.
     let off = 0.5 * (p[(0, 1)] + p[(1, 0)]);
     p[(0, 1)] = off;

@@ -3,7 +3,7 @@
 //!
 //! If the vehicle follows the path exactly (e_y ≡ 0, so ė_y = v_x Δψ + v_y ≡ 0 by eq. 11), the
 //! error model (eq. 12) leaves one free motion, its *zero dynamics*. With the ratios
-//! θ = [C_f/m, C_r/m, C_f/I_z, C_r/I_z] (see [`super::estimator`]) and v = v_x held constant:
+//! θ = [C_f/m, C_r/m, C_f/I_z, C_r/I_z] (see [`super::stiffness_estimator`]) and v = v_x held constant:
 //!
 //! ```text
 //! v_y = −v Δψ,   r = Δψ̇ + v ρ

@@ -1,0 +1,239 @@
+//! Closed-loop design study in plain Rust (`PathController` ↔ `vehicle::Plant`, no FMI): the DLC
+//! and the ramp of the scenario files (plant 1410 kg, `tyre_lky` 0.8), or a seeded Monte Carlo
+//! over the box of the robustness study (m 1200–1700 kg with Iz scaled, μ 0.5–1 with
+//! mu_est = μ, tyre_lky 0.7–1.3, steer_tau 0.05–0.2 s, steer_delay 0–0.1 s). Used to choose
+//! design weights on the whole box, not on one manoeuvre; the product's own study runs through
+//! both FMUs (`pathfmu`).
+//!
+//! ```text
+//! cargo run --release -p control --example study -- suite [key=value ...]
+//! cargo run --release -p control --example study -- mc N SEED told|nominal [key=value ...]
+//! ```
+//! `key=value` are controller parameters (`controller=3`, `aware_gamma_factor=2`, …).
+
+use control::design;
+use control::path::{Path, dlc, ramp};
+use control::{ControllerParams, Measurement};
+use vehicle::{Plant, PlantInputs, PlantParams};
+
+const DT: f64 = 0.01;
+
+#[derive(Debug, Default, Clone)]
+struct Metrics {
+    max_ey: f64,
+    rms_ey: f64,
+    rms_epsi: f64,
+    max_util: f64,
+    settled: bool,
+    completed: bool,
+}
+
+struct Case {
+    path: Path,
+    mu: f64,
+    t_max: f64,
+    plant: PlantParams,
+}
+
+fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
+    let d = design::build(*p, case.path.clone()).map_err(|e| e.to_string())?;
+    let mut ctrl = d.controller;
+    let mut plant = Plant::new(&case.plant).map_err(|e| e.to_string())?;
+    let steps = (case.t_max / DT).round() as usize;
+    let (mut sum_ey, mut sum_epsi, mut n) = (0.0, 0.0, 0usize);
+    let mut m = Metrics::default();
+    let mut hist: Vec<(f64, f64, f64)> = Vec::new();
+    for k in 0..steps {
+        let o = plant.outputs();
+        let meas = Measurement {
+            x: o.x,
+            y: o.y,
+            psi: o.psi,
+            vx: o.vx,
+            vy: o.vy,
+            r: o.r,
+        };
+        let cmd = ctrl.step(&meas, DT).map_err(|e| e.to_string())?;
+        sum_ey += cmd.e_y * cmd.e_y;
+        sum_epsi += cmd.e_psi * cmd.e_psi;
+        n += 1;
+        m.max_ey = m.max_ey.max(cmd.e_y.abs());
+        m.max_util = m.max_util.max(o.util_max);
+        hist.push((k as f64 * DT, cmd.e_y, cmd.delta_cmd));
+        if std::env::var("TRACE").is_ok() && k % 25 == 0 {
+            let a = cmd.aware.unwrap_or_default();
+            eprintln!(
+                "t {:6.2} s {:7.2} vx {:6.3} vref {:6.3} ey {:+.4} epsi {:+.4} ff {:+.4} fb {:+.4} kap {:+.5} util {:.3} int {:+.4} th {:.1} {:.1} {:.1} {:.1}",
+                k as f64 * DT, cmd.s, o.vx, cmd.vx_ref, cmd.e_y, cmd.e_psi, cmd.delta_ffw, cmd.delta_fb, cmd.kappa, o.util_max, a.int_ey, a.theta[0], a.theta[1], a.theta[2], a.theta[3]
+            );
+        }
+        if cmd.path_end_reached {
+            m.completed = true;
+            break;
+        }
+        if cmd.e_y.abs() > 8.0 {
+            break;
+        }
+        plant
+            .step(
+                &PlantInputs {
+                    delta_cmd: cmd.delta_cmd,
+                    fx_cmd: cmd.fx_cmd,
+                    mu: case.mu,
+                    grade: 0.0,
+                },
+                DT,
+            )
+            .map_err(|e| e.to_string())?;
+    }
+    m.rms_ey = (sum_ey / n as f64).sqrt();
+    m.rms_epsi = (sum_epsi / n as f64).sqrt();
+    let t_end = hist.last().map_or(0.0, |h| h.0);
+    let last: Vec<_> = hist.iter().filter(|h| h.0 > t_end - 2.0).collect();
+    let ey_last = last.iter().map(|h| h.1.abs()).fold(0.0, f64::max);
+    let (umin, umax) = last
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), h| (a.min(h.2), b.max(h.2)));
+    let osc = umax - umin > 1f64.to_radians() && ey_last > 0.02;
+    m.settled = m.completed && ey_last <= 0.05 && !osc;
+    Ok(m)
+}
+
+fn apply(p: &mut ControllerParams, kv: &str) {
+    let (k, v) = kv.split_once('=').expect("key=value");
+    let x: f64 = match v {
+        "true" => 1.0,
+        "false" => 0.0,
+        _ => v.parse().expect("number"),
+    };
+    match k {
+        "controller" => p.controller = x as i32,
+        _ => assert!(p.set(k, x), "unknown parameter {k}"),
+    }
+}
+
+fn nominal_plant(v0: f64) -> PlantParams {
+    let mut pl = PlantParams {
+        m: 1410.0,
+        vx0: v0,
+        ..PlantParams::default()
+    };
+    pl.tyre.lky = 0.8;
+    pl
+}
+
+/// xorshift64*: deterministic uniform draws.
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let u = (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mode = args.first().map(String::as_str).unwrap_or("suite");
+    match mode {
+        "suite" => {
+            let mut p = ControllerParams::default();
+            for kv in &args[1..] {
+                apply(&mut p, kv);
+            }
+            for (name, path, mu, v0, t) in [
+                ("dlc", dlc(), 0.75, 25.0, 12.0),
+                ("ramp", ramp(), 0.35, 15.0, 40.0),
+            ] {
+                let mut q = p;
+                q.v_cruise = v0;
+                q.mu_est = mu;
+                let case = Case {
+                    path,
+                    mu,
+                    t_max: t,
+                    plant: nominal_plant(v0),
+                };
+                match run(&q, &case) {
+                    Ok(m) => println!(
+                        "{name:5} max|e_y| {:.4} m  RMS e_y {:.4} m  RMS e_psi {:.5} rad ({:.3} deg)  util {:.3}  settled {}",
+                        m.max_ey,
+                        m.rms_ey,
+                        m.rms_epsi,
+                        m.rms_epsi.to_degrees(),
+                        m.max_util,
+                        m.settled
+                    ),
+                    Err(e) => println!("{name:5} failed: {e}"),
+                }
+            }
+        }
+        "mc" => {
+            let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(150);
+            let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+            let told = args.get(3).map(String::as_str) != Some("nominal");
+            let mut base = ControllerParams::default();
+            for kv in args.iter().skip(4) {
+                apply(&mut base, kv);
+            }
+            let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+            let mut res = Vec::new();
+            for i in 0..n {
+                let m = rng.uniform(1200.0, 1700.0);
+                let mu = rng.uniform(0.5, 1.0);
+                let lky = rng.uniform(0.7, 1.3);
+                let tau = rng.uniform(0.05, 0.2);
+                let delay = rng.uniform(0.0, 0.1);
+                let mut pl = PlantParams {
+                    m,
+                    iz: 1964.0 * m / 1410.0,
+                    vx0: 25.0,
+                    steer_tau: tau,
+                    steer_delay: delay,
+                    ..PlantParams::default()
+                };
+                pl.tyre.lky = lky;
+                let mut p = base;
+                p.v_cruise = 25.0;
+                p.mu_est = mu;
+                if told {
+                    p.steer_tau = tau;
+                    p.steer_delay = delay;
+                }
+                let case = Case {
+                    path: dlc(),
+                    mu,
+                    t_max: 14.0,
+                    plant: pl,
+                };
+                let r = run(&p, &case);
+                match &r {
+                    Ok(x) => println!(
+                        "{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: max|e_y| {:.3} util {:.2} settled {}",
+                        x.max_ey, x.max_util, x.settled
+                    ),
+                    Err(e) => println!("{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: FAILED {e}"),
+                }
+                res.push(r.unwrap_or_default());
+            }
+            let nn = res.len() as f64;
+            let mut me: Vec<f64> = res.iter().map(|r| r.max_ey).collect();
+            me.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            let frac = |f: &dyn Fn(&Metrics) -> bool| res.iter().filter(|r| f(r)).count() as f64 / nn;
+            println!(
+                "completed {:.3} settled {:.3} <=0.15 {:.3} <=0.3 {:.3} <=0.5 {:.3} median {:.3} p95 {:.3} worst {:.3}",
+                frac(&|r| r.completed),
+                frac(&|r| r.settled),
+                frac(&|r| r.completed && r.max_ey <= 0.15),
+                frac(&|r| r.completed && r.max_ey <= 0.3),
+                frac(&|r| r.completed && r.max_ey <= 0.5),
+                me[me.len() / 2],
+                me[(0.95 * (me.len() - 1) as f64).round() as usize],
+                me[me.len() - 1]
+            );
+        }
+        _ => eprintln!("usage: study suite|mc …"),
+    }
+}
