@@ -26,6 +26,7 @@ struct Metrics {
     max_util: f64,
     settled: bool,
     completed: bool,
+    gamma_ratio: f64,
 }
 
 struct Case {
@@ -41,7 +42,10 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     let mut plant = Plant::new(&case.plant).map_err(|e| e.to_string())?;
     let steps = (case.t_max / DT).round() as usize;
     let (mut sum_ey, mut sum_epsi, mut n) = (0.0, 0.0, 0usize);
-    let mut m = Metrics::default();
+    let mut m = Metrics {
+        gamma_ratio: d.aware.as_ref().map_or(0.0, |a| a.solution.gamma / a.solution.gamma_star),
+        ..Metrics::default()
+    };
     let mut hist: Vec<(f64, f64, f64)> = Vec::new();
     for k in 0..steps {
         let o = plant.outputs();
@@ -208,11 +212,14 @@ fn main() {
                     t_max: 14.0,
                     plant: pl,
                 };
+                if std::env::var("ONLY").is_ok_and(|s| s != i.to_string()) {
+                    continue;
+                }
                 let r = run(&p, &case);
                 match &r {
                     Ok(x) => println!(
-                        "{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: max|e_y| {:.3} util {:.2} settled {}",
-                        x.max_ey, x.max_util, x.settled
+                        "{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: max|e_y| {:.3} util {:.2} settled {} gamma/gamma* {:.2}",
+                        x.max_ey, x.max_util, x.settled, x.gamma_ratio
                     ),
                     Err(e) => println!("{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: FAILED {e}"),
                 }

@@ -48,8 +48,10 @@ fn step_save_restore_do_not_allocate() {
     let n0 = allocs();
     std::hint::black_box(Vec::<u64>::with_capacity(8));
     assert!(allocs() > n0);
-    for kind in 1..=4 {
-        let (mut c, meas) = support::dlc_setup(kind, 400);
+    let setups = (1..=4)
+        .map(|k| (format!("{k} (paper design)"), support::dlc_setup(k, 400)))
+        .chain([1, 2, 3].map(|k| (format!("{k} (default design)"), support::aware_setup(k, 400))));
+    for (kind, (mut c, meas)) in setups {
         let mut saved = Vec::with_capacity(64);
         let before = allocs();
         // The first step (global projection, forward pass of the speed profile) included.

@@ -67,6 +67,10 @@ fn params(controller: i32, sc: &Scenario) -> ControllerParams {
         controller,
         v_cruise: sc.v0,
         mu_est: sc.mu,
+        // The paper's design (the default actuator-aware design has its own tests,
+        // tests/aware_closed_loop.rs).
+        lateral_design: 1,
+        lqr_actuator: false,
         ..ControllerParams::default()
     }
 }

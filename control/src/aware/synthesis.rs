@@ -331,6 +331,24 @@ pub fn synthesize(
     h: f64,
     opts: &AwareOptions,
 ) -> Result<AwareSolution, AwareError> {
+    synthesize_accepted(model, act, h, opts, &[1.0], &mut |_| Ok(())).map(|(s, ())| s)
+}
+
+/// The back-off ladder of γ: the factors (× f) step 2 tries in turn until a solution is accepted.
+pub const BACKOFF: [f64; 5] = [1.0, 4.0 / 3.0, 2.0, 3.0, 4.5];
+
+/// Step 1 once, then step 2 with γ = f·ladder\[k\]·γ* for k = 0, 1, … until `accept` returns
+/// `Ok` (the verification: a softer γ gives smaller gains, which the sampled loop with the real
+/// dead time tolerates better than the Padé model predicts); the last rejection if none is
+/// accepted.
+pub fn synthesize_accepted<T>(
+    model: &AwareModel,
+    act: &SteeringActuator,
+    h: f64,
+    opts: &AwareOptions,
+    ladder: &[f64],
+    accept: &mut dyn FnMut(&AwareSolution) -> Result<T, AwareError>,
+) -> Result<(AwareSolution, T), AwareError> {
     validate(model, act, h, opts)?;
     let start = Instant::now();
     let tol = &opts.tolerances;
@@ -436,33 +454,43 @@ pub fn synthesize(
     let p1 = build(None)?;
     let s1 = solve(&p1, "step 1: min gamma^2")?;
     let gamma_star = s1.x[is].max(0.0).sqrt();
-    let gamma = opts.gamma_factor * gamma_star;
-    let p2 = build(Some(gamma * gamma))?;
-    let s2 = solve(&p2, "step 2: min gain energy")?;
-    let q_s = lay.q_of(&s2.x);
-    let q_inv = q_s
-        .clone()
-        .try_inverse()
-        .ok_or_else(|| AwareError::Verification("Q is singular".into()))?;
-    let mut k = [[0.0; NX]; 3];
-    for (i, ki) in k.iter_mut().enumerate() {
-        let kk = (lay.y_of(&s2.x, i) * &q_inv) * su * &dinv;
-        for j in 0..NX {
-            ki[j] = kk[(0, j)];
+    let mut last = None;
+    let mut iterations = s1.iterations;
+    for &rung in ladder {
+        let gamma = opts.gamma_factor * rung * gamma_star;
+        let p2 = build(Some(gamma * gamma))?;
+        let s2 = solve(&p2, "step 2: min gain energy")?;
+        iterations += s2.iterations;
+        let q_s = lay.q_of(&s2.x);
+        let q_inv = q_s
+            .clone()
+            .try_inverse()
+            .ok_or_else(|| AwareError::Verification("Q is singular".into()))?;
+        let mut k = [[0.0; NX]; 3];
+        for (i, ki) in k.iter_mut().enumerate() {
+            let kk = (lay.y_of(&s2.x, i) * &q_inv) * su * &dinv;
+            for j in 0..NX {
+                ki[j] = kk[(0, j)];
+            }
+        }
+        let q = &dsc * q_s * &dsc;
+        let solution = AwareSolution {
+            gains: AwareGains {
+                speeds: model.speeds,
+                k,
+            },
+            gamma_star,
+            gamma,
+            q,
+            iterations,
+            solve_time_s: start.elapsed().as_secs_f64(),
+        };
+        match accept(&solution) {
+            Ok(t) => return Ok((solution, t)),
+            Err(e) => last = Some(e),
         }
     }
-    let q = &dsc * q_s * &dsc;
-    Ok(AwareSolution {
-        gains: AwareGains {
-            speeds: model.speeds,
-            k,
-        },
-        gamma_star,
-        gamma,
-        q,
-        iterations: s1.iterations + s2.iterations,
-        solve_time_s: start.elapsed().as_secs_f64(),
-    })
+    Err(last.unwrap_or_else(|| AwareError::Invalid("empty back-off ladder".into())))
 }
 
 fn validate(

@@ -15,6 +15,16 @@ fn gains() -> ScheduledGains {
     }
 }
 
+/// The paper's design (`lateral_design = 1`, plain LQR): these tests pin its law; the default
+/// design has its own (tests/aware_closed_loop.rs, lateral/aware.rs).
+fn paper() -> ControllerParams {
+    ControllerParams {
+        lateral_design: 1,
+        lqr_actuator: false,
+        ..ControllerParams::default()
+    }
+}
+
 fn straight() -> Path {
     PathBuilder::new(0.0, 0.0, 0.0).line(200.0).build().unwrap()
 }
@@ -22,7 +32,7 @@ fn straight() -> Path {
 fn controller(kind: i32) -> PathController {
     let p = ControllerParams {
         controller: kind,
-        ..ControllerParams::default()
+        ..paper()
     };
     from_gains(p, straight(), gains()).unwrap()
 }
@@ -40,7 +50,7 @@ fn meas(x: f64, y: f64, psi: f64, vx: f64) -> Measurement {
 
 #[test]
 fn construction_checks_the_parameters() {
-    let d = ControllerParams::default();
+    let d = paper();
     let law = LateralLaw::LmiScheduled(gains());
     let bad = ControllerParams { m_min: 2000.0, ..d };
     let e = PathController::new(bad, straight(), law.clone()).unwrap_err();
@@ -104,7 +114,7 @@ fn save_restore_reproduces_the_continuation() {
     for k in 1..=4 {
         let p = ControllerParams {
             controller: k,
-            ..ControllerParams::default()
+            ..paper()
         };
         let mut c = from_gains(p, dlc(), gains()).unwrap();
         // A crude kinematic drive along the path with an offset, at 22 m/s (below the reference).
@@ -200,7 +210,7 @@ fn first_step_sets_entry_speed_of_profile() {
     let p = ControllerParams {
         controller: 1,
         v_cruise: 25.0,
-        ..ControllerParams::default()
+        ..paper()
     };
     let mut c = from_gains(p, straight(), gains()).unwrap();
     let cmd = c.step(&meas(20.0, 0.0, 0.0, 15.0), 0.01).unwrap();
@@ -222,7 +232,7 @@ fn feedforward_and_limits_enter_command() {
     let mut c = from_gains(
         ControllerParams {
             v_cruise: 10.0,
-            ..ControllerParams::default()
+            ..paper()
         },
         path,
         gains(),

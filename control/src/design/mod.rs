@@ -22,6 +22,7 @@
 use std::fmt;
 
 use crate::aware::certificate::{AwareVerification, verify as verify_aware};
+use crate::aware::synthesis::BACKOFF;
 use crate::aware::design_model::{AwareModel, SpeedTriangle};
 use crate::aware::synthesis::{AwareError, AwareGains, AwareOptions, AwareSolution, Tolerances};
 use crate::controller::PathController;
@@ -273,10 +274,15 @@ pub fn aware_synthesis(
         controller: params.controller,
         error,
     };
-    let solution = crate::aware::synthesis::synthesize(&model, &told, params.sample_time, &opts)
-        .map_err(err)?;
-    let verification =
-        verify_aware(&model, &told, params.sample_time, &opts, &solution).map_err(err)?;
+    let (solution, verification) = crate::aware::synthesis::synthesize_accepted(
+        &model,
+        &told,
+        params.sample_time,
+        &opts,
+        &BACKOFF,
+        &mut |s| verify_aware(&model, &told, params.sample_time, &opts, s),
+    )
+    .map_err(err)?;
     Ok(AwareReport {
         solution,
         verification,

@@ -3,6 +3,15 @@ use crate::lmi::FMU_DEFAULT;
 use crate::path::{PathBuilder, dlc};
 use crate::signals::Measurement;
 
+/// The paper's design (`lateral_design = 1`, plain LQR), which most tests here pin.
+fn paper() -> ControllerParams {
+    ControllerParams {
+        lateral_design: 1,
+        lqr_actuator: false,
+        ..ControllerParams::default()
+    }
+}
+
 fn straight() -> Path {
     PathBuilder::new(0.0, 0.0, 0.0).line(200.0).build().unwrap()
 }
@@ -20,7 +29,7 @@ fn gains() -> ScheduledGains {
 
 #[test]
 fn design_models_per_controller() {
-    let d = ControllerParams::default();
+    let d = paper();
     assert_eq!(design_model(&d, ControllerKind::Integrated), FMU_DEFAULT);
     let m2 = design_model(&d, ControllerKind::Comparison);
     assert_eq!(
@@ -47,7 +56,7 @@ fn design_models_per_controller() {
 
 #[test]
 fn gamma_factor_is_checked_once_with_the_synthesis_rule() {
-    let d = ControllerParams::default();
+    let d = paper();
     for f in [1.0, 0.5, 25.0, f64::NAN] {
         let p = ControllerParams {
             gamma_factor: f,
@@ -83,7 +92,7 @@ fn gamma_factor_is_checked_once_with_the_synthesis_rule() {
 
 #[test]
 fn construction_errors() {
-    let d = ControllerParams::default();
+    let d = paper();
     let g = ScheduledGains {
         polytope: crate::lateral::scheduling::SpeedPolytope {
             vx_min: 5.0,
@@ -118,7 +127,7 @@ fn construction_errors() {
 
 #[test]
 fn laws_per_controller() {
-    let d = ControllerParams::default();
+    let d = paper();
     for (k, want) in [
         (1, "LmiScheduled"),
         (2, "LmiScheduled"),
@@ -136,6 +145,7 @@ fn laws_per_controller() {
                 assert_eq!((s.k, s.k_soft, s.k_yaw, s.lf), (1.0, 1.0, 0.05, 1.06));
                 "Stanley"
             }
+            LateralLaw::Aware(_) => "Aware",
         };
         assert_eq!(name, want, "controller {k}");
     }
@@ -147,11 +157,12 @@ fn laws_per_controller() {
 fn from_gains_rebuilds_the_designed_controller() {
     let p = ControllerParams {
         controller: 2,
-        ..ControllerParams::default()
+        ..paper()
     };
     let Design {
         controller: mut a,
         synthesis,
+        ..
     } = build(p, dlc()).unwrap();
     let r = synthesis.expect("controller 2 is synthesised");
     assert!(r.verification.lmi_max_eig < 0.0);

@@ -325,9 +325,11 @@ mod tests {
     fn converges_to_the_true_ratios_of_a_single_track_plant() {
         let truth = [70.0, 60.0, 50.0, 35.0];
         let mut e = est([133.3, 86.25, 148.0, 95.7]);
-        excite(&mut e, truth, 10.0);
+        excite(&mut e, truth, 40.0);
         let th = e.theta();
-        // Measured: 0.23 %, 0.31 %, 1.26 %, 1.22 % (the residual is the O(h²) midpoint rule).
+        // Measured after 40 s: 0.12 %, 0.17 %, 0.77 %, 0.75 %; the error falls as 1/T (3.4 % in
+        // C_f/I_z after 10 s, 1.6 % after 20 s): the start-up transient stays in the information
+        // matrix, which the directional forgetting discounts only slowly here.
         for i in 0..4 {
             let rel = (th[i] - truth[i]).abs() / truth[i];
             assert!(

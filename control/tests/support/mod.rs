@@ -23,9 +23,25 @@ pub const TEST_GAINS: ScheduledGains = ScheduledGains {
 pub fn dlc_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
     let p = ControllerParams {
         controller: kind,
+        lateral_design: 1,
+        lqr_actuator: false,
         ..ControllerParams::default()
     };
-    let ctrl = from_gains(p, dlc(), TEST_GAINS).unwrap();
+    with_measurements(from_gains(p, dlc(), TEST_GAINS).unwrap(), n)
+}
+
+/// Controller `kind` with the default (actuator-aware) design, synthesised, on the `dlc` path,
+/// with the measurements of [`dlc_setup`].
+#[allow(dead_code)]
+pub fn aware_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
+    let p = ControllerParams {
+        controller: kind,
+        ..ControllerParams::default()
+    };
+    with_measurements(control::design::build(p, dlc()).unwrap().controller, n)
+}
+
+fn with_measurements(ctrl: PathController, n: usize) -> (PathController, Vec<Measurement>) {
     let path = ctrl.path();
     let meas = (0..n)
         .map(|i| {
