@@ -11,7 +11,16 @@ Definitions (all over the whole recorded run, samples t_k = t0 + k·h, k = 0 …
 - steering rate = first difference of the actual delta divided by h (road wheel, rad/s);
 - longitudinal jerk = first difference of the plant's ax divided by h (m/s³);
 - corridor: passed when max |e_y| <= corridor half-width (default 1 m);
-- finite: every recorded value is finite (no NaN/inf).
+- finite: every recorded value is finite (no NaN/inf);
+- settled (:func:`settled`): over the *tail*, the last :data:`SETTLE_WINDOW` = 2 s of the
+  recorded run (its last round(2 s / h) samples), max |e_y| <= :data:`SETTLE_EY` = 0.05 m and
+  no sustained steering oscillation, and every recorded value finite. A run shorter than the
+  window is not settled (its tail metrics are NaN / 0);
+- sustained steering oscillation (:func:`steering_reversals`): the actual road-wheel angle
+  delta reverses direction (the steering rate changes sign) at least
+  :data:`OSC_MIN_REVERSALS` = 3 times in the tail, each reversal between two swings of at least
+  :data:`OSC_AMPLITUDE` = 0.1 deg (peak to peak, about 1.5 deg at the steering wheel). Three
+  reversals are one and a half cycles: more than one overshoot and return.
 """
 
 from __future__ import annotations
@@ -33,6 +42,71 @@ def max_abs(x: np.ndarray) -> float:
     """Maximum absolute value; NaN for an empty array."""
     x = np.asarray(x, dtype=float)
     return float(np.max(np.abs(x))) if x.size else math.nan
+
+
+SETTLE_WINDOW = 2.0
+"""Length of the tail over which "settled" is judged [s]."""
+SETTLE_EY = 0.05
+"""Largest |e_y| in the tail of a settled run [m]."""
+OSC_AMPLITUDE = math.radians(0.1)
+"""Smallest swing of the road-wheel angle that counts towards a steering reversal [rad]."""
+OSC_MIN_REVERSALS = 3
+"""Reversals of the steering direction in the tail that make a sustained oscillation."""
+
+
+def steering_reversals(delta: np.ndarray, amplitude: float = OSC_AMPLITUDE) -> int:
+    """Number of direction reversals of ``delta`` with swings of at least ``amplitude``.
+
+    A hysteresis turning-point count: the signal's direction is established once it has moved
+    ``amplitude`` away from its running minimum (rising) or maximum (falling); while rising the
+    running maximum is tracked, and a fall of ``amplitude`` below it is one reversal (then the
+    same with the roles swapped). So every counted reversal is a sign change of the steering
+    rate that lies between two monotone swings of at least ``amplitude``; wiggles smaller than
+    ``amplitude`` (numerical noise, a slow drift with ripple) count nothing.
+    """
+    if amplitude <= 0:
+        raise ValueError(f"amplitude must be > 0, got {amplitude}")
+    x = np.asarray(delta, dtype=float)
+    if x.size < 2:
+        return 0
+    lo = hi = float(x[0])
+    direction = 0
+    extreme = 0.0
+    count = 0
+    for v in x[1:].tolist():
+        if direction == 0:
+            lo, hi = min(lo, v), max(hi, v)
+            if v - lo >= amplitude:
+                direction, extreme = 1, v
+            elif hi - v >= amplitude:
+                direction, extreme = -1, v
+        elif direction > 0:
+            if v > extreme:
+                extreme = v
+            elif extreme - v >= amplitude:
+                count, direction, extreme = count + 1, -1, v
+        else:
+            if v < extreme:
+                extreme = v
+            elif v - extreme >= amplitude:
+                count, direction, extreme = count + 1, 1, v
+    return count
+
+
+def tail(x: np.ndarray, h: float, window: float = SETTLE_WINDOW) -> np.ndarray | None:
+    """The last round(window / h) samples of ``x``, or None when the run is shorter."""
+    x = np.asarray(x, dtype=float)
+    if not (math.isfinite(h) and h > 0):
+        return None
+    n = int(round(window / h))
+    return x[-n:] if 0 < n <= x.size else None
+
+
+def settled(ey_tail: np.ndarray | None, delta_tail: np.ndarray | None, finite: bool = True) -> bool:
+    """The settled test of the module docstring on the tails of e_y and delta."""
+    if ey_tail is None or delta_tail is None or not finite:
+        return False
+    return bool(max_abs(ey_tail) <= SETTLE_EY and steering_reversals(delta_tail) < OSC_MIN_REVERSALS)
 
 
 def max_rate(x: np.ndarray, h: float) -> float:
@@ -67,6 +141,14 @@ class Metrics:
     s_final: float
     vx_min: float
     vx_max: float
+    max_ey_tail: float
+    """max |e_y| over the last :data:`SETTLE_WINDOW` seconds (NaN when the run is shorter)."""
+    steer_reversals_tail: int
+    """:func:`steering_reversals` of delta over the last :data:`SETTLE_WINDOW` seconds."""
+    steer_oscillation: bool
+    """``steer_reversals_tail >= OSC_MIN_REVERSALS``: a sustained steering oscillation."""
+    settled: bool
+    """See :func:`settled`."""
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-friendly dictionary (NaN becomes None)."""
@@ -103,6 +185,8 @@ def compute_metrics(data: np.ndarray, corridor: float = 1.0) -> Metrics:
     finite = all(bool(np.all(np.isfinite(np.asarray(data[n], dtype=float)))) for n in data.dtype.names)
     max_ey = max_abs(ey)
     util = _util(data)
+    ey_tail, delta_tail = tail(ey, h), tail(delta, h)
+    reversals = steering_reversals(delta_tail) if delta_tail is not None else 0
     return Metrics(
         n_samples=int(t.size),
         duration=float(t[-1] - t[0] + h) if t.size > 1 else 0.0,
@@ -124,4 +208,8 @@ def compute_metrics(data: np.ndarray, corridor: float = 1.0) -> Metrics:
         s_final=float(_col(data, "s")[-1]) if t.size else math.nan,
         vx_min=float(np.min(_col(data, "vx"))) if t.size else math.nan,
         vx_max=float(np.max(_col(data, "vx"))) if t.size else math.nan,
+        max_ey_tail=max_abs(ey_tail) if ey_tail is not None else math.nan,
+        steer_reversals_tail=reversals,
+        steer_oscillation=reversals >= OSC_MIN_REVERSALS,
+        settled=settled(ey_tail, delta_tail, finite),
     )
