@@ -46,6 +46,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="worker processes of the local cluster (default: one per core)")
     parser.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                         help="use this running dask scheduler and its workers instead of a local cluster")
+    parser.add_argument("--connect-timeout", type=float, default=20.0, metavar="SECONDS",
+                        help="how long to try to reach --scheduler (default %(default)s s)")
     parser.add_argument("--retries", type=int, default=2,
                         help="times a run is retried when its worker dies while running it (default %(default)s)")
     parser.add_argument("--retry-lost", action="store_true",
@@ -60,7 +62,14 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def execute(args: argparse.Namespace) -> int:
     """Plan and run the sweep; 0 when every planned run is recorded and none was lost or crashed."""
-    from pathfmu.errors import UsageError
+    from pathfmu.errors import ToolError, UsageError
+
+    try:
+        import distributed  # noqa: F401
+        import pyarrow  # noqa: F401
+    except ImportError as exc:
+        raise ToolError(f"pathfmu sweep needs dask.distributed and pyarrow ({exc}): "
+                        "bash scripts/setup.sh installs them") from None
     from pathfmu.sweep.engine import run_sweep
     from pathfmu.sweep.plan import build_plan
     from pathfmu.sweep.spec import load_spec
@@ -81,7 +90,7 @@ def execute(args: argparse.Namespace) -> int:
         return EXIT_OK
     outcome = run_sweep(plan, out, plant_fmu, controller_fmu, workers=args.workers, scheduler=args.scheduler,
                         retries=args.retries, progress=args.progress, retry_lost=args.retry_lost,
-                        allow_fmu_change=args.allow_fmu_change)
+                        allow_fmu_change=args.allow_fmu_change, connect_timeout=args.connect_timeout)
     counts = ", ".join(f"{s} {n}" for s, n in sorted(outcome.status.items()))
     if outcome.ran:
         print(f"  ran {outcome.ran} in {outcome.wall:.1f} s ({outcome.throughput:.2f} runs/s on "

@@ -87,16 +87,17 @@ def _check_builds(table: Any, hashes: dict[str, str], allow: bool, directory: Pa
                              "or --allow-fmu-change to add runs of this build to them")
 
 
-def _connect(scheduler: str | None, workers: int | None, retries: int) -> tuple[Any, Any]:
+def _connect(scheduler: str | None, workers: int | None, retries: int, timeout: float) -> tuple[Any, Any]:
     """(client, cluster or None)."""
     import dask
     from distributed import Client, LocalCluster
 
     if scheduler:
         try:
-            return Client(scheduler, timeout="20s"), None
+            return Client(scheduler, timeout=f"{timeout}s"), None
         except (OSError, TimeoutError) as exc:
-            raise ToolError(f"cannot reach the dask scheduler at {scheduler}: {exc}") from None
+            raise ToolError(f"cannot reach the dask scheduler at {scheduler} within {timeout:g} s: "
+                            f"{' '.join(str(exc).split())}") from None
     n = workers or os.cpu_count() or 1
     with dask.config.set({"distributed.scheduler.allowed-failures": retries}):
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
@@ -125,9 +126,15 @@ def run_sweep(
     progress: str = "auto",
     retry_lost: bool = False,
     allow_fmu_change: bool = False,
+    connect_timeout: float = 20.0,
+    client: Any = None,
     echo: Callable[[str], None] = print,
 ) -> SweepOutcome:
-    """Run every planned run not yet recorded in ``directory`` (see the module docstring)."""
+    """Run every planned run not yet recorded in ``directory`` (see the module docstring).
+
+    ``client``: an open ``distributed.Client`` to use (several sweeps on one cluster); it is
+    left open, and ``workers``/``scheduler`` are then ignored.
+    """
     if retries < 0:
         raise UsageError(f"--retries must be >= 0, got {retries}")
     if workers is not None and workers < 1:
@@ -155,7 +162,7 @@ def run_sweep(
             echo(f"  {outcome.skipped} already recorded in {directory}: skipped")
         if todo:
             _execute(plan, todo, store, schema, plant_bytes, ctrl_bytes, outcome, workers, scheduler, retries,
-                     progress, echo)
+                     progress, echo, connect_timeout, client)
         final = store.compact()
     planned_ids = {r.run_id for r in plan.runs}
     if final is not None:
@@ -166,11 +173,14 @@ def run_sweep(
 
 def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant_bytes: bytes, ctrl_bytes: bytes,
              outcome: SweepOutcome, workers: int | None, scheduler: str | None, retries: int, progress: str,
-             echo: Callable[[str], None]) -> None:
+             echo: Callable[[str], None], connect_timeout: float, given_client: Any) -> None:
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
-    client, cluster = _connect(scheduler, workers, retries)
+    if given_client is not None:
+        client, cluster = given_client, None
+    else:
+        client, cluster = _connect(scheduler, workers, retries, connect_timeout)
     previous_failures = None
     plugin = FmuCachePlugin(plant_bytes, ctrl_bytes)
     starts: Counter = Counter()
@@ -182,7 +192,8 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
         previous_failures = _set_allowed_failures(client, retries)
         client.register_plugin(plugin, name=plugin.name)
         outcome.workers = len(client.scheduler_info(n_workers=-1)["workers"])
-        where = scheduler or f"a local cluster of {outcome.workers} worker process(es)"
+        where = (scheduler or (f"the given client's cluster ({outcome.workers} worker(s))" if given_client else
+                               f"a local cluster of {outcome.workers} worker process(es)"))
         echo(f"  running {len(todo)} on {where} (retries {retries})")
         client.subscribe_topic(START_TOPIC, on_start)
         by_key = {TASK_PREFIX + plan.runs[i].run_id: i for i in todo}
@@ -221,13 +232,14 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
     finally:
         try:
             client.unsubscribe_topic(START_TOPIC)
-            if cluster is None:
+            if cluster is None:  # an existing cluster: leave it as it was
                 client.unregister_worker_plugin(plugin.name)
                 if previous_failures is not None:
                     _set_allowed_failures(client, previous_failures)
         except Exception:  # noqa: BLE001 - best effort on a scheduler that may be gone
             pass
-        client.close()
+        if given_client is None:
+            client.close()
         if cluster is not None:
             cluster.close()
 

@@ -138,12 +138,13 @@ def _scenario_value(base: Scenario, name: str, infos: Mapping[str, pf.FmuInfo]) 
         if len(schedule) == 1:
             return schedule[0][1]
         raise SpecError(f"{name} of scenario {base.name!r} is a schedule, not one number: set it in the spec")
-    values = base.plant if section == "plant" else base.controller_params
-    if key in values:
-        return values[key]
-    var = infos[section].variables.get(key)
-    if var is not None and var.start is not None:
-        return pf.parse_start(var)
+    if section in infos:
+        values = base.plant if section == "plant" else base.controller_params
+        if key in values:
+            return values[key]
+        var = infos[section].variables.get(key)
+        if var is not None and var.start is not None:
+            return pf.parse_start(var)
     raise SpecError(f"{name} is not set by the spec, scenario {base.name!r} or the FMU's start values")
 
 

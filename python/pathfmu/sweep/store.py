@@ -54,7 +54,8 @@ TIMING_COLUMNS = ("t_instantiate", "t_init", "t_synthesis", "t_stepping", "t_clo
                   "worker_extract_s")
 """Seconds (see :mod:`pathfmu.sweep.worker`)."""
 WORKER_COLUMNS: tuple[tuple[str, pa.DataType], ...] = (
-    ("worker", pa.string()), ("host", pa.string()), ("pid", pa.int64()), ("started_at", pa.float64()),
+    ("worker", pa.string()), ("host", pa.string()), ("pid", pa.int64()), ("worker_run_index", pa.int64()),
+    ("started_at", pa.float64()),
     ("finished_at", pa.float64()), ("plant_sha256", pa.string()), ("controller_sha256", pa.string()),
 )
 """Where and when it ran (``*_at``: Unix time [s]) and on which FMU builds (SHA-256 prefixes)."""

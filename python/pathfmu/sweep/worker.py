@@ -21,7 +21,8 @@ Timings (wall clock, s): ``t_instantiate`` (both ``fmi2Instantiate``), ``t_init`
 initialization of both FMUs except the controller's ``fmi2ExitInitializationMode``),
 ``t_synthesis`` (that call: the gain synthesis and its verification, the speed profile),
 ``t_stepping`` (first to last step), ``t_close`` (terminate and free), ``t_total``; ``cpu_total``
-is the task thread's CPU time. ``worker_extract_s`` is the one-time extraction of the worker.
+is the task thread's CPU time. ``worker_extract_s`` is the one-time extraction of the worker;
+``worker_run_index`` counts the runs its cache has served (1 for the first run after extraction).
 """
 
 from __future__ import annotations
@@ -80,6 +81,8 @@ class FmuCache:
         self.unzipdirs: dict[str, str] = {}
         self.sha256: dict[str, str] = {}
         self._libraries: list[ctypes.CDLL] = []
+        self.runs = 0
+        """Runs this cache has served (each run's ``worker_run_index``)."""
         for role, data in fmus.items():
             sha = sha256_bytes(data)
             target = self.directory / f"{role}-{sha[:16]}"
@@ -170,6 +173,8 @@ def execute_run(cache: FmuCache, payload: Mapping[str, Any], worker: str = "loca
                            "pid": os.getpid(), "started_at": started, "worker_extract_s": cache.extract_s,
                            "plant_sha256": cache.sha256["plant"][:16],
                            "controller_sha256": cache.sha256["controller"][:16]}
+    cache.runs += 1
+    row["worker_run_index"] = cache.runs
     clock = _Clock()
     clock("start")
     try:
