@@ -195,3 +195,15 @@ def test_store_appends_reads_compacts_and_locks(plant_info: pf.FmuInfo, controll
         read_results(tmp_path / "parts")
     with pytest.raises(UsageError, match="does not exist"):
         read_results(tmp_path / "nothing.parquet")
+
+
+def test_the_example_of_the_docs_expands(plant_info: pf.FmuInfo, controller_info: pf.FmuInfo) -> None:
+    from test_sweep_spec import docs_example
+
+    plan = _plan(plant_info, controller_info, docs_example())
+    assert len(plan.runs) == 150 * 4 * 2
+    assert {r.variant for r in plan.runs} == {"mu_est = mu", "mu_est 0.75"}
+    for r in plan.runs[:16]:
+        assert r.scenario.plant["Iz"] == 1964 * r.params["plant.m"] / 1410
+        mu_est = r.scenario.controller_params["mu_est"]
+        assert mu_est == (r.params["road.mu"] if r.variant == "mu_est = mu" else 0.75)

@@ -272,5 +272,5 @@ def docs_example() -> str:
 
 def test_the_complete_example_of_the_docs_parses() -> None:
     spec = _spec(docs_example())
-    assert spec.random and spec.derived and spec.grid and len(spec.variants) == 2
+    assert spec.random and spec.derived and spec.fixed and len(spec.variants) == 2
     assert spec.draws >= 150 and spec.controllers

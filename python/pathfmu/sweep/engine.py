@@ -5,10 +5,11 @@
 1. opens the :class:`~pathfmu.sweep.store.ResultStore` (locked), reads what is recorded and
    skips every planned run whose id has a row (a ``lost`` row too, unless ``retry_lost``);
 2. connects to ``scheduler`` or starts a ``LocalCluster`` of ``workers`` single-threaded worker
-   processes (default: one per core), sets the scheduler's ``allowed_failures`` to ``retries``
-   for the sweep (restored afterwards on an existing scheduler): a task whose worker dies while
-   running it is rescheduled up to ``retries`` times, then dask gives up with ``KilledWorker``
-   and the run is recorded as ``lost`` with that reason;
+   processes (default: one per core; settings :data:`LOCAL_CLUSTER_CONFIG`), sets the
+   scheduler's ``allowed_failures`` to ``retries`` for the sweep (restored afterwards on an
+   existing scheduler): a task whose worker dies while running it is rescheduled up to
+   ``retries`` times, then dask gives up with ``KilledWorker`` and the run is recorded as
+   ``lost`` with that reason;
 3. registers the :class:`~pathfmu.sweep.worker.FmuCachePlugin` (every worker extracts each FMU
    once) and submits one task per run (key ``pathfmu-run-<run id>``);
 4. as results come in, writes each batch as one Parquet part with the plan's labels, the
@@ -38,6 +39,14 @@ from pathfmu.sweep.worker import START_TOPIC, STATUSES, FmuCachePlugin, run_task
 
 TASK_PREFIX = "pathfmu-run-"
 """Dask key of a run's task: prefix + run id."""
+LOCAL_CLUSTER_CONFIG = {
+    # a single-threaded worker holds only the run it is running: a worker that dies takes one
+    # run with it, not also one queued behind it (dask's default 1.1 sends two)
+    "distributed.scheduler.worker-saturation": 1.0,
+    # the workers' statistical profiler (a stack sample every 10 ms) is of no use for FMU runs
+    "distributed.worker.profile.enabled": False,
+}
+"""dask settings of the local cluster (an existing scheduler keeps its own; docs/sweeps.md)."""
 INFRASTRUCTURE_FAILURES = ("lost", "crashed")
 """Statuses that say nothing about the closed loop (the sweep exits 1 when a run has one)."""
 
@@ -99,7 +108,7 @@ def _connect(scheduler: str | None, workers: int | None, retries: int, timeout: 
             raise ToolError(f"cannot reach the dask scheduler at {scheduler} within {timeout:g} s: "
                             f"{' '.join(str(exc).split())}") from None
     n = workers or os.cpu_count() or 1
-    with dask.config.set({"distributed.scheduler.allowed-failures": retries}):
+    with dask.config.set(LOCAL_CLUSTER_CONFIG | {"distributed.scheduler.allowed-failures": retries}):
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                                silence_logs=logging.ERROR)
     return Client(cluster), cluster
