@@ -115,7 +115,6 @@ def test_killed_workers_retry_and_lose_runs(procs: Processes, tmp_path: Path,
         starts: list[dict] = []
 
         def next_start(accept):
-            nonlocal seen
             def poll():
                 nonlocal seen
                 events = watcher.get_events(START_TOPIC)
@@ -176,7 +175,8 @@ def test_killed_sweep_resumes_without_duplicates_or_recomputation(procs: Process
     os.kill(first.pid, signal.SIGKILL)  # the sweep process itself (its local cluster goes with it)
     first.wait(timeout=30)
     killed_at = time.time()
-    os.killpg(first.pid, signal.SIGKILL) if _alive_group(first.pid) else None
+    if _alive_group(first.pid):  # its worker processes, should any outlive it
+        os.killpg(first.pid, signal.SIGKILL)
     before = {r["run_id"]: r for r in _recorded(out)}
     assert 2 <= len(before) < 16, f"{len(before)} runs recorded before the kill: the kill came too late"
 

@@ -204,6 +204,8 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
         where = (scheduler or (f"the given client's cluster ({outcome.workers} worker(s))" if given_client else
                                f"a local cluster of {outcome.workers} worker process(es)"))
         echo(f"  running {len(todo)} on {where} (retries {retries})")
+        if outcome.workers == 0:
+            echo("  the scheduler has no workers yet: the runs start when workers connect")
         client.subscribe_topic(START_TOPIC, on_start)
         by_key = {TASK_PREFIX + plan.runs[i].run_id: i for i in todo}
         keys = list(by_key)
