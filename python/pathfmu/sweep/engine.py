@@ -226,6 +226,7 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
                         row.update(status="lost", error=f"the worker died while running it {retries + 1} "
                                                         f"time(s): KilledWorker: {exc}")
                     elif future.status == "cancelled" or type(exc).__name__ in ("CancelledError", "FutureCancelledError"):
+                        store.append(rows, schema)  # keep what this batch finished
                         raise ToolError(f"the dask scheduler cancelled run {plan.runs[index].run_id} "
                                         f"(connection lost?): {exc}; rerun the same command to resume")
                     else:

@@ -200,6 +200,7 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, A
     out: dict[str, Any] = {}
     stop_output = PATH_END_OUTPUT if scenario.stop_at_path_end else None
     plant = controller = None
+    clock("instantiating")
     try:
         try:
             plant = pf.Slave(plant_info, instance_name="plant", log=LogCapture(echo_errors=False),
@@ -210,7 +211,7 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, A
         except Exception as exc:  # noqa: BLE001 - fmpy raises a plain Exception when instantiation fails
             clock("instantiated")
             out.update(status="fmu_error", error=f"instantiation failed: {type(exc).__name__}: {exc}")
-            out["t_instantiate"] = clock.t["instantiated"] - clock.t["start"]
+            out["t_instantiate"] = clock.t["instantiated"] - clock.t["instantiating"]
             return out
         clock("instantiated")
         controller.exit_initialization = _timed(controller.exit_initialization, clock, "synthesis")  # type: ignore[method-assign]
@@ -258,7 +259,7 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, A
 
 def _init_timings(out: dict[str, Any], clock: _Clock) -> None:
     t = clock.t
-    out["t_instantiate"] = t["instantiated"] - t["start"]
+    out["t_instantiate"] = t["instantiated"] - t["instantiating"]
     if "synthesis_end" in t:
         out["t_synthesis"] = t["synthesis_end"] - t["synthesis_start"]
         init_end = t.get("loop_start", t["synthesis_end"])
