@@ -1,5 +1,5 @@
 //! Files written by an independent tool (PyPI scenariogeneration, via
-//! scripts/make_xodr_fixtures.py): the tool places every geometry after the previous one with its
+//! python/pathfmu/make_xodr_fixtures.py): the tool places every geometry after the previous one with its
 //! own computations (pyclothoids for spirals, scipy quadrature for paramPoly3 lengths), so its
 //! x, y, hdg at each joint check our end of the previous geometry; lane centres lie at the
 //! designed offsets from the reference line. Figures: `cargo test -p opendrive --test fixtures
@@ -110,7 +110,7 @@ fn lanes_of_the_mixed_road_are_at_their_widths() {
 
 #[test]
 fn varying_offsets_of_the_tool_file_are_followed() {
-    // Designed in scripts/make_xodr_fixtures.py: laneOffset 0 → 0.5 over s = 30…80 and lane −1
+    // Designed in python/pathfmu/make_xodr_fixtures.py: laneOffset 0 → 0.5 over s = 30…80 and lane −1
     // 3.5 → 3.0 over s = 40…80 (cubics with zero end slopes), lane −2 3.5 m; second section
     // at s = 120 continues the same widths.
     let step = |a0: f64, a1: f64, s0: f64, len: f64, s: f64| {
@@ -195,7 +195,7 @@ fn files_are_read_from_disk() {
     check_spacing(&line.samples, 0.5);
 }
 
-/// The long mixed road shipped in PathController.fmu's resources (scripts/make_mixed_road.py).
+/// The long mixed road shipped in PathController.fmu's resources (python/pathfmu/make_mixed_road.py).
 fn mixed_road() -> String {
     let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../fmu-controller/resources/mixed_road.xodr");

@@ -1,5 +1,5 @@
 //! Reference-line geometry against closed forms: line and arc exactly, clothoids against Fresnel
-//! integrals (scipy values in tests/data/clothoid_fresnel.csv, see scripts/make_xodr_fixtures.py),
+//! integrals (scipy values in tests/data/clothoid_fresnel.csv, see python/pathfmu/make_xodr_fixtures.py),
 //! poly3 and paramPoly3 against direct evaluation of their polynomials with an independent
 //! Simpson arc length. Each test prints its largest errors (`cargo test -p opendrive --test
 //! geometry -- --nocapture`).

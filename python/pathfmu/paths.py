@@ -39,6 +39,14 @@ DATA_PREFIX = Path(sys.prefix) / "share" / "pathfmu"
 """The installed data location of a non-editable install."""
 
 
+def repo_root() -> Path:
+    """The checkout, for generators that write into the source tree; an error outside one."""
+    if REPO_ROOT is None:
+        raise SystemExit("this command writes into a pathfmu checkout: run it from one "
+                         "(an editable install, or the checkout as the current directory)")
+    return REPO_ROOT
+
+
 def _base() -> Path:
     return REPO_ROOT if REPO_ROOT is not None else Path.cwd()
 

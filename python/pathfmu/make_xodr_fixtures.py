@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Writes the test fixtures of the `opendrive` crate into opendrive/tests/data/ (committed, so the
 Rust tests need no Python):
 
@@ -9,7 +8,7 @@ Rust tests need no Python):
 - ``clothoid_fresnel.csv``: positions on clothoids from the Fresnel integrals of scipy
   (``scipy.special.fresnel``), the closed form the reader's numerical integration is tested against.
 
-Run: .venv/bin/python scripts/make_xodr_fixtures.py   (deterministic: the header date is fixed)
+Run: .venv/bin/python -m pathfmu.make_xodr_fixtures   (deterministic: the header date is fixed)
 """
 
 import csv
@@ -22,7 +21,9 @@ from scenariogeneration import xodr
 from scipy.integrate import quad
 from scipy.special import fresnel
 
-OUT = Path(__file__).resolve().parent.parent / "opendrive" / "tests" / "data"
+from .paths import repo_root
+
+OUT = repo_root() / "opendrive" / "tests" / "data"
 DATE = "2025-01-01T00:00:00"
 
 
@@ -188,7 +189,7 @@ def clothoid_table() -> None:
     print(f"wrote {path}")
 
 
-if __name__ == "__main__":
+def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     mixed_geometry_road()
     offset_road()
@@ -196,3 +197,8 @@ if __name__ == "__main__":
     junction_roads()
     arc_length_param_poly3()
     clothoid_table()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,9 +1,8 @@
-#!/usr/bin/env python3
 """Writes the long mixed road of the scenario suite (issue 10, item 1) as OpenDRIVE:
 fmu-controller/resources/mixed_road.xodr (shipped in PathController.fmu's resources/).
 
 Written with PyPI scenariogeneration (pinned in requirements.txt); deterministic (fixed date).
-Run: .venv/bin/python scripts/make_mixed_road.py
+Run: .venv/bin/python -m pathfmu.make_mixed_road
 
 Where the numbers come from
 ---------------------------
@@ -32,7 +31,9 @@ from pathlib import Path
 
 from scenariogeneration import xodr
 
-OUT = Path(__file__).resolve().parent.parent / "fmu-controller" / "resources" / "mixed_road.xodr"
+from .paths import repo_root
+
+OUT = repo_root() / "fmu-controller" / "resources" / "mixed_road.xodr"
 LANE_WIDTH = 3.5  # m
 G, SF_V, V_CRUISE = 9.81, 0.95, 25.0  # m/s², -, m/s
 
@@ -94,7 +95,7 @@ def describe() -> str:
     return "\n".join(lines)
 
 
-def main() -> None:
+def main() -> int:
     geoms = []
     for kind, length, k0, k1, _ in LAYOUT:
         if kind == "line":
@@ -112,13 +113,14 @@ def main() -> None:
     text = OUT.read_text()
     text = re.sub(r'date="[^"]*"', 'date="2025-01-01T00:00:00"', text, count=1)
     table = describe()
-    comment = ("<!-- pathfmu long mixed road, written by scripts/make_mixed_road.py "
+    comment = ("<!-- pathfmu long mixed road, written by python -m pathfmu.make_mixed_road "
                "(see its docstring for where the numbers come from).\n" + table + "\n-->\n")
     text = text.replace("<OpenDRIVE>\n", "<OpenDRIVE>\n" + comment, 1)
     OUT.write_text(text)
     print(table)
     print(f"wrote {OUT}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())
