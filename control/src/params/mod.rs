@@ -1,0 +1,359 @@
+//! All controller parameters with documented defaults and reasons ([`ControllerParams`]), as
+//! plain data; their validation ([`ControllerParams::validate`], in `validate.rs`) and the
+//! parameter groups of each component (`groups.rs`: feedforward, limits, speed profile,
+//! longitudinal laws). The design step ([`crate::design`]) maps them to the design models.
+//!
+//! The FMU exposes each field as a parameter of the same name (`Cf0` for `cf0`, `Iz_nom` for
+//! `iz_nom`, `S_delta` for `s_delta`, …). Defaults describe the paper's DLC case (Sect. 4.1)
+//! on the C-class plant of the `vehicle` crate; the ramp case changes `v_cruise` and `mu_est`.
+
+mod groups;
+mod validate;
+
+use std::fmt;
+
+/// Which controller `PathController` runs (`controller` parameter).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// 1: the paper's integrated controller: robust LMI feedback designed for Cf, Cr, m and Iz
+    /// uncertainty + RBF-NN adaptive SMC.
+    Integrated = 1,
+    /// 2: the paper's comparison: LMI feedback with Cf, Cr uncertainty only (m, Iz at nominal) +
+    /// SMC with exponential reaching law (eq. 58).
+    Comparison = 2,
+    /// 3: LQR on the same error model (nominal parameters), speed-scheduled, + feedforward.
+    Lqr = 3,
+    /// 4: Stanley steering law + feedforward.
+    Stanley = 4,
+}
+
+impl ControllerKind {
+    /// From the integer `controller` parameter.
+    pub fn from_index(i: i32) -> Option<Self> {
+        match i {
+            1 => Some(Self::Integrated),
+            2 => Some(Self::Comparison),
+            3 => Some(Self::Lqr),
+            4 => Some(Self::Stanley),
+            _ => None,
+        }
+    }
+
+    /// Whether this controller's lateral law needs LMI-synthesised gains
+    /// ([`crate::lateral::scheduling::ScheduledGains`]).
+    pub fn needs_lmi_gains(self) -> bool {
+        matches!(self, Self::Integrated | Self::Comparison)
+    }
+}
+
+/// An invalid or inconsistent parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    /// Parameter name (as in the FMU).
+    pub name: &'static str,
+    /// Value seen.
+    pub value: f64,
+    /// What is required.
+    pub requirement: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "parameter {} = {}: {}",
+            self.name, self.value, self.requirement
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Controller parameters (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerParams {
+    /// `controller`: 1 integrated (paper), 2 comparison (paper eq. 58), 3 LQR, 4 Stanley.
+    /// Default 1.
+    pub controller: i32,
+    /// `v_cruise`: desired speed where curvature allows \[m/s\]. Default 25 (paper Sect. 4.1 DLC).
+    pub v_cruise: f64,
+    /// `mu_est`: friction estimate for the feedforward limit (eq. 9) and the speed profile
+    /// (eq. 51–57) \[-\]. Default 0.75 (paper Sect. 4.1).
+    pub mu_est: f64,
+    /// `m_nom`: design mass for the feedforward gradient G, the initial τ̂ and controller 2's
+    /// eq. (58) \[kg\]. Default 1200 (paper Sect. 4).
+    pub m_nom: f64,
+    /// `Iz_nom`: design yaw inertia (controller 2's and the LQR's model) \[kg·m²\]. Default 1081
+    /// (paper Sect. 4).
+    pub iz_nom: f64,
+    /// `m_min`: smallest mass of the robust design (eq. 15) \[kg\]. Default 1200 (errata 10).
+    pub m_min: f64,
+    /// `m_max`: largest mass of the robust design (eq. 15) \[kg\]. Default 1600 (errata 10).
+    pub m_max: f64,
+    /// `Iz_min`: smallest yaw inertia (eq. 16) \[kg·m²\]. Default 1081 (errata 10).
+    pub iz_min: f64,
+    /// `Iz_max`: largest yaw inertia (eq. 16) \[kg·m²\]. Default 1900 (errata 10).
+    pub iz_max: f64,
+    /// `lf`: CG to front axle \[m\]. Default 1.06 (the plant's C-class value).
+    pub lf: f64,
+    /// `lr`: CG to rear axle \[m\]. Default 1.85 (the plant's C-class value; L = 2.91 m).
+    pub lr: f64,
+    /// `Cf0`: nominal front axle cornering stiffness (eq. 14) \[N/rad\]. Default 160000 (the
+    /// plant's tyre at the static front load).
+    pub cf0: f64,
+    /// `Cr0`: nominal rear axle cornering stiffness (eq. 14) \[N/rad\]. Default 103500.
+    pub cr0: f64,
+    /// `C_unc`: relative cornering-stiffness uncertainty C̃/C0 (eq. 14) \[-\]. Default 0.3 (paper
+    /// Sect. 4: 30 %).
+    pub c_unc: f64,
+    /// `h_g`: CG height for the rollover limit (eq. 38) \[m\]. Default 0.54 (C-class).
+    pub h_g: f64,
+    /// `track`: track width b for the rollover limit (eq. 38, errata 16) \[m\]. Default 1.675.
+    pub track: f64,
+    /// `vx_min`: lower end of the scheduling polytope (eq. 18) \[m/s\]. Default 5.
+    pub vx_min: f64,
+    /// `vx_max`: upper end of the scheduling polytope (eq. 18) \[m/s\]. Default 30.
+    pub vx_max: f64,
+    /// `gamma_factor`: γ = f·γ* for the regularised synthesis (errata 12) \[-\]. Default 2.5, the
+    /// synthesis default: errata 12 suggests 1.2–1.5, but with 1.3 the minimum-energy gains
+    /// destabilise the loop with the plant's 0.1 s steering lag + 0.05 s dead time (errata 14;
+    /// see [`crate::lmi`]).
+    pub gamma_factor: f64,
+    /// `t_preview`: feedforward preview time Δt (eq. 7–8) \[s\]. Default 0.3: the mean-curvature
+    /// window leads by ≈ t_preview/2 = 0.15 s, about the plant's steering dead time + lag. In the
+    /// closed-loop DLC (controller 1) RMS e_y was 0.252 m at 0, 0.245 m at 0.2–0.3 and 0.29 m at
+    /// 0.9 s: a weak optimum, not tuned further.
+    pub t_preview: f64,
+    /// `S_delta`: steering safety factor S_δ (eq. 39) \[-\]. Default 0.9 (paper).
+    pub s_delta: f64,
+    /// `sf_v`: speed safety factor (eq. 53) \[-\]. Default 0.95 (paper).
+    pub sf_v: f64,
+    /// `sf_ax`: acceleration safety factor (eq. 55) \[-\]. Default 0.85 (paper).
+    pub sf_ax: f64,
+    /// `delta_max`: steering-system limit δ_flim (eq. 39) \[rad\]. Default 0.6 (the plant's lock).
+    pub delta_max: f64,
+    /// `drive_share`: static load share of the driven axle for traction in the speed profile
+    /// (errata 23) \[-\]. Default 0.64 = lr/L, front-wheel drive as the plant.
+    pub drive_share: f64,
+    /// `ax_max`: comfort cap on the profile's |a_x| \[m/s²\]. Default 3.0.
+    pub ax_max: f64,
+    /// `profile_smoothing`: window of the speed profile's jerk smoothing \[m\] (not in the paper,
+    /// see [`crate::longitudinal::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
+    pub profile_smoothing: f64,
+    /// `Fx_max`: largest force command \[N\]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
+    /// friction-limited traction of the test cases).
+    pub fx_max: f64,
+    /// `Fx_min`: most negative (braking) force command \[N\]. Default −15000 (≈ 1.1 g).
+    pub fx_min: f64,
+    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) \[1/s\]. Default 1.0.
+    pub xi: f64,
+    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) \[m/s²\]. Default 0.2.
+    pub eta: f64,
+    /// `k_s`: proportional reaching gain k_s (eq. 45) \[1/s\]. Default 1.5.
+    pub k_s: f64,
+    /// `phi`: boundary layer Φ of sat(S/Φ) (errata 20) \[m/s\]. Default 0.05 (errata: 0.05–0.1).
+    pub phi: f64,
+    /// `int_max`: anti-windup clamp of |∫e_x| \[m\]. Default 5.
+    pub int_max: f64,
+    /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) \[1/m\]. Default 5: learns a 0.3 m/s² resistance
+    /// within a few seconds at S ≈ 0.03 m/s.
+    pub sigma_w: f64,
+    /// `sigma_m`: τ̂ adaptation gain σ_m (eq. 49 with F_x, errata 19) \[s²/(kg²·m)\]. Default 1e-6:
+    /// σ_m F_x² ≈ 3 1/s at 1.8 kN, so mass dominates the adaptation while accelerating hard and the
+    /// disturbance (σ_w) at cruise. 3e-6 learned faster on a point mass but, with the plant's
+    /// 0.15 s force lag, read the lag at the braking onset as mass (m̂ up to 1840 kg on the `ramp`,
+    /// tyre utilisation > 1).
+    pub sigma_m: f64,
+    /// `rbf_step_e`: spacing of the node centres along e_x \[m/s\]. Default 0.5.
+    pub rbf_step_e: f64,
+    /// `rbf_step_i`: spacing of the node centres along ∫e_x \[m\]. Default 0.5.
+    pub rbf_step_i: f64,
+    /// `rbf_width`: Gaussian width b (eq. 42). Default 1.0.
+    pub rbf_width: f64,
+    /// `dead_zone`: no adaptation while |S| ≤ dead_zone (errata 20) \[m/s\]. Default 0.005 (0.1 Φ).
+    /// Larger zones hide small mass errors: the steady boundary-layer offset of S at cruise
+    /// (≈ 0.02 m/s) then sits inside the zone and a 10 % lighter point mass stops adapting.
+    pub dead_zone: f64,
+    /// `leakage`: σ-modification rate towards the initial weights \[1/s\]. Default 0.
+    pub leakage: f64,
+    /// `w_max`: projection bound of the ŵ5 weights \[m/s²\]. Default 3.
+    pub w_max: f64,
+    /// `smc2_literal`: controller 2 uses eq. (58) literally (η, k_s in N) instead of the fair
+    /// reading (×m_nom, errata 21). Default false.
+    pub smc2_literal: bool,
+    /// `lqr_q_ey`: LQR weight on e_y² \[1/m²\]. Default 0.05 (Apollo's default lateral weight).
+    pub lqr_q_ey: f64,
+    /// `lqr_q_epsi`: LQR weight on Δψ² \[1/rad²\]. Default 1.0 (Apollo's default heading weight).
+    pub lqr_q_epsi: f64,
+    /// `lqr_q_vy`: LQR weight on v_y² \[s²/m²\]. Default 0.
+    pub lqr_q_vy: f64,
+    /// `lqr_q_r`: LQR weight on r² \[s²/rad²\]. Default 0.
+    pub lqr_q_r: f64,
+    /// `lqr_r`: LQR weight on δ_fb² \[1/rad²\]. Default 10: with Apollo's R = 1 the gains ignore the
+    /// plant's 0.05 s steering dead time + 0.1 s lag and the DLC at 25 m/s oscillates out of the
+    /// lane (errata 14); R = 10 is the smallest of {1, 5, 10, 20, 50} that was well damped.
+    pub lqr_r: f64,
+    /// `k_stanley`: Stanley cross-track gain k in atan(k e/(k_soft + v)) \[1/s\]. Default 1.0.
+    pub k_stanley: f64,
+    /// `k_soft`: Stanley softening speed \[m/s\]. Default 1.0.
+    pub k_soft: f64,
+    /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ \[s\]. Default 0.05.
+    pub k_yaw: f64,
+    /// `steer_tau`: first-order lag τ of the steering actuator the controller is told about
+    /// \[s\] (issue 10 item 5; used by the designs that model the actuator). Default 0.1 = the
+    /// plant's `steer_tau`.
+    pub steer_tau: f64,
+    /// `steer_delay`: dead time d of the steering actuator the controller is told about \[s\].
+    /// Default 0.05 = the plant's `steer_delay`.
+    pub steer_delay: f64,
+    /// `steer_rate_max`: road-wheel steering-rate limit the controller is told about \[rad/s\].
+    /// Default 0.5236 (30°/s) = the plant's `steer_rate_max`.
+    pub steer_rate_max: f64,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        ControllerParams {
+            controller: 1,
+            v_cruise: 25.0,
+            mu_est: 0.75,
+            m_nom: 1200.0,
+            iz_nom: 1081.0,
+            m_min: 1200.0,
+            m_max: 1600.0,
+            iz_min: 1081.0,
+            iz_max: 1900.0,
+            lf: 1.06,
+            lr: 1.85,
+            cf0: 160_000.0,
+            cr0: 103_500.0,
+            c_unc: 0.3,
+            h_g: 0.54,
+            track: 1.675,
+            vx_min: 5.0,
+            vx_max: 30.0,
+            gamma_factor: 2.5,
+            t_preview: 0.3,
+            s_delta: 0.9,
+            sf_v: 0.95,
+            sf_ax: 0.85,
+            delta_max: 0.6,
+            drive_share: 0.64,
+            ax_max: 3.0,
+            profile_smoothing: 10.0,
+            fx_max: 8000.0,
+            fx_min: -15000.0,
+            xi: 1.0,
+            eta: 0.2,
+            k_s: 1.5,
+            phi: 0.05,
+            int_max: 5.0,
+            sigma_w: 5.0,
+            sigma_m: 1e-6,
+            rbf_step_e: 0.5,
+            rbf_step_i: 0.5,
+            rbf_width: 1.0,
+            dead_zone: 0.005,
+            leakage: 0.0,
+            w_max: 3.0,
+            smc2_literal: false,
+            lqr_q_ey: 0.05,
+            lqr_q_epsi: 1.0,
+            lqr_q_vy: 0.0,
+            lqr_q_r: 0.0,
+            lqr_r: 10.0,
+            k_stanley: 1.0,
+            k_soft: 1.0,
+            k_yaw: 0.05,
+            steer_tau: 0.1,
+            steer_delay: 0.05,
+            steer_rate_max: 0.5236,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// Set a parameter by its FMU name (`Cf0`, `Iz_nom`, `S_delta`, `Fx_max`, …; booleans and the
+    /// integer `controller` as numbers). Returns false for an unknown name. No validation here:
+    /// call [`ControllerParams::validate`] afterwards.
+    pub fn set(&mut self, name: &str, value: f64) -> bool {
+        match name {
+            "controller" => self.controller = value as i32,
+            "v_cruise" => self.v_cruise = value,
+            "mu_est" => self.mu_est = value,
+            "m_nom" => self.m_nom = value,
+            "Iz_nom" => self.iz_nom = value,
+            "m_min" => self.m_min = value,
+            "m_max" => self.m_max = value,
+            "Iz_min" => self.iz_min = value,
+            "Iz_max" => self.iz_max = value,
+            "lf" => self.lf = value,
+            "lr" => self.lr = value,
+            "Cf0" => self.cf0 = value,
+            "Cr0" => self.cr0 = value,
+            "C_unc" => self.c_unc = value,
+            "h_g" => self.h_g = value,
+            "track" => self.track = value,
+            "vx_min" => self.vx_min = value,
+            "vx_max" => self.vx_max = value,
+            "gamma_factor" => self.gamma_factor = value,
+            "t_preview" => self.t_preview = value,
+            "S_delta" => self.s_delta = value,
+            "sf_v" => self.sf_v = value,
+            "sf_ax" => self.sf_ax = value,
+            "delta_max" => self.delta_max = value,
+            "drive_share" => self.drive_share = value,
+            "ax_max" => self.ax_max = value,
+            "profile_smoothing" => self.profile_smoothing = value,
+            "Fx_max" => self.fx_max = value,
+            "Fx_min" => self.fx_min = value,
+            "xi" => self.xi = value,
+            "eta" => self.eta = value,
+            "k_s" => self.k_s = value,
+            "phi" => self.phi = value,
+            "int_max" => self.int_max = value,
+            "sigma_w" => self.sigma_w = value,
+            "sigma_m" => self.sigma_m = value,
+            "rbf_step_e" => self.rbf_step_e = value,
+            "rbf_step_i" => self.rbf_step_i = value,
+            "rbf_width" => self.rbf_width = value,
+            "dead_zone" => self.dead_zone = value,
+            "leakage" => self.leakage = value,
+            "w_max" => self.w_max = value,
+            "smc2_literal" => self.smc2_literal = value != 0.0,
+            "lqr_q_ey" => self.lqr_q_ey = value,
+            "lqr_q_epsi" => self.lqr_q_epsi = value,
+            "lqr_q_vy" => self.lqr_q_vy = value,
+            "lqr_q_r" => self.lqr_q_r = value,
+            "lqr_r" => self.lqr_r = value,
+            "k_stanley" => self.k_stanley = value,
+            "k_soft" => self.k_soft = value,
+            "k_yaw" => self.k_yaw = value,
+            "steer_tau" => self.steer_tau = value,
+            "steer_delay" => self.steer_delay = value,
+            "steer_rate_max" => self.steer_rate_max = value,
+            _ => return false,
+        }
+        true
+    }
+
+    /// The controller kind, if `controller` is valid.
+    pub fn kind(&self) -> Option<ControllerKind> {
+        ControllerKind::from_index(self.controller)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn set_by_fmu_name() {
+        let mut p = ControllerParams::default();
+        assert!(p.set("Cf0", 1.0e5) && p.cf0 == 1.0e5);
+        assert!(p.set("controller", 3.0) && p.controller == 3);
+        assert!(p.set("smc2_literal", 1.0) && p.smc2_literal);
+        assert!(p.set("Iz_nom", 1500.0) && p.iz_nom == 1500.0);
+        assert!(!p.set("no_such_parameter", 1.0));
+    }
+}
