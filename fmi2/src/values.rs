@@ -3,7 +3,7 @@
 
 #![forbid(unsafe_code)]
 
-use model_description::{ModelInfo, ScalarType, Start};
+use model_description::{ModelInfo, ParamValue, ScalarType, Start};
 
 /// The current value of one variable.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +26,17 @@ impl Value {
             Value::Integer(_) => ScalarType::Integer,
             Value::Boolean(_) => ScalarType::Boolean,
             Value::String(_) => ScalarType::String,
+        }
+    }
+
+    /// The value as a parameter-table value (strings borrowed), for
+    /// [`ParamTable::apply`](model_description::ParamTable::apply).
+    pub fn as_param(&self) -> ParamValue<'_> {
+        match self {
+            Value::Real(x) => ParamValue::Real(*x),
+            Value::Integer(x) => ParamValue::Integer(*x),
+            Value::Boolean(x) => ParamValue::Boolean(*x),
+            Value::String(x) => ParamValue::String(x),
         }
     }
 }

@@ -6,7 +6,7 @@
 
 use crate::declaration::{PARAMETERS, PlantVar, model_info};
 use fmi2::fmu_state::f64s;
-use fmi2::model_description::{ModelInfo, ParamValue};
+use fmi2::model_description::ModelInfo;
 use fmi2::{CoSimModel, Context, ModelError, Value, Values};
 use vehicle::{Plant, PlantInputs, PlantOutputs, PlantParams};
 
@@ -21,20 +21,10 @@ pub struct PlantModel {
 pub fn params_from(v: &Values) -> Result<PlantParams, String> {
     let mut p = PlantParams::default();
     PARAMETERS
-        .apply(&mut p, |vr| v.get(vr).map(param_value))
+        .apply(&mut p, |vr| v.get(vr).map(Value::as_param))
         .map_err(|e| e.to_string())?;
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
-}
-
-/// An instance value as a parameter-table value.
-fn param_value(v: &Value) -> ParamValue<'_> {
-    match v {
-        Value::Real(x) => ParamValue::Real(*x),
-        Value::Integer(x) => ParamValue::Integer(*x),
-        Value::Boolean(x) => ParamValue::Boolean(*x),
-        Value::String(x) => ParamValue::String(x),
-    }
 }
 
 fn inputs_from(v: &Values) -> PlantInputs {
