@@ -1,8 +1,11 @@
 //! Run one closed-loop scenario (`PathController` ↔ `vehicle::Plant`, no FMI) and print a CSV
 //! trace to stdout and the RMS errors to stderr.
 //!
-//! `cargo run -p control --example closed_loop -- <dlc|ramp> <controller 1..4> \[every_n_samples\]
-//! \[name=value ...\]` (controller parameters by their FMU names)
+//! `cargo run -p control --example closed_loop -- <dlc|ramp> <controller 1..4> \[every_n_samples\]`
+//!
+//! The other controller parameters are the defaults: change them with struct-update syntax
+//! below, or run the FMUs with `pathfmu run <scenario> --set controller.NAME=VALUE` (by FMU name,
+//! through the FMU's parameter table).
 //!
 //! Same coupling and scenario set-up as `tests/closed_loop.rs`: 10 ms sample, controller first,
 //! plant mass 1410 kg, other plant parameters at their defaults.
@@ -25,21 +28,15 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let mut p = ControllerParams {
+    let p = ControllerParams {
         controller,
         v_cruise: v0,
         mu_est: mu,
         ..ControllerParams::default()
     };
-    // Further arguments `name=value` override controller parameters by their FMU names.
-    for a in args.iter().skip(4) {
-        let (name, value) = a
-            .split_once('=')
-            .unwrap_or_else(|| panic!("expected name=value, got {a}"));
-        let v: f64 = value
-            .parse()
-            .unwrap_or_else(|_| panic!("{a}: not a number"));
-        assert!(p.set(name, v), "unknown parameter {name}");
+    if args.len() > 4 {
+        eprintln!("usage: closed_loop <dlc|ramp> <controller 1..4> [every_n_samples]");
+        std::process::exit(2);
     }
     p.validate().unwrap_or_else(|e| panic!("{e}"));
     let path = Path::from_spec(scenario).unwrap();

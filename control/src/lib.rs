@@ -1,8 +1,9 @@
 //! Path-following controller maths for pathfmu (pure Rust, no C symbols).
 //!
 //! Module map (the controller of the paper's Fig. 3, its two loops and their design):
-//! - [`params`]: every controller parameter as plain data, its validation and the parameter
-//!   groups of the components;
+//! - [`params`]: every controller parameter as plain data, which controller reads which, their
+//!   validation (of what the selected controller reads) and the parameter groups of the
+//!   components;
 //! - [`design`]: parameters + path → a ready [`PathController`]; the only caller of the LMI
 //!   synthesis and the LQR design;
 //! - [`controller`]: [`PathController`], one sample = projection → references → lateral and

@@ -18,6 +18,10 @@
 //! designed law goes into the controller. [`from_gains`] rebuilds a controller from its
 //! parameters and already calculated LMI gains without a new synthesis (the FMU's state
 //! restore).
+//!
+//! Which parameters a controller reads is [`uses`] (from the parts of each controller,
+//! [`crate::params::Part`]); only those are validated, so e.g. `lqr_q_ey` = 0 is refused with
+//! `controller = 3` and ignored with `controller = 1`.
 
 use std::fmt;
 
@@ -87,6 +91,41 @@ impl From<ParamError> for DesignError {
     fn from(e: ParamError) -> Self {
         DesignError::Param(e)
     }
+}
+
+/// Whether designing and running the controller `params` select reads the parameter `name`
+/// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
+/// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
+/// Only what is read is validated ([`ControllerParams::validate`]).
+pub fn uses(params: &ControllerParams, name: &str) -> bool {
+    match name {
+        "path" => true,
+        "formulation" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
+        _ => params.reads(name),
+    }
+}
+
+/// Every parameter of the design step: `path`, `formulation` and the fields of
+/// [`ControllerParams`] ([`ControllerParams::parameter_names`]).
+pub fn parameter_names() -> Vec<&'static str> {
+    let mut names = vec!["path", "formulation"];
+    names.extend(ControllerParams::parameter_names());
+    names
+}
+
+/// The controllers that read the parameter `name` ([`uses`]) with the other selection
+/// parameters at their defaults, in `controller` order.
+pub fn users(name: &str) -> Vec<ControllerKind> {
+    ControllerKind::ALL
+        .into_iter()
+        .filter(|&k| {
+            let p = ControllerParams {
+                controller: k.index(),
+                ..ControllerParams::default()
+            };
+            uses(&p, name)
+        })
+        .collect()
 }
 
 /// Design the controller for `params` on `path` with the default [`DesignOptions`].

@@ -52,6 +52,11 @@ pub fn care(a: &M4, b: &V4, q: &M4, r: f64) -> Result<(M4, [f64; 4]), String> {
     h.fixed_view_mut::<4, 4>(4, 4).copy_from(&(-a.transpose()));
     let mut z = h;
     let mut converged = false;
+    // Newton converges quadratically: once the relative change is below 1e-10, one more step
+    // reaches the rounding level. There it can stagnate above 1e-13 when the Hamiltonian is
+    // ill-conditioned (e.g. r = 1e-6: changes of 1e-12 for ever), so that step ends the
+    // iteration; the residual, P ⪰ 0 and closed-loop checks below judge the result.
+    let mut close = false;
     for _ in 0..100 {
         let zi = z
             .try_inverse()
@@ -65,10 +70,11 @@ pub fn care(a: &M4, b: &V4, q: &M4, r: f64) -> Result<(M4, [f64; 4]), String> {
         let zn = (z * c + zi / c) * 0.5;
         let diff = (zn - z).norm() / zn.norm();
         z = zn;
-        if diff < 1e-13 {
+        if diff < 1e-13 || close {
             converged = true;
             break;
         }
+        close = diff < 1e-10;
     }
     if !converged {
         return Err(
@@ -214,6 +220,23 @@ mod tests {
                 acl.complex_eigenvalues().iter().all(|e| e.re < 0.0),
                 "v {v}"
             );
+        }
+        // The FMU's declared extremes of the weights design too (issue 14 item 3): r = 1e-6
+        // stagnates the sign iteration at ~1e-12 relative change; the checks of `care` (residual,
+        // P ⪰ 0, stable closed loop) accept the result, and cheap control means high gain.
+        let cheap =
+            LqrSchedule::design(&MODEL, &NOMINAL, [0.05, 1.0, 0.0, 0.0], 1e-6, 5.0, 30.0).unwrap();
+        assert!(
+            cheap.gain(7.5)[0] < 100.0 * sch.gain(7.5)[0],
+            "{:?}",
+            cheap.gain(7.5)
+        );
+        for (q, r) in [
+            ([1e-6, 1.0, 0.0, 0.0], 10.0),
+            ([0.05, 1e-6, 0.0, 0.0], 10.0),
+            ([0.05, 1.0, 0.0, 0.0], 1e6),
+        ] {
+            LqrSchedule::design(&MODEL, &NOMINAL, q, r, 5.0, 30.0).unwrap();
         }
         // Interpolation hits the design speeds exactly.
         let (a, b) = matrices(15.0);

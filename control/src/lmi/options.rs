@@ -16,6 +16,32 @@ pub enum Formulation {
     PaperTheorem1,
 }
 
+/// The FMU's `formulation` code: 1 = [`Formulation::VertexExact`], 2 =
+/// [`Formulation::PaperTheorem1`].
+impl From<Formulation> for i32 {
+    fn from(f: Formulation) -> i32 {
+        match f {
+            Formulation::VertexExact => 1,
+            Formulation::PaperTheorem1 => 2,
+        }
+    }
+}
+
+/// From the FMU's `formulation` code; the error names the codes.
+impl TryFrom<i32> for Formulation {
+    type Error = String;
+
+    fn try_from(code: i32) -> Result<Self, String> {
+        match code {
+            1 => Ok(Formulation::VertexExact),
+            2 => Ok(Formulation::PaperTheorem1),
+            _ => Err(format!(
+                "formulation = {code}: must be 1 (exact vertex LMIs) or 2 (Theorem 1 as printed)"
+            )),
+        }
+    }
+}
+
 /// Actuator model used by the verification (errata 14): first-order steering lag and dead time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorModel {

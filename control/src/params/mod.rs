@@ -1,14 +1,22 @@
 //! All controller parameters with documented defaults and reasons ([`ControllerParams`]), as
-//! plain data; their validation ([`ControllerParams::validate`], in `validate.rs`) and the
-//! parameter groups of each component (`groups.rs`: feedforward, limits, speed profile,
-//! longitudinal laws). The design step ([`crate::design`]) maps them to the design models.
+//! plain data; which controller reads which of them (`usage.rs`: the [`Part`]s of each
+//! controller), their validation, only of what the selected controller reads
+//! ([`ControllerParams::validate`], in `validate.rs`), and the parameter groups of each
+//! component (`groups.rs`: feedforward, limits, speed profile, longitudinal laws). The design
+//! step ([`crate::design`]) maps them to the design models.
 //!
 //! The FMU exposes each field as a parameter of the same name (`Cf0` for `cf0`, `Iz_nom` for
-//! `iz_nom`, `S_delta` for `s_delta`, …). Defaults describe the paper's DLC case (Sect. 4.1)
-//! on the C-class plant of the `vehicle` crate; the ramp case changes `v_cruise` and `mu_est`.
+//! `iz_nom`, `S_delta` for `s_delta`, …); plain Rust sets them with struct-update syntax
+//! (`ControllerParams { v_cruise: 15.0, ..ControllerParams::default() }`). Defaults describe the
+//! paper's DLC case (Sect. 4.1) on the C-class plant of the `vehicle` crate; the ramp case changes
+//! `v_cruise` and `mu_est`.
 
 mod groups;
+mod usage;
 mod validate;
+
+pub use usage::Part;
+pub use validate::Rule;
 
 use std::fmt;
 
@@ -140,20 +148,23 @@ pub struct ControllerParams {
     /// `profile_smoothing`: window of the speed profile's jerk smoothing \[m\] (not in the paper,
     /// see [`crate::longitudinal::speed_profile`]). Default 10: the deceleration ramps in over ≈ 0.7 s at 15 m/s.
     pub profile_smoothing: f64,
-    /// `Fx_max`: largest force command \[N\]. Default 8000 (≈ 0.58 g at 1410 kg; beyond any
-    /// friction-limited traction of the test cases).
+    /// `Fx_max`: largest force command \[N\] (0: no drive force). Default 8000 (≈ 0.58 g at
+    /// 1410 kg; beyond any friction-limited traction of the test cases).
     pub fx_max: f64,
-    /// `Fx_min`: most negative (braking) force command \[N\]. Default −15000 (≈ 1.1 g).
+    /// `Fx_min`: most negative (braking) force command \[N\] (0: no braking). Default −15000
+    /// (≈ 1.1 g).
     pub fx_min: f64,
-    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) \[1/s\]. Default 1.0.
+    /// `xi`: ξ of the sliding surface S = e_x + ξ∫e_x (eq. 44) \[1/s\] (0: S = e_x). Default 1.0.
     pub xi: f64,
-    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) \[m/s²\]. Default 0.2.
+    /// `eta`: reaching term η (eq. 45; eq. 58 per `smc2_literal`) \[m/s²\]. Default 0.2. May be
+    /// 0 while `k_s` > 0.
     pub eta: f64,
-    /// `k_s`: proportional reaching gain k_s (eq. 45) \[1/s\]. Default 1.5.
+    /// `k_s`: proportional reaching gain k_s (eq. 45) \[1/s\]. Default 1.5. May be 0 while
+    /// `eta` > 0.
     pub k_s: f64,
     /// `phi`: boundary layer Φ of sat(S/Φ) (errata 20) \[m/s\]. Default 0.05 (errata: 0.05–0.1).
     pub phi: f64,
-    /// `int_max`: anti-windup clamp of |∫e_x| \[m\]. Default 5.
+    /// `int_max`: anti-windup clamp of |∫e_x| \[m\] (0: no integral). Default 5.
     pub int_max: f64,
     /// `sigma_w`: ŵ5 adaptation gain σ_w (eq. 49) \[1/m\]. Default 5: learns a 0.3 m/s² resistance
     /// within a few seconds at S ≈ 0.03 m/s.
@@ -176,7 +187,7 @@ pub struct ControllerParams {
     pub dead_zone: f64,
     /// `leakage`: σ-modification rate towards the initial weights \[1/s\]. Default 0.
     pub leakage: f64,
-    /// `w_max`: projection bound of the ŵ5 weights \[m/s²\]. Default 3.
+    /// `w_max`: projection bound of the ŵ5 weights \[m/s²\] (0: no ŵ5). Default 3.
     pub w_max: f64,
     /// `smc2_literal`: controller 2 uses eq. (58) literally (η, k_s in N) instead of the fair
     /// reading (×m_nom, errata 21). Default false.
@@ -200,14 +211,15 @@ pub struct ControllerParams {
     /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ \[s\]. Default 0.05.
     pub k_yaw: f64,
     /// `steer_tau`: first-order lag τ of the steering actuator the controller is told about
-    /// \[s\] (issue 10 item 5; used by the designs that model the actuator). Default 0.1 = the
-    /// plant's `steer_tau`.
+    /// \[s\] (issue 10 item 5; for designs that model the actuator: no controller of this
+    /// version reads `steer_tau`, `steer_delay`, `steer_rate_max`). Default 0.1 = the plant's
+    /// `steer_tau`.
     pub steer_tau: f64,
     /// `steer_delay`: dead time d of the steering actuator the controller is told about \[s\].
     /// Default 0.05 = the plant's `steer_delay`.
     pub steer_delay: f64,
     /// `steer_rate_max`: road-wheel steering-rate limit the controller is told about \[rad/s\].
-    /// Default 0.5236 (30°/s) = the plant's `steer_rate_max`.
+    /// Default 30°/s (0.5236) = the plant's `steer_rate_max`.
     pub steer_rate_max: f64,
 }
 
@@ -267,93 +279,14 @@ impl Default for ControllerParams {
             k_yaw: 0.05,
             steer_tau: 0.1,
             steer_delay: 0.05,
-            steer_rate_max: 0.5236,
+            steer_rate_max: 30f64.to_radians(),
         }
     }
 }
 
 impl ControllerParams {
-    /// Set a parameter by its FMU name (`Cf0`, `Iz_nom`, `S_delta`, `Fx_max`, …; booleans and the
-    /// integer `controller` as numbers). Returns false for an unknown name. No validation here:
-    /// call [`ControllerParams::validate`] afterwards.
-    pub fn set(&mut self, name: &str, value: f64) -> bool {
-        match name {
-            "controller" => self.controller = value as i32,
-            "v_cruise" => self.v_cruise = value,
-            "mu_est" => self.mu_est = value,
-            "m_nom" => self.m_nom = value,
-            "Iz_nom" => self.iz_nom = value,
-            "m_min" => self.m_min = value,
-            "m_max" => self.m_max = value,
-            "Iz_min" => self.iz_min = value,
-            "Iz_max" => self.iz_max = value,
-            "lf" => self.lf = value,
-            "lr" => self.lr = value,
-            "Cf0" => self.cf0 = value,
-            "Cr0" => self.cr0 = value,
-            "C_unc" => self.c_unc = value,
-            "h_g" => self.h_g = value,
-            "track" => self.track = value,
-            "vx_min" => self.vx_min = value,
-            "vx_max" => self.vx_max = value,
-            "gamma_factor" => self.gamma_factor = value,
-            "t_preview" => self.t_preview = value,
-            "S_delta" => self.s_delta = value,
-            "sf_v" => self.sf_v = value,
-            "sf_ax" => self.sf_ax = value,
-            "delta_max" => self.delta_max = value,
-            "drive_share" => self.drive_share = value,
-            "ax_max" => self.ax_max = value,
-            "profile_smoothing" => self.profile_smoothing = value,
-            "Fx_max" => self.fx_max = value,
-            "Fx_min" => self.fx_min = value,
-            "xi" => self.xi = value,
-            "eta" => self.eta = value,
-            "k_s" => self.k_s = value,
-            "phi" => self.phi = value,
-            "int_max" => self.int_max = value,
-            "sigma_w" => self.sigma_w = value,
-            "sigma_m" => self.sigma_m = value,
-            "rbf_step_e" => self.rbf_step_e = value,
-            "rbf_step_i" => self.rbf_step_i = value,
-            "rbf_width" => self.rbf_width = value,
-            "dead_zone" => self.dead_zone = value,
-            "leakage" => self.leakage = value,
-            "w_max" => self.w_max = value,
-            "smc2_literal" => self.smc2_literal = value != 0.0,
-            "lqr_q_ey" => self.lqr_q_ey = value,
-            "lqr_q_epsi" => self.lqr_q_epsi = value,
-            "lqr_q_vy" => self.lqr_q_vy = value,
-            "lqr_q_r" => self.lqr_q_r = value,
-            "lqr_r" => self.lqr_r = value,
-            "k_stanley" => self.k_stanley = value,
-            "k_soft" => self.k_soft = value,
-            "k_yaw" => self.k_yaw = value,
-            "steer_tau" => self.steer_tau = value,
-            "steer_delay" => self.steer_delay = value,
-            "steer_rate_max" => self.steer_rate_max = value,
-            _ => return false,
-        }
-        true
-    }
-
     /// The controller kind, if `controller` is valid.
     pub fn kind(&self) -> Option<ControllerKind> {
         ControllerKind::from_index(self.controller)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn set_by_fmu_name() {
-        let mut p = ControllerParams::default();
-        assert!(p.set("Cf0", 1.0e5) && p.cf0 == 1.0e5);
-        assert!(p.set("controller", 3.0) && p.controller == 3);
-        assert!(p.set("smc2_literal", 1.0) && p.smc2_literal);
-        assert!(p.set("Iz_nom", 1500.0) && p.iz_nom == 1500.0);
-        assert!(!p.set("no_such_parameter", 1.0));
     }
 }
