@@ -1,10 +1,12 @@
 //! The FMI model over `control::PathController`.
 //!
-//! - `fmi2ExitInitializationMode`: parameters → validation → path → `control::design` (LMI
-//!   synthesis for controllers 1 and 2, verified a posteriori inside `control::lmi`; LQR design
-//!   for 3) → controller. Any failure is an `fmi2Error` with the reason (e.g. which LMI failed and
-//!   by how much); there is no fallback to fixed gains. The synthesis results are exposed as
-//!   calculated parameters and logged.
+//! - `fmi2ExitInitializationMode`: parameters ([`setup_from`], through the parameter table) →
+//!   a warning for each parameter set away from its default that the selected controller does
+//!   not read (`control::design::uses`; category `logStatusWarning`) → validation of what it
+//!   reads → path → `control::design` (LMI synthesis for controllers 1 and 2, verified a
+//!   posteriori inside `control::lmi`; LQR design for 3) → controller. Any failure is an
+//!   `fmi2Error` with the reason (e.g. which LMI failed and by how much); there is no fallback to
+//!   fixed gains. The synthesis results are exposed as calculated parameters and logged.
 //! - `fmi2DoStep(t, h)`: one control sample from the inputs at t (sample-and-hold: the outputs
 //!   are the commands for [t, t + h]). After the step that reaches the path end, the next
 //!   `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
@@ -13,32 +15,76 @@
 //!   (`control::design::from_gains`, no new synthesis), so a restored instance continues
 //!   bit-identically.
 
-use crate::declaration::{CtrlVar, DEFAULT_STEP_SIZE, REAL_PARAMETERS, model_info, real_param_vr};
-use control::design::{self, DesignOptions};
+use crate::declaration::{
+    ControllerSetup, CtrlVar, DEFAULT_STEP_SIZE, PARAMETERS, model_info, parameters,
+};
+use control::design;
 use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
-use control::lmi::{Formulation, SynthesisResult};
+use control::lmi::SynthesisResult;
 use control::params::ControllerParams;
 use control::{Command, Measurement, Path, PathController};
 use fmi2::fmu_state::f64s;
-use fmi2::model_description::ModelInfo;
-use fmi2::{CoSimModel, Context, ModelError, Status, Values};
+use fmi2::model_description::{ModelInfo, Start};
+use fmi2::{CoSimModel, Context, ModelError, Status, Value, Values};
 
 /// PathController's model state.
 pub struct ControllerModel {
     ctrl: Option<PathController>,
 }
 
-/// The controller parameters from the FMU's values.
-pub fn params_from(v: &Values) -> ControllerParams {
-    let mut p = ControllerParams {
-        controller: v.integer(CtrlVar::Controller),
-        smc2_literal: v.boolean(CtrlVar::Smc2Literal),
-        ..ControllerParams::default()
-    };
-    for (i, rp) in REAL_PARAMETERS.iter().enumerate() {
-        *(rp.field)(&mut p) = v.real(real_param_vr(i));
+/// The parameters from the FMU's values: every entry of [`PARAMETERS`] writes its field (value
+/// checked against its declared range). What the selected controller reads is validated by the
+/// design step.
+pub fn setup_from(v: &Values) -> Result<ControllerSetup, String> {
+    let mut s = ControllerSetup::default();
+    for table in &PARAMETERS {
+        table
+            .apply(&mut s, |vr| v.get(vr).map(Value::as_param))
+            .map_err(|e| e.to_string())?;
     }
-    p
+    Ok(s)
+}
+
+fn shown(x: &Start) -> String {
+    match x {
+        Start::Real(x) => x.to_string(),
+        Start::Integer(x) => x.to_string(),
+        Start::Boolean(x) => x.to_string(),
+        Start::String(x) => format!("'{x}'"),
+    }
+}
+
+/// One message per parameter set away from its default that the selected controller does not
+/// read (it has no effect on the run), naming the controllers that read it. None for an invalid
+/// `controller` (refused by the validation).
+pub fn ignored(setup: &ControllerSetup) -> Vec<String> {
+    let defaults = ControllerSetup::default();
+    let Some(kind) = setup.params.kind() else {
+        return Vec::new();
+    };
+    parameters()
+        .filter(|(_, p)| !design::uses(&setup.params, p.name))
+        .filter_map(|(_, p)| {
+            let value = p.value_in(setup);
+            (value != p.value_in(&defaults)).then(|| {
+                let users: Vec<String> = design::users(p.name)
+                    .into_iter()
+                    .map(|k| k.index().to_string())
+                    .collect();
+                let hint = match users.len() {
+                    0 => "no controller of this version reads it".to_string(),
+                    1 => format!("only controller {} reads it", users[0]),
+                    _ => format!("only controllers {} read it", users.join(", ")),
+                };
+                format!(
+                    "parameter `{}` = {} has no effect with controller = {}: {hint}",
+                    p.name,
+                    shown(&value),
+                    kind.index()
+                )
+            })
+        })
+        .collect()
 }
 
 /// Resolves the `path` parameter: built-in names, then a file in the resources, then as given.
@@ -124,16 +170,15 @@ fn gains_from(v: &Values, p: &ControllerParams) -> ScheduledGains {
 }
 
 fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, ModelError> {
-    let p = params_from(values);
+    let setup = setup_from(values).map_err(ModelError::error)?;
+    let p = setup.params;
     // Parameters are checked before the path is read, so a bad parameter is reported first.
     p.validate().map_err(|e| ModelError::error(e.to_string()))?;
-    let path = load_path(values.string(CtrlVar::PathSpec), ctx).map_err(ModelError::error)?;
-    let opts = DesignOptions {
-        formulation: match values.integer(CtrlVar::Formulation) {
-            2 => Formulation::PaperTheorem1,
-            _ => Formulation::VertexExact,
-        },
-    };
+    for message in ignored(&setup) {
+        ctx.logger.warning(&format!("PathController: {message}"));
+    }
+    let path = load_path(&setup.path, ctx).map_err(ModelError::error)?;
+    let opts = setup.design;
     let d = design::build_with(p, path, &opts).map_err(|e| ModelError::error(e.to_string()))?;
     if let Some(r) = &d.synthesis {
         ctx.logger.log(
@@ -232,9 +277,10 @@ impl CoSimModel for ControllerModel {
             self.ctrl = None;
             return Ok(());
         }
-        let p = params_from(values);
+        let setup = setup_from(values)?;
+        let p = setup.params;
         p.kind().ok_or("invalid controller in the state")?;
-        let path = load_path(values.string(CtrlVar::PathSpec), ctx)?;
+        let path = load_path(&setup.path, ctx)?;
         let mut ctrl =
             design::from_gains(p, path, gains_from(values, &p)).map_err(|e| e.to_string())?;
         ctrl.restore(&xs).map_err(|e| e.to_string())?;

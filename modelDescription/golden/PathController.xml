@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{ab84a596-b60b-d198-ab87-e015d93bdf90}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{1f0b7743-eb6d-fa7c-7c11-9dfe866c923d}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -268,15 +268,15 @@
       <Real unit="kg.m2" min="100" max="20000" start="1081"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="m_min" valueReference="54" description="Smallest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_min" valueReference="54" description="Smallest mass of the robust design box (eq. 15, errata 5) and of the mass estimate&apos;s band (errata 19); must be &lt;= m_max (controller 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="200" max="10000" start="1200"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="m_max" valueReference="55" description="Largest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_max" valueReference="55" description="Largest mass of the robust design box (eq. 15, errata 5) and of the mass estimate&apos;s band (errata 19)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="200" max="10000" start="1600"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="Iz_min" valueReference="56" description="Smallest yaw inertia of the robust design box (eq. 16, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iz_min" valueReference="56" description="Smallest yaw inertia of the robust design box (eq. 16, errata 5); must be &lt;= Iz_max (controller 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="100" max="20000" start="1081"/>
     </ScalarVariable>
     <!-- index 58 -->
@@ -312,12 +312,12 @@
       <Real unit="m" min="0.5" max="3" start="1.675"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="vx_min" valueReference="65" description="Lower end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="80" start="5"/>
+    <ScalarVariable name="vx_min" valueReference="65" description="Lower end of the speed-scheduling polytope (eq. 18); must be &lt; vx_max (controllers 1-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="79.5" start="5"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="vx_max" valueReference="66" description="Upper end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="80" start="30"/>
+    <ScalarVariable name="vx_max" valueReference="66" description="Upper end of the speed-scheduling polytope (eq. 18); must be &gt; vx_min (controllers 1-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1" max="80" start="30"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="gamma_factor" valueReference="67" description="gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)" causality="parameter" variability="fixed" initial="exact">
@@ -352,23 +352,23 @@
       <Real unit="m/s2" min="0.1" max="15" start="3"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="Fx_max" valueReference="75" description="Largest drive force command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Fx_max" valueReference="75" description="Largest drive force command (0: no drive force)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000" start="8000"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="Fx_min" valueReference="76" description="Most negative (braking) force command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Fx_min" valueReference="76" description="Most negative (braking) force command (0: no braking)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-100000" max="0" start="-15000"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="xi" valueReference="77" description="xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xi" valueReference="77" description="xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44; 0: S = e_x)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="eta" valueReference="78" description="Reaching term eta (eq. 45; eq. 58 per smc2_literal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta" valueReference="78" description="Reaching term eta (eq. 45; eq. 58 per smc2_literal); eta and k_s must not both be 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="0.2"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="k_s" valueReference="79" description="Proportional reaching gain k_s (eq. 45)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_s" valueReference="79" description="Proportional reaching gain k_s (eq. 45); eta and k_s must not both be 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="1.5"/>
     </ScalarVariable>
     <!-- index 81 -->
@@ -376,7 +376,7 @@
       <Real unit="m/s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="int_max" valueReference="81" description="Anti-windup clamp of |int(e_x)|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="int_max" valueReference="81" description="Anti-windup clamp of |int(e_x)| (0: no integral)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <!-- index 83 -->
@@ -408,16 +408,16 @@
       <Real unit="1/s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="w_max" valueReference="89" description="Projection bound of the w5 weights" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_max" valueReference="89" description="Projection bound of the w5 weights (0: no disturbance estimate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="3"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="lqr_q_ey" valueReference="90" description="LQR baseline weight on e_y^2 (controller 3), 1/m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000" start="0.05"/>
+      <Real unit="1" min="1e-6" max="1000000" start="0.05"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="lqr_q_epsi" valueReference="91" description="LQR baseline weight on e_psi^2 (controller 3), 1/rad2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000" start="1"/>
+      <Real unit="1" min="1e-6" max="1000000" start="1"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="lqr_q_vy" valueReference="92" description="LQR baseline weight on v_y^2 (controller 3), s2/m2" causality="parameter" variability="fixed" initial="exact">
@@ -433,11 +433,11 @@
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="k_stanley" valueReference="95" description="Stanley baseline cross-track gain (controller 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" max="100" start="1"/>
+      <Real unit="1/s" min="0.001" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="k_soft" valueReference="96" description="Stanley baseline softening speed (controller 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="100" start="1"/>
+      <Real unit="m/s" min="0.001" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="k_yaw" valueReference="97" description="Stanley baseline yaw-rate damping (controller 4)" causality="parameter" variability="fixed" initial="exact">
@@ -448,16 +448,16 @@
       <Real unit="m" min="0" max="200" start="10"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (designs that model the actuator; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (for designs that model the actuator; no controller of this version reads it; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="2" start="0.1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (no controller of this version reads it; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.01" max="10" start="0.5236"/>
+    <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (no controller of this version reads it; 30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.01" max="10" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
