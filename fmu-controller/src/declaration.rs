@@ -59,7 +59,12 @@ impl Default for ControllerSetup {
 /// PathController's parameters, in two blocks of value references: the selection parameters at
 /// the handles `Controller` … `Smc2Literal`, the others after the last [`CtrlVar`] (the layout of
 /// the first release). A new parameter goes at the end of the second block, as one line:
-/// `param!(Real "name" => params.field, "unit", [min, max], "description"),`.
+/// `param!(Real "name" => params.field, "unit", [min, max], "description"),` (also
+/// `param!(Integer "name" => params.field, [min, max], "description")`,
+/// `param!(Boolean "name" => params.field, "description")`); its field, doc comment and default
+/// go in `control::params::ControllerParams`, its rule in `ControllerParams::rules` under the
+/// `control::params::Part` that reads it, so it is validated only when the selection reads it
+/// and reported as ignored otherwise (`tests/parameters.rs`, `tests/docs.rs` check all three).
 ///
 /// Declared ranges are what initialization accepts for the controllers that read the parameter
 /// (`control::design::uses`; each bound is tested) apart from the rules across parameters
