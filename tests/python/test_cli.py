@@ -89,11 +89,13 @@ def test_missing_fmu_exits_3(tmp_path: Path) -> None:
 
 def test_fmu_error_in_initialization_exits_3_with_the_fmus_reason(plant_fmu: Path, controller_fmu: Path,
                                                                  tmp_path: Path) -> None:
-    proc = _pathfmu("run", "dlc", "--controller", "3", "--set", "controller.m_min=2000", "--set",
-                    "controller.m_max=1000", "--fmu-dir", str(plant_fmu.parent), "--out", str(tmp_path))
+    # vx_min > vx_max: a rule of the LQR's speed range (controller 3 reads it; m_min > m_max,
+    # which only controller 1's robust box orders, would be accepted here)
+    proc = _pathfmu("run", "dlc", "--controller", "3", "--set", "controller.vx_min=40", "--set",
+                    "controller.vx_max=35", "--fmu-dir", str(plant_fmu.parent), "--out", str(tmp_path))
     assert proc.returncode == 3
     line = _one_line_error(proc, "run")
-    assert "fmi2ExitInitializationMode failed with status 3 (error)" in line and "m_min" in line
+    assert "fmi2ExitInitializationMode failed with status 3 (error)" in line and "vx_max" in line
 
 
 def test_run_that_leaves_its_corridor_exits_1(plant_fmu: Path, controller_fmu: Path, tmp_path: Path) -> None:
