@@ -1,10 +1,10 @@
 //! Prints the actuator-aware design for the default box: γ*, γ, the vertex gains, K at a few
 //! speeds, the verification margins and the time. `cargo run --release -p control --example
 //! aware_synthesis [native|clarabel]`.
-use control::model::actuator::SteeringActuator;
 use control::aware::certificate::verify;
 use control::aware::design_model::{AwareModel, SpeedTriangle};
 use control::aware::synthesis::{AwareOptions, synthesize};
+use control::model::actuator::SteeringActuator;
 
 fn main() {
     let backend = match std::env::args().nth(1).as_deref() {
@@ -20,13 +20,22 @@ fn main() {
         inv_m: [1.0 / 1700.0, 1.0 / 1200.0],
         inv_iz: [1.0 / 2000.0, 1.0 / 1081.0],
         speeds: SpeedTriangle {
-            vx_min: std::env::var("VMIN").ok().and_then(|v| v.parse().ok()).unwrap_or(8.0),
+            vx_min: std::env::var("VMIN")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(8.0),
             vx_max: 30.0,
         },
     };
     let act = SteeringActuator {
-        tau: std::env::var("TAU").ok().and_then(|v| v.parse().ok()).unwrap_or(0.1),
-        delay: std::env::var("DELAY").ok().and_then(|v| v.parse().ok()).unwrap_or(0.05),
+        tau: std::env::var("TAU")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0.1),
+        delay: std::env::var("DELAY")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0.05),
     };
     let structure = if std::env::var("VEHICLE_ONLY").is_ok() {
         control::aware::synthesis::GainStructure::VehicleOnly
@@ -41,10 +50,19 @@ fn main() {
         backend,
         structure,
         actuator_box,
-        gamma_factor: std::env::var("GF").ok().and_then(|v| v.parse().ok()).unwrap_or(1.5),
+        gamma_factor: std::env::var("GF")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(1.5),
         tolerances: control::aware::synthesis::Tolerances {
-            e_psi: std::env::var("TOL_PSI").ok().and_then(|v| v.parse().ok()).unwrap_or(0.5f64.to_radians()),
-            t_int: std::env::var("TINT").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0),
+            e_psi: std::env::var("TOL_PSI")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.5f64.to_radians()),
+            t_int: std::env::var("TINT")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(1.0),
             ..Default::default()
         },
         ..AwareOptions::default()

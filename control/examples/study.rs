@@ -9,7 +9,8 @@
 //! cargo run --release -p control --example study -- suite [key=value ...]
 //! cargo run --release -p control --example study -- mc N SEED told|nominal [key=value ...]
 //! ```
-//! `key=value` are controller parameters (`controller=3`, `aware_gamma_factor=2`, …).
+//! `key=value` override design parameters (`controller=3`, `aware_gamma_factor=2`, …; see
+//! `apply`); the base is the actuator-aware design (`lateral_design=2`, `lqr_actuator=true`).
 
 use control::design;
 use control::path::{Path, dlc, ramp};
@@ -43,7 +44,10 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     let steps = (case.t_max / DT).round() as usize;
     let (mut sum_ey, mut sum_epsi, mut n) = (0.0, 0.0, 0usize);
     let mut m = Metrics {
-        gamma_ratio: d.aware.as_ref().map_or(0.0, |a| a.solution.gamma / a.solution.gamma_star),
+        gamma_ratio: d
+            .aware
+            .as_ref()
+            .map_or(0.0, |a| a.solution.gamma / a.solution.gamma_star),
         ..Metrics::default()
     };
     let mut hist: Vec<(f64, f64, f64)> = Vec::new();
@@ -68,7 +72,21 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
             let a = cmd.aware.unwrap_or_default();
             eprintln!(
                 "t {:6.2} s {:7.2} vx {:6.3} vref {:6.3} ey {:+.4} epsi {:+.4} ff {:+.4} fb {:+.4} kap {:+.5} util {:.3} int {:+.4} th {:.1} {:.1} {:.1} {:.1}",
-                k as f64 * DT, cmd.s, o.vx, cmd.vx_ref, cmd.e_y, cmd.e_psi, cmd.delta_ffw, cmd.delta_fb, cmd.kappa, o.util_max, a.int_ey, a.theta[0], a.theta[1], a.theta[2], a.theta[3]
+                k as f64 * DT,
+                cmd.s,
+                o.vx,
+                cmd.vx_ref,
+                cmd.e_y,
+                cmd.e_psi,
+                cmd.delta_ffw,
+                cmd.delta_fb,
+                cmd.kappa,
+                o.util_max,
+                a.int_ey,
+                a.theta[0],
+                a.theta[1],
+                a.theta[2],
+                a.theta[3]
             );
         }
         if cmd.path_end_reached {
@@ -103,6 +121,7 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     Ok(m)
 }
 
+/// `key=value` overrides of the design parameters this study varies.
 fn apply(p: &mut ControllerParams, kv: &str) {
     let (k, v) = kv.split_once('=').expect("key=value");
     let x: f64 = match v {
@@ -112,7 +131,34 @@ fn apply(p: &mut ControllerParams, kv: &str) {
     };
     match k {
         "controller" => p.controller = x as i32,
-        _ => assert!(p.set(k, x), "unknown parameter {k}"),
+        "lateral_design" => p.lateral_design = x as i32,
+        "lqr_actuator" => p.lqr_actuator = x != 0.0,
+        "adapt_stiffness" => p.adapt_stiffness = x != 0.0,
+        "ff_inverse" => p.ff_inverse = x != 0.0,
+        "aware_gamma_factor" => p.aware_gamma_factor = x,
+        "aware_vx_min" => p.aware_vx_min = x,
+        "aware_vx_max" => p.aware_vx_max = x,
+        "aware_tol_ey" => p.aware_tol_ey = x,
+        "aware_tol_epsi" => p.aware_tol_epsi = x,
+        "aware_tol_delta" => p.aware_tol_delta = x,
+        "aware_tol_tint" => p.aware_tol_tint = x,
+        "adapt_min" => p.adapt_min = x,
+        "adapt_max" => p.adapt_max = x,
+        "adapt_t_forget" => p.adapt_t_forget = x,
+        "adapt_alpha_min" => p.adapt_alpha_min = x,
+        "steer_tau" => p.steer_tau = x,
+        "steer_delay" => p.steer_delay = x,
+        "gamma_factor" => p.gamma_factor = x,
+        _ => panic!("unknown parameter {k} (see apply() for those this study varies)"),
+    }
+}
+
+/// The study's base: the actuator-aware design for every controller that has one.
+fn base() -> ControllerParams {
+    ControllerParams {
+        lateral_design: 2,
+        lqr_actuator: true,
+        ..ControllerParams::default()
     }
 }
 
@@ -143,7 +189,7 @@ fn main() {
     let mode = args.first().map(String::as_str).unwrap_or("suite");
     match mode {
         "suite" => {
-            let mut p = ControllerParams::default();
+            let mut p = base();
             for kv in &args[1..] {
                 apply(&mut p, kv);
             }
@@ -178,7 +224,7 @@ fn main() {
             let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(150);
             let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
             let told = args.get(3).map(String::as_str) != Some("nominal");
-            let mut base = ControllerParams::default();
+            let mut base = base();
             for kv in args.iter().skip(4) {
                 apply(&mut base, kv);
             }
@@ -221,14 +267,17 @@ fn main() {
                         "{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: max|e_y| {:.3} util {:.2} settled {} gamma/gamma* {:.2}",
                         x.max_ey, x.max_util, x.settled, x.gamma_ratio
                     ),
-                    Err(e) => println!("{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: FAILED {e}"),
+                    Err(e) => println!(
+                        "{i:3} m {m:6.0} mu {mu:.3} lky {lky:.3} tau {tau:.3} d {delay:.3}: FAILED {e}"
+                    ),
                 }
                 res.push(r.unwrap_or_default());
             }
             let nn = res.len() as f64;
             let mut me: Vec<f64> = res.iter().map(|r| r.max_ey).collect();
             me.sort_by(|a, b| a.partial_cmp(b).unwrap());
-            let frac = |f: &dyn Fn(&Metrics) -> bool| res.iter().filter(|r| f(r)).count() as f64 / nn;
+            let frac =
+                |f: &dyn Fn(&Metrics) -> bool| res.iter().filter(|r| f(r)).count() as f64 / nn;
             println!(
                 "completed {:.3} settled {:.3} <=0.15 {:.3} <=0.3 {:.3} <=0.5 {:.3} median {:.3} p95 {:.3} worst {:.3}",
                 frac(&|r| r.completed),

@@ -50,7 +50,12 @@ fn step_save_restore_do_not_allocate() {
     assert!(allocs() > n0);
     let setups = (1..=4)
         .map(|k| (format!("{k} (paper design)"), support::dlc_setup(k, 400)))
-        .chain([1, 2, 3].map(|k| (format!("{k} (default design)"), support::aware_setup(k, 400))));
+        .chain([1, 2, 3].map(|k| {
+            (
+                format!("{k} (actuator-aware design)"),
+                support::aware_setup(k, 400),
+            )
+        }));
     for (kind, (mut c, meas)) in setups {
         let mut saved = Vec::with_capacity(64);
         let before = allocs();

@@ -1,4 +1,4 @@
-//! The default (actuator-aware) design in closed loop with `vehicle::Plant` (two-track, MF 5.2
+//! The actuator-aware design (`lateral_design = 2`, `lqr_actuator`) in closed loop with `vehicle::Plant` (two-track, MF 5.2
 //! tyres, the steering dead time + lag + rate limit), no FMI, coupled as in
 //! `tests/closed_loop.rs` (10 ms sample-and-hold, the controller acts first).
 //!
@@ -36,6 +36,16 @@ fn params(controller: i32, v0: f64, mu: f64) -> ControllerParams {
         controller,
         v_cruise: v0,
         mu_est: mu,
+        ..aware()
+    }
+}
+
+/// The actuator-aware design for every controller that has one (selected explicitly: the
+/// default of this version is the paper's design).
+fn aware() -> ControllerParams {
+    ControllerParams {
+        lateral_design: 2,
+        lqr_actuator: true,
         ..ControllerParams::default()
     }
 }
@@ -44,7 +54,7 @@ fn params(controller: i32, v0: f64, mu: f64) -> ControllerParams {
 fn report() -> &'static AwareReport {
     static R: OnceLock<AwareReport> = OnceLock::new();
     R.get_or_init(|| {
-        design::aware_synthesis(&ControllerParams::default(), control::ControllerKind::Integrated)
+        design::aware_synthesis(&aware(), control::ControllerKind::Integrated)
             .expect("the default design synthesises and verifies")
     })
 }
@@ -109,16 +119,23 @@ fn run(mut ctrl: PathController, mut plant: Plant, mu: f64, t_max: f64) -> Metri
 }
 
 #[test]
-fn default_design_is_verified_without_back_off() {
+fn aware_design_is_verified_without_back_off() {
     let r = report();
     let s = &r.solution;
     assert!(s.gamma_star > 0.0 && s.gamma_star.is_finite());
     // The told actuator is the nominal one: the first rung of the ladder is accepted.
-    assert!((s.gamma / s.gamma_star - 1.5).abs() < 1e-12, "γ/γ* = {}", s.gamma / s.gamma_star);
+    assert!(
+        (s.gamma / s.gamma_star - 1.5).abs() < 1e-12,
+        "γ/γ* = {}",
+        s.gamma / s.gamma_star
+    );
     let v = &r.verification;
     assert!(v.lmi_max_eig < 0.0 && v.q_min_eig > 0.0);
     assert!(v.sampled_max_radius < 1.0, "{v:?}");
-    assert!(v.actuator_box.is_some(), "no actuator mismatch covered: {v:?}");
+    assert!(
+        v.actuator_box.is_some(),
+        "no actuator mismatch covered: {v:?}"
+    );
     // Sign convention: left of the path (e_y > 0) steers right at every speed vertex.
     for k in &s.gains.k {
         assert!(k[1] < 0.0, "{k:?}");
@@ -133,7 +150,11 @@ fn dlc_meets_the_design_targets() {
     assert!(m.reached_end);
     assert!(m.max_ey <= 0.05, "max|e_y| {}", m.max_ey);
     assert!(m.rms_ey <= 0.015, "RMS e_y {}", m.rms_ey);
-    assert!(m.rms_epsi <= 0.5f64.to_radians(), "RMS e_psi {}", m.rms_epsi);
+    assert!(
+        m.rms_epsi <= 0.5f64.to_radians(),
+        "RMS e_psi {}",
+        m.rms_epsi
+    );
 }
 
 #[test]
@@ -160,7 +181,11 @@ fn a_steady_turn_leaves_no_offset() {
     let m = run(controller(p, path), plant(20.0), 1.0, 25.0);
     println!("steady turn: {m:?}");
     assert!(m.max_ey < 0.1, "{m:?}");
-    assert!(m.ey_end.abs() < 2e-3, "offset in the steady turn: {} m", m.ey_end);
+    assert!(
+        m.ey_end.abs() < 2e-3,
+        "offset in the steady turn: {} m",
+        m.ey_end
+    );
 }
 
 /// The FMU's restore: a controller rebuilt from the certified gains (no new synthesis) steps like
@@ -213,7 +238,10 @@ fn lqr_on_the_actuator_augmented_model_beats_the_plain_lqr_on_the_dlc() {
     let old = run(controller(plain, dlc()), plant(25.0), 0.75, 12.0);
     println!("dlc controller 3: actuator-aware {fair:?}, plain {old:?}");
     assert!(fair.reached_end && old.reached_end);
-    assert!(fair.max_ey < old.max_ey && fair.rms_ey < old.rms_ey, "{fair:?} vs {old:?}");
+    assert!(
+        fair.max_ey < old.max_ey && fair.rms_ey < old.rms_ey,
+        "{fair:?} vs {old:?}"
+    );
 }
 
 /// The DLC from 25 m/s with plant `pl` at μ 1: the steering's peak-to-peak over the last 2 s
@@ -235,9 +263,11 @@ fn steering_swing_at_the_end(mut ctrl: PathController, mut plant: Plant) -> (f64
         plant.step(&u, DT).unwrap();
     }
     let tail = &hist[hist.len().saturating_sub(200)..];
-    let (lo, hi, ey) = tail.iter().fold((f64::MAX, f64::MIN, 0.0f64), |(a, b, e), &(d, y)| {
-        (a.min(d), b.max(d), e.max(y))
-    });
+    let (lo, hi, ey) = tail
+        .iter()
+        .fold((f64::MAX, f64::MIN, 0.0f64), |(a, b, e), &(d, y)| {
+            (a.min(d), b.max(d), e.max(y))
+        });
     (hi - lo, ey)
 }
 
@@ -266,7 +296,9 @@ fn actuator_aware_lqr_settles_at_the_corners_of_the_monte_carlo_box() {
                 };
                 let plant = Plant::new(&pl).unwrap();
                 let (swing, ey) = steering_swing_at_the_end(controller(p, dlc()), plant);
-                println!("lky {lky} tau {tau} delay {delay}: swing {swing:.2e} rad, |e_y| {ey:.2e} m");
+                println!(
+                    "lky {lky} tau {tau} delay {delay}: swing {swing:.2e} rad, |e_y| {ey:.2e} m"
+                );
                 assert!(
                     swing < 1f64.to_radians() && ey < 0.05,
                     "lky {lky} tau {tau} delay {delay}: swing {swing} rad, e_y {ey} m"

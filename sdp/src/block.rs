@@ -250,7 +250,11 @@ impl Block {
         let n = self.n;
         let nt = self.terms.len();
         for j in 0..=nt {
-            let tj = if j < nt { &self.terms[j] } else { &self.f0_term };
+            let tj = if j < nt {
+                &self.terms[j]
+            } else {
+                &self.f0_term
+            };
             let x = if j < nt { &mut self.t3 } else { &mut self.gf0g };
             gfg(n, &self.g, tj, &mut self.t2, x);
             let x = if j < nt { &self.t3 } else { &self.gf0g };
@@ -357,7 +361,13 @@ mod tests {
     fn nt_scaling_maps_s_and_z_to_the_same_diagonal() {
         let n = 4;
         let s = DMatrix::from_fn(n, n, |i, j| if i == j { 2.0 + i as f64 } else { 0.3 });
-        let z = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 } else { -0.1 * (i + j) as f64 / 6.0 });
+        let z = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                1.0
+            } else {
+                -0.1 * (i + j) as f64 / 6.0
+            }
+        });
         let mut b = Block::new(n, vec![0.0; n * n], vec![]);
         b.s.copy_from_slice(s.as_slice());
         b.z.copy_from_slice(z.as_slice());

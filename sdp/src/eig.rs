@@ -177,7 +177,11 @@ fn tridiagonal_qr(n: usize, d: &mut [f64], e: &mut [f64], mut z: Option<&mut [f6
         let mut y = e[lo];
         for k in lo..hi {
             let r = x.hypot(y);
-            let (c, s) = if r == 0.0 { (1.0, 0.0) } else { (x / r, -y / r) };
+            let (c, s) = if r == 0.0 {
+                (1.0, 0.0)
+            } else {
+                (x / r, -y / r)
+            };
             if k > lo {
                 e[k - 1] = r;
             }
@@ -239,10 +243,20 @@ mod tests {
         assert!(work.decompose(n, a.as_slice(), &mut w, Some(&mut v)));
         let vm = DMatrix::from_column_slice(n, n, &v);
         let scale = a.amax().max(1.0);
-        let recon = &vm * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(w.clone())) * vm.transpose();
-        assert!((recon - a).amax() < 1e-13 * scale * n as f64, "reconstruction, n = {n}");
+        let recon =
+            &vm * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(w.clone())) * vm.transpose();
+        assert!(
+            (recon - a).amax() < 1e-13 * scale * n as f64,
+            "reconstruction, n = {n}"
+        );
         assert!((vm.transpose() * &vm - DMatrix::identity(n, n)).amax() < 1e-13 * n as f64);
-        let mut reference: Vec<f64> = a.clone().symmetric_eigen().eigenvalues.iter().copied().collect();
+        let mut reference: Vec<f64> = a
+            .clone()
+            .symmetric_eigen()
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
         reference.sort_by(f64::total_cmp);
         for (x, r) in w.iter().zip(&reference) {
             assert!((x - r).abs() < 1e-13 * scale * n as f64, "{x} vs {r}");
@@ -255,7 +269,9 @@ mod tests {
     fn matches_nalgebra_on_random_and_structured_matrices() {
         let mut s: u64 = 7;
         let mut u = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for n in [1, 2, 3, 4, 5, 8, 13, 40] {
@@ -264,10 +280,20 @@ mod tests {
         }
         // Repeated eigenvalues, a diagonal matrix, an already tridiagonal one, zeros.
         check(&DMatrix::identity(6, 6));
-        check(&DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![3.0, -1.0, 2.0, 2.0])));
-        check(&DMatrix::from_fn(5, 5, |i, j| if i.abs_diff(j) == 1 { 1.0 } else { 0.0 }));
+        check(&DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+            3.0, -1.0, 2.0, 2.0,
+        ])));
+        check(&DMatrix::from_fn(5, 5, |i, j| {
+            if i.abs_diff(j) == 1 { 1.0 } else { 0.0 }
+        }));
         check(&DMatrix::zeros(3, 3));
         // Widely spread magnitudes (an interior-point iterate near convergence).
-        check(&DMatrix::from_fn(4, 4, |i, j| if i == j { 10f64.powi(-3 * i as i32) } else { 1e-9 }));
+        check(&DMatrix::from_fn(4, 4, |i, j| {
+            if i == j {
+                10f64.powi(-3 * i as i32)
+            } else {
+                1e-9
+            }
+        }));
     }
 }

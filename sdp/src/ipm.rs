@@ -357,7 +357,8 @@ impl Solver {
         }
         self.schur.solve(&self.rhs, &mut self.dx1, refine);
         let bdz1 = eta * self.psi - f0y - dense::dot(&self.h, &self.dx1);
-        let num = -rhs.d_kappa / self.tau + eta * self.r_tau + dense::dot(&self.c, &self.dx1) + bdz1;
+        let num =
+            -rhs.d_kappa / self.tau + eta * self.r_tau + dense::dot(&self.c, &self.dx1) + bdz1;
         let den = self.kappa / self.tau - self.cdx2 - self.bdz2;
         self.dtau = num / den;
         for i in 0..self.dx.len() {

@@ -110,8 +110,8 @@ impl Schur {
         let bnorm = dense::amax(b).max(f64::MIN_POSITIVE);
         let mut last = f64::INFINITY;
         for _ in 0..refine {
-            for i in 0..m {
-                self.res[i] = b[i] - dense::dot(&self.mat[i * m..(i + 1) * m], x);
+            for ((r, bi), row) in self.res.iter_mut().zip(b).zip(self.mat.chunks_exact(m)) {
+                *r = bi - dense::dot(row, x);
             }
             let r = dense::amax(&self.res);
             if r <= 1e-15 * bnorm || r >= 0.5 * last {

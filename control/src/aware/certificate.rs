@@ -27,12 +27,12 @@
 use nalgebra::DMatrix;
 use sdp::{Lmi, ProblemBuilder, Status};
 
-use crate::model::actuator::SteeringActuator;
 use super::design_model::{AwareModel, Corner, NX};
 use super::sampled::{FrozenPlant, closed_loop, spectral_radius};
 use super::synthesis::{
     AwareError, AwareOptions, AwareSolution, brl_physical, max_eig, state_scale,
 };
+use crate::model::actuator::SteeringActuator;
 
 /// The actuator range the implemented loop is certified for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -82,7 +82,7 @@ pub fn verify(
     ));
     let q_scaled = &sinv * &sol.q * &sinv;
     let q_min_eig = -max_eig(&(-&q_scaled));
-    if !(q_min_eig > tol_eig) {
+    if q_min_eig.is_nan() || q_min_eig <= tol_eig {
         return Err(AwareError::Verification(format!(
             "Q is not positive definite (min eigenvalue {q_min_eig:e})"
         )));
@@ -109,7 +109,7 @@ pub fn verify(
             t.view_mut((0, 0), (NX, NX)).copy_from(&sinv);
             let e = max_eig(&(&t * m * &t));
             lmi_count += 1;
-            if !(e < -tol_eig) {
+            if e.is_nan() || e >= -tol_eig {
                 return Err(AwareError::Verification(format!(
                     "bounded-real LMI at speed vertex {} (v = {v:.3} m/s, 1/v = {w:.4}), corner {c:?}: max eigenvalue {e:e} in scaled units (must be < {:e}, half the solver margin)",
                     i + 1,
@@ -262,7 +262,7 @@ pub fn implemented_certificate(
         let he = &p * a + a.transpose() * &p;
         worst = worst.max(max_eig(&he) / pmax);
     }
-    if !(worst < 0.0) {
+    if worst.is_nan() || worst >= 0.0 {
         return Err(AwareError::Verification(format!(
             "implemented-loop certificate rebuilt: max eigenvalue of He(P A) {worst:e} (must be < 0)"
         )));
@@ -357,7 +357,7 @@ fn sampled_told(
         actuators: vec![*told],
     };
     let (worst, pt, n) = worst_radius(model, told, h, sol, &g);
-    if !(worst < 1.0) {
+    if worst.is_nan() || worst >= 1.0 {
         return Err(AwareError::Verification(format!(
             "sampled loop with the told actuator unstable at {pt}: spectral radius {worst:.6} (must be < 1)"
         )));

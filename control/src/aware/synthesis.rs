@@ -27,8 +27,8 @@ use std::time::Instant;
 use nalgebra::{DMatrix, SymmetricEigen};
 use sdp::{Backend, Lmi, ProblemBuilder, Settings, Status};
 
-use crate::model::actuator::SteeringActuator;
 use super::design_model::{AwareModel, NX, SpeedTriangle};
+use crate::model::actuator::SteeringActuator;
 
 /// Performance tolerances (Bryson's rule) of the design.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -526,7 +526,7 @@ fn validate(
         }
     }
     pos("vx_min", m.speeds.vx_min)?;
-    if !(m.speeds.vx_max > m.speeds.vx_min) {
+    if m.speeds.vx_max.is_nan() || m.speeds.vx_min.is_nan() || m.speeds.vx_max <= m.speeds.vx_min {
         return Err(AwareError::Invalid(format!(
             "vx_max = {} must exceed vx_min = {}",
             m.speeds.vx_max, m.speeds.vx_min
@@ -562,6 +562,7 @@ pub fn max_eig(m: &DMatrix<f64>) -> f64 {
 }
 
 /// The bounded-real matrix in physical units for the verification (rebuilt from Q, K_i, γ).
+#[allow(clippy::too_many_arguments)] // the LMI's data, each named as in the module doc
 pub fn brl_physical(
     model: &AwareModel,
     act: &SteeringActuator,

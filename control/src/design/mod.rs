@@ -18,23 +18,27 @@
 //! designed law goes into the controller. [`from_gains`] rebuilds a controller from its
 //! parameters and already calculated LMI gains without a new synthesis (the FMU's state
 //! restore).
+//!
+//! Which parameters a controller reads is [`uses`] (from the parts of each controller,
+//! [`crate::params::Part`]); only those are validated, so e.g. `lqr_q_ey` = 0 is refused with
+//! `controller = 3` and ignored with `controller = 1`.
 
 use std::fmt;
 
 use crate::aware::certificate::{AwareVerification, verify as verify_aware};
-use crate::aware::synthesis::BACKOFF;
+use crate::aware::design_model::Corner;
 use crate::aware::design_model::{AwareModel, SpeedTriangle};
+use crate::aware::synthesis::BACKOFF;
 use crate::aware::synthesis::{AwareError, AwareGains, AwareOptions, AwareSolution, Tolerances};
 use crate::controller::PathController;
-use crate::aware::design_model::Corner;
-use crate::lateral::aware::{AwareLaw, FeedforwardMode, LawGains};
-use crate::lateral::stiffness_estimator::{EstimatorSettings, Stiffness, StiffnessEstimator};
-use crate::model::actuator::SteeringActuator;
 use crate::lateral::LateralLaw;
+use crate::lateral::aware::{AwareLaw, FeedforwardMode, LawGains};
 use crate::lateral::lqr::{LqrError, LqrSchedule};
 use crate::lateral::scheduling::ScheduledGains;
 use crate::lateral::stanley::Stanley;
+use crate::lateral::stiffness_estimator::{EstimatorSettings, Stiffness, StiffnessEstimator};
 use crate::lmi::{DesignModel, Formulation, SynthesisError, SynthesisOptions, SynthesisResult};
+use crate::model::actuator::SteeringActuator;
 use crate::model::error_model::{ErrorModel, NominalParams};
 use crate::params::{ControllerKind, ControllerParams, ParamError};
 use crate::path::Path;
@@ -103,7 +107,10 @@ impl fmt::Display for DesignError {
                 write!(f, "LMI synthesis for controller {controller}: {error}")
             }
             DesignError::Aware { controller, error } => {
-                write!(f, "actuator-aware synthesis for controller {controller}: {error}")
+                write!(
+                    f,
+                    "actuator-aware synthesis for controller {controller}: {error}"
+                )
             }
             DesignError::Lqr(e) => write!(f, "{e}"),
             DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
@@ -117,6 +124,41 @@ impl From<ParamError> for DesignError {
     fn from(e: ParamError) -> Self {
         DesignError::Param(e)
     }
+}
+
+/// Whether designing and running the controller `params` select reads the parameter `name`
+/// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
+/// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
+/// Only what is read is validated ([`ControllerParams::validate`]).
+pub fn uses(params: &ControllerParams, name: &str) -> bool {
+    match name {
+        "path" => true,
+        "formulation" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
+        _ => params.reads(name),
+    }
+}
+
+/// Every parameter of the design step: `path`, `formulation` and the fields of
+/// [`ControllerParams`] ([`ControllerParams::parameter_names`]).
+pub fn parameter_names() -> Vec<&'static str> {
+    let mut names = vec!["path", "formulation"];
+    names.extend(ControllerParams::parameter_names());
+    names
+}
+
+/// The controllers that read the parameter `name` ([`uses`]) with the other selection
+/// parameters at their defaults, in `controller` order.
+pub fn users(name: &str) -> Vec<ControllerKind> {
+    ControllerKind::ALL
+        .into_iter()
+        .filter(|&k| {
+            let p = ControllerParams {
+                controller: k.index(),
+                ..ControllerParams::default()
+            };
+            uses(&p, name)
+        })
+        .collect()
 }
 
 /// Design the controller for `params` on `path` with the default [`DesignOptions`].
@@ -291,7 +333,10 @@ pub fn aware_synthesis(
 
 /// The nominal model ratios [C_f0/m_nom, C_r0/m_nom, C_f0/Iz_nom, C_r0/Iz_nom] and the
 /// certified box of `model` in the same ratios (lower and upper corners).
-pub fn stiffness_box(params: &ControllerParams, model: &AwareModel) -> (Stiffness, Stiffness, Stiffness) {
+pub fn stiffness_box(
+    params: &ControllerParams,
+    model: &AwareModel,
+) -> (Stiffness, Stiffness, Stiffness) {
     let nominal = [
         params.cf0 / params.m_nom,
         params.cr0 / params.m_nom,
@@ -478,7 +523,9 @@ fn check_aware_gains(g: &AwareGains, p: &ControllerParams) -> Result<(), DesignE
         });
     }
     let tol = 1e-9 * p.aware_vx_max;
-    if (g.speeds.vx_min - p.aware_vx_min).abs() > tol || (g.speeds.vx_max - p.aware_vx_max).abs() > tol {
+    if (g.speeds.vx_min - p.aware_vx_min).abs() > tol
+        || (g.speeds.vx_max - p.aware_vx_max).abs() > tol
+    {
         return Err(DesignError::BadGains {
             what: format!(
                 "scheduled over [{}, {}] m/s but the parameters give aware_vx_min = {}, aware_vx_max = {}",

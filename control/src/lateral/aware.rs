@@ -36,8 +36,8 @@ use crate::model::actuator::{ActuatorModel, SteeringActuator};
 use crate::path::Path;
 
 use super::LateralContext;
-use super::lqr_aware::GainTable;
 use super::inverse_feedforward::{CurvatureProfile, ReferenceModel, ZeroDynamics};
+use super::lqr_aware::GainTable;
 use super::stiffness_estimator::{ESTIMATOR_STATE_LEN, Stiffness, StiffnessEstimator};
 
 /// Speed below which the law evaluates its models at this floor \[m/s\] (the reference and the
@@ -79,6 +79,7 @@ pub struct AwareDiagnostics {
 
 /// Where the law's gains come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(clippy::large_enum_variant)] // built once per design, never copied in the loop
 pub enum LawGains {
     /// The certified vertex gains of the actuator-aware synthesis over the speed triangle.
     Certified(AwareGains),
@@ -229,7 +230,8 @@ impl AwareLaw {
             let dt_eff = (s - self.s_last).max(0.0) / v;
             if dt_eff > 0.0 {
                 self.ref_now.advance(&zd, path, self.s_last, dt_eff);
-                self.ref_pre.advance(&zd, path, self.s_last + v * t_pre, dt_eff);
+                self.ref_pre
+                    .advance(&zd, path, self.s_last + v * t_pre, dt_eff);
             }
         }
         self.s_last = s;
@@ -288,7 +290,12 @@ impl AwareLaw {
 
     /// Number of values [`AwareLaw::save_state`] writes.
     pub fn state_len(&self) -> usize {
-        OWN_STATE + if self.estimator.is_some() { ESTIMATOR_STATE_LEN } else { 0 }
+        OWN_STATE
+            + if self.estimator.is_some() {
+                ESTIMATOR_STATE_LEN
+            } else {
+                0
+            }
     }
 
     /// Append the state to `out`.

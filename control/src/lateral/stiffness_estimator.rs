@@ -210,10 +210,8 @@ impl StiffnessEstimator {
         if let Some(i) = d.iter().position(|v| !v.is_finite()) {
             return Err(i);
         }
-        for i in 0..4 {
-            if !(self.lo[i]..=self.hi[i]).contains(&d[i]) {
-                return Err(i);
-            }
+        if let Some(i) = (0..4).find(|&i| !(self.lo[i]..=self.hi[i]).contains(&d[i])) {
+            return Err(i);
         }
         let p = |o: usize| Matrix2::new(d[o], d[o + 1], d[o + 1], d[o + 2]);
         let (p_lat, p_yaw) = (p(4), p(7));

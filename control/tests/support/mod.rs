@@ -30,12 +30,14 @@ pub fn dlc_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
     with_measurements(from_gains(p, dlc(), TEST_GAINS).unwrap(), n)
 }
 
-/// Controller `kind` with the default (actuator-aware) design, synthesised, on the `dlc` path,
-/// with the measurements of [`dlc_setup`].
+/// Controller `kind` with the actuator-aware design (`lateral_design = 2`, `lqr_actuator`),
+/// synthesised, on the `dlc` path, with the measurements of [`dlc_setup`].
 #[allow(dead_code)]
 pub fn aware_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
     let p = ControllerParams {
         controller: kind,
+        lateral_design: 2,
+        lqr_actuator: true,
         ..ControllerParams::default()
     };
     with_measurements(control::design::build(p, dlc()).unwrap().controller, n)
