@@ -14,7 +14,7 @@
 //! W = R Rᵀ is the NT scaling point (W Z W = S). G = W⁻¹ = R⁻ᵀ R⁻¹ defines the Schur
 //! complement M_ij = Σ_k ⟨F_ki, G_k F_kj G_k⟩.
 
-use crate::dense;
+use crate::dense::{self, by_size, size};
 use crate::eig::EigWork;
 
 /// One coefficient matrix F = U Y + Yᵀ Uᵀ in support form.
@@ -26,6 +26,9 @@ pub(crate) struct Term {
     pub rows: Vec<usize>,
     /// Y, r × n, row-major (row a is `y[a*n..(a+1)*n]`).
     pub y: Vec<f64>,
+    /// Columns of G F G the Schur pass needs when this term is the second of a pair (the
+    /// supports of the terms before it and its own; all columns for F₀).
+    pub need: Vec<usize>,
 }
 
 impl Term {
@@ -61,7 +64,8 @@ impl Term {
                 y[a * n + q] = half * f[p + q * n];
             }
         }
-        Self { var, rows, y }
+        let need = rows.clone();
+        Self { var, rows, y, need }
     }
 
     /// Rank bound r = |J|.
@@ -70,28 +74,46 @@ impl Term {
     }
 
     /// U += β F.
+    #[cfg(test)]
     pub fn add_to(&self, n: usize, beta: f64, u: &mut [f64]) {
-        if beta == 0.0 {
-            return;
-        }
-        for (a, &p) in self.rows.iter().enumerate() {
-            let ya = &self.y[a * n..(a + 1) * n];
-            for (q, &v) in ya.iter().enumerate() {
-                let t = beta * v;
-                u[p + q * n] += t;
-                u[q + p * n] += t;
-            }
+        if beta != 0.0 {
+            by_size!(n, add_to_k(self, n, beta, u))
         }
     }
 
     /// ⟨F, U⟩ = tr(F U) for symmetric U.
+    #[cfg(test)]
     pub fn inner(&self, n: usize, u: &[f64]) -> f64 {
-        let mut s = 0.0;
-        for (a, &p) in self.rows.iter().enumerate() {
-            s += dense::dot(&self.y[a * n..(a + 1) * n], &u[p * n..(p + 1) * n]);
-        }
-        2.0 * s
+        by_size!(n, inner_k(self, n, u))
     }
+}
+
+#[inline(always)]
+fn add_to_k<const N: usize>(t: &Term, n: usize, beta: f64, u: &mut [f64]) {
+    let n = size::<N>(n);
+    let u = &mut u[..n * n];
+    for (a, &p) in t.rows.iter().enumerate() {
+        let ya = &t.y[a * n..(a + 1) * n];
+        for q in 0..n {
+            let v = beta * ya[q];
+            u[p + q * n] += v;
+            u[q + p * n] += v;
+        }
+    }
+}
+
+#[inline(always)]
+fn inner_k<const N: usize>(t: &Term, n: usize, u: &[f64]) -> f64 {
+    let n = size::<N>(n);
+    let mut s = 0.0;
+    for (a, &p) in t.rows.iter().enumerate() {
+        let ya = &t.y[a * n..(a + 1) * n];
+        let up = &u[p * n..(p + 1) * n];
+        for q in 0..n {
+            s += ya[q] * up[q];
+        }
+    }
+    2.0 * s
 }
 
 /// A PSD block: data, iterate, scaling and work space (all allocated once).
@@ -155,12 +177,20 @@ impl Block {
     /// A block of size n with dense scaled F₀ and terms (var, dense F).
     pub fn new(n: usize, f0: Vec<f64>, terms: Vec<(usize, Vec<f64>)>) -> Self {
         let sq = || vec![0.0; n * n];
-        let f0_term = Term::new(usize::MAX, n, &f0);
-        let terms = terms
+        let mut f0_term = Term::new(usize::MAX, n, &f0);
+        f0_term.need = (0..n).collect();
+        let mut terms: Vec<Term> = terms
             .into_iter()
             .map(|(v, f)| Term::new(v, n, &f))
             .filter(|t| t.r() > 0)
             .collect();
+        let mut seen = vec![false; n];
+        for t in &mut terms {
+            for &p in &t.rows {
+                seen[p] = true;
+            }
+            t.need = (0..n).filter(|&p| seen[p]).collect();
+        }
         Self {
             n,
             f0,
@@ -247,78 +277,118 @@ impl Block {
     /// Adds this block's part of the Schur complement to the upper triangle of `m` (m × m,
     /// column-major), of h = 𝓕*(G F₀ G) and of φ = ⟨F₀, G F₀ G⟩; stores G F₀ G.
     pub fn schur(&mut self, m: &mut [f64], dim: usize, h: &mut [f64], phi: &mut f64) {
-        let n = self.n;
-        let nt = self.terms.len();
-        for j in 0..=nt {
-            let tj = if j < nt { &self.terms[j] } else { &self.f0_term };
-            let x = if j < nt { &mut self.t3 } else { &mut self.gf0g };
-            gfg(n, &self.g, tj, &mut self.t2, x);
-            let x = if j < nt { &self.t3 } else { &self.gf0g };
-            if j < nt {
-                let vj = tj.var;
-                for ti in &self.terms[..=j] {
-                    let (a, b) = (ti.var.min(vj), ti.var.max(vj));
-                    m[a + b * dim] += ti.inner(n, x);
-                }
-            } else {
-                for ti in &self.terms {
-                    h[ti.var] += ti.inner(n, x);
-                }
-                *phi += tj.inner(n, x);
-            }
-        }
+        by_size!(self.n, schur_k(self, m, dim, h, phi))
     }
 
-    /// Largest α ≤ ∞ with Λ + α D ⪰ 0 for the scaled direction `d` (∞ if D ⪰ 0).
-    pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork) -> f64 {
+    /// min(cap, largest α with Λ + α D ⪰ 0) for the scaled direction `d`.
+    ///
+    /// Λ + αD ⪰ 0 ⟺ I + αB ⪰ 0 with B = Λ^{−½} D Λ^{−½}. A Cholesky factorisation of
+    /// B + I/cap first tests whether this block limits the step below `cap` at all (most do not);
+    /// only then is λ_min(B) computed.
+    pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork, cap: f64) -> f64 {
         let n = self.n;
         for j in 0..n {
             for i in 0..n {
                 self.t1[i + j * n] = d_scaled[i + j * n] / (self.lam[i] * self.lam[j]).sqrt();
             }
         }
+        if cap.is_finite() {
+            self.t2.copy_from_slice(&self.t1);
+            for i in 0..n {
+                self.t2[i + i * n] += 1.0 / cap;
+            }
+            if dense::cholesky(n, &mut self.t2) {
+                return cap;
+            }
+        }
         let m = eig.min_eigenvalue(n, &self.t1, &mut self.w);
         if m.is_nan() {
             0.0
         } else if m >= 0.0 {
-            f64::INFINITY
+            cap
         } else {
-            -1.0 / m
+            cap.min(-1.0 / m)
         }
     }
 }
 
 /// U += β Σ_i x_i F_i over `terms` (the linear part 𝓕(x) of a block, not F₀).
 pub(crate) fn apply(terms: &[Term], n: usize, x: &[f64], beta: f64, u: &mut [f64]) {
+    by_size!(n, apply_k(terms, n, x, beta, u))
+}
+
+#[inline(always)]
+fn apply_k<const N: usize>(terms: &[Term], n: usize, x: &[f64], beta: f64, u: &mut [f64]) {
     for t in terms {
-        t.add_to(n, beta * x[t.var], u);
+        let b = beta * x[t.var];
+        if b != 0.0 {
+            add_to_k::<N>(t, n, b, u);
+        }
     }
 }
 
 /// out_i += β ⟨F_i, U⟩ over `terms` (the adjoint 𝓕*(U) of a block).
 pub(crate) fn adjoint(terms: &[Term], n: usize, u: &[f64], beta: f64, out: &mut [f64]) {
+    by_size!(n, adjoint_k(terms, n, u, beta, out))
+}
+
+#[inline(always)]
+fn adjoint_k<const N: usize>(terms: &[Term], n: usize, u: &[f64], beta: f64, out: &mut [f64]) {
     for t in terms {
-        out[t.var] += beta * t.inner(n, u);
+        out[t.var] += beta * inner_k::<N>(t, n, u);
     }
 }
 
-/// X = G F G for F in support form: P = Y G (r × n), X = G[:, J] P + Pᵀ G[J, :].
+#[inline(always)]
+fn schur_k<const N: usize>(b: &mut Block, m: &mut [f64], dim: usize, h: &mut [f64], phi: &mut f64) {
+    let n = size::<N>(b.n);
+    let nt = b.terms.len();
+    for j in 0..nt {
+        let tj = &b.terms[j];
+        gfg_k::<N>(n, &b.g, tj, &mut b.t2, &mut b.t3);
+        let vj = tj.var;
+        for ti in &b.terms[..=j] {
+            m[ti.var + vj * dim] += inner_k::<N>(ti, n, &b.t3);
+        }
+    }
+    gfg_k::<N>(n, &b.g, &b.f0_term, &mut b.t2, &mut b.gf0g);
+    for ti in &b.terms {
+        h[ti.var] += inner_k::<N>(ti, n, &b.gf0g);
+    }
+    *phi += inner_k::<N>(&b.f0_term, n, &b.gf0g);
+}
+
+/// X = G F G for F in support form, in the columns `t.need`: P = Y G (r × n),
+/// X = G[:, J] P + Pᵀ G[J, :].
+#[cfg(test)]
 fn gfg(n: usize, g: &[f64], t: &Term, p: &mut [f64], x: &mut [f64]) {
+    by_size!(n, gfg_k(n, g, t, p, x))
+}
+
+#[inline(always)]
+fn gfg_k<const N: usize>(n: usize, g: &[f64], t: &Term, p: &mut [f64], x: &mut [f64]) {
+    let n = size::<N>(n);
+    let (g, x) = (&g[..n * n], &mut x[..n * n]);
     let r = t.r();
     for a in 0..r {
         let ya = &t.y[a * n..(a + 1) * n];
+        let pa = &mut p[a * n..(a + 1) * n];
         for q in 0..n {
-            p[a * n + q] = dense::dot(ya, &g[q * n..(q + 1) * n]);
+            let gq = &g[q * n..(q + 1) * n];
+            let mut s = 0.0;
+            for i in 0..n {
+                s += ya[i] * gq[i];
+            }
+            pa[q] = s;
         }
     }
-    x.fill(0.0);
-    for q in 0..n {
+    for &q in &t.need {
         let xq = &mut x[q * n..(q + 1) * n];
+        xq.fill(0.0);
         for (a, &ja) in t.rows.iter().enumerate() {
             let gcol = &g[ja * n..(ja + 1) * n];
-            let paq = p[a * n + q];
-            let gq = g[ja + q * n];
             let pa = &p[a * n..(a + 1) * n];
+            let (paq, gq) = (pa[q], g[ja + q * n]);
             for i in 0..n {
                 xq[i] += gcol[i] * paq + pa[i] * gq;
             }
@@ -340,8 +410,9 @@ mod tests {
         e[(1, 3)] = 1.0;
         e[(3, 1)] = 1.0;
         let f = &a * &e + &e * a.transpose();
-        let t = Term::new(0, n, f.as_slice());
+        let mut t = Term::new(0, n, f.as_slice());
         assert_eq!(t.rows, vec![1, 3]);
+        t.need = (0..n).collect();
         let mut u = vec![0.0; n * n];
         t.add_to(n, 1.0, &mut u);
         assert!((DMatrix::from_column_slice(n, n, &u) - &f).amax() < 1e-14);
@@ -357,7 +428,13 @@ mod tests {
     fn nt_scaling_maps_s_and_z_to_the_same_diagonal() {
         let n = 4;
         let s = DMatrix::from_fn(n, n, |i, j| if i == j { 2.0 + i as f64 } else { 0.3 });
-        let z = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 } else { -0.1 * (i + j) as f64 / 6.0 });
+        let z = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                1.0
+            } else {
+                -0.1 * (i + j) as f64 / 6.0
+            }
+        });
         let mut b = Block::new(n, vec![0.0; n * n], vec![]);
         b.s.copy_from_slice(s.as_slice());
         b.z.copy_from_slice(z.as_slice());

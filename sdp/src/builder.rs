@@ -105,7 +105,10 @@ impl Lmi {
         let n = self.n;
         match var {
             None => &mut self.constant,
-            Some(v) => self.terms.entry(v.0).or_insert_with(|| DMatrix::zeros(n, n)),
+            Some(v) => self
+                .terms
+                .entry(v.0)
+                .or_insert_with(|| DMatrix::zeros(n, n)),
         }
     }
 
@@ -185,7 +188,11 @@ impl Lmi {
         let f0 = eval(&x);
         let mut lmi = Self::new(f0.nrows());
         if !f0.is_square() {
-            lmi.fail(format!("eval returned a {}×{} matrix", f0.nrows(), f0.ncols()));
+            lmi.fail(format!(
+                "eval returned a {}×{} matrix",
+                f0.nrows(),
+                f0.ncols()
+            ));
             return lmi;
         }
         lmi.add_constant(&f0);

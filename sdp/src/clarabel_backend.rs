@@ -42,7 +42,11 @@ pub fn svec(a: &DMatrix<f64>) -> Vec<f64> {
     for j in 0..n {
         for i in 0..=j {
             let s = 0.5 * (a[(i, j)] + a[(j, i)]);
-            v[svec_index(i, j)] = if i == j { s } else { s * std::f64::consts::SQRT_2 };
+            v[svec_index(i, j)] = if i == j {
+                s
+            } else {
+                s * std::f64::consts::SQRT_2
+            };
         }
     }
     v
@@ -52,7 +56,11 @@ pub fn svec(a: &DMatrix<f64>) -> Vec<f64> {
 pub fn smat(n: usize, v: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| {
         let x = v[svec_index(i, j)];
-        if i == j { x } else { x / std::f64::consts::SQRT_2 }
+        if i == j {
+            x
+        } else {
+            x / std::f64::consts::SQRT_2
+        }
     })
 }
 
@@ -197,7 +205,8 @@ mod tests {
         let ip: f64 = sa.iter().zip(&sb).map(|(x, y)| x * y).sum();
         assert!((ip - (&a * &b).trace()).abs() < 1e-12);
         assert_eq!(smat(3, &sa), a);
-        let order: Vec<(usize, usize)> = (0..3).flat_map(|j| (0..=j).map(move |i| (i, j))).collect();
+        let order: Vec<(usize, usize)> =
+            (0..3).flat_map(|j| (0..=j).map(move |i| (i, j))).collect();
         for (k, &(i, j)) in order.iter().enumerate() {
             assert_eq!((svec_index(i, j), svec_index(j, i)), (k, k));
         }

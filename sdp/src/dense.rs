@@ -2,37 +2,75 @@
 //! products, congruences T X Tᵀ, Cholesky, triangular inverse, Jordan product.
 //!
 //! Written for the block sizes of LMI problems (1 ≤ n ≤ ~40): plain loops whose innermost index
-//! runs down a column, so the compiler vectorises them; deterministic (fixed summation order).
+//! runs down a column, so the compiler vectorises them, instantiated with compile-time sizes for
+//! n ≤ 8 ([`by_size`]); deterministic (fixed summation order).
+
+/// Calls `$f::<N>(args)` with N = n for 1 ≤ n ≤ 8, so that the compiler sees the loop bounds
+/// of the common small blocks (full unrolling and vectorisation), and N = 0 (size taken from the
+/// `n` argument) otherwise. Each kernel starts with `let n = size::<N>(n);`.
+macro_rules! by_size {
+    ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
+        match $n {
+            1 => $f::<1>($($arg),*),
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            7 => $f::<7>($($arg),*),
+            8 => $f::<8>($($arg),*),
+            _ => $f::<0>($($arg),*),
+        }
+    };
+}
+pub(crate) use by_size;
+
+/// The block size: the constant N if it is set, the run-time n otherwise.
+#[inline(always)]
+pub(crate) const fn size<const N: usize>(n: usize) -> usize {
+    if N == 0 { n } else { N }
+}
 
 /// C = A·B.
 pub(crate) fn mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    by_size!(n, mul_k(n, a, b, c))
+}
+
+#[inline(always)]
+fn mul_k<const N: usize>(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    let n = size::<N>(n);
+    let (a, b, c) = (&a[..n * n], &b[..n * n], &mut c[..n * n]);
     for j in 0..n {
         let cj = &mut c[j * n..(j + 1) * n];
         cj.fill(0.0);
         for k in 0..n {
             let bkj = b[k + j * n];
-            if bkj != 0.0 {
-                let ak = &a[k * n..(k + 1) * n];
-                for (ci, ai) in cj.iter_mut().zip(ak) {
-                    *ci += ai * bkj;
-                }
+            let ak = &a[k * n..(k + 1) * n];
+            for i in 0..n {
+                cj[i] += ak[i] * bkj;
             }
         }
     }
 }
 
 /// C = A·Bᵀ.
+#[cfg(test)]
 pub(crate) fn mul_nt(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    by_size!(n, mul_nt_k(n, a, b, c))
+}
+
+#[inline(always)]
+fn mul_nt_k<const N: usize>(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    let n = size::<N>(n);
+    let (a, b, c) = (&a[..n * n], &b[..n * n], &mut c[..n * n]);
     for j in 0..n {
         let cj = &mut c[j * n..(j + 1) * n];
         cj.fill(0.0);
         for k in 0..n {
             let bjk = b[j + k * n];
-            if bjk != 0.0 {
-                let ak = &a[k * n..(k + 1) * n];
-                for (ci, ai) in cj.iter_mut().zip(ak) {
-                    *ci += ai * bjk;
-                }
+            let ak = &a[k * n..(k + 1) * n];
+            for i in 0..n {
+                cj[i] += ak[i] * bjk;
             }
         }
     }
@@ -40,10 +78,22 @@ pub(crate) fn mul_nt(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
 
 /// C = Aᵀ·B.
 pub(crate) fn mul_tn(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    by_size!(n, mul_tn_k(n, a, b, c))
+}
+
+#[inline(always)]
+fn mul_tn_k<const N: usize>(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    let n = size::<N>(n);
+    let (a, b, c) = (&a[..n * n], &b[..n * n], &mut c[..n * n]);
     for j in 0..n {
         let bj = &b[j * n..(j + 1) * n];
         for i in 0..n {
-            c[i + j * n] = dot(&a[i * n..(i + 1) * n], bj);
+            let ai = &a[i * n..(i + 1) * n];
+            let mut s = 0.0;
+            for k in 0..n {
+                s += ai[k] * bj[k];
+            }
+            c[i + j * n] = s;
         }
     }
 }
@@ -56,6 +106,13 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// Replaces x by its symmetric part (x + xᵀ)/2.
 pub(crate) fn symmetrise(n: usize, x: &mut [f64]) {
+    by_size!(n, symmetrise_k(n, x))
+}
+
+#[inline(always)]
+fn symmetrise_k<const N: usize>(n: usize, x: &mut [f64]) {
+    let n = size::<N>(n);
+    let x = &mut x[..n * n];
     for j in 0..n {
         for i in 0..j {
             let v = 0.5 * (x[i + j * n] + x[j + i * n]);
@@ -67,22 +124,45 @@ pub(crate) fn symmetrise(n: usize, x: &mut [f64]) {
 
 /// out = T·X·Tᵀ (X symmetric; the result is symmetrised). `tmp` is n² scratch.
 pub(crate) fn congruence(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-    mul(n, t, x, tmp);
-    mul_nt(n, tmp, t, out);
-    symmetrise(n, out);
+    by_size!(n, congruence_k(n, t, x, out, tmp))
+}
+
+#[inline(always)]
+fn congruence_k<const N: usize>(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
+    mul_k::<N>(n, t, x, tmp);
+    mul_nt_k::<N>(n, tmp, t, out);
+    symmetrise_k::<N>(n, out);
 }
 
 /// out = Tᵀ·X·T (X symmetric; the result is symmetrised). `tmp` is n² scratch.
 pub(crate) fn congruence_t(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-    mul(n, x, t, tmp);
-    mul_tn(n, t, tmp, out);
-    symmetrise(n, out);
+    by_size!(n, congruence_t_k(n, t, x, out, tmp))
+}
+
+#[inline(always)]
+fn congruence_t_k<const N: usize>(
+    n: usize,
+    t: &[f64],
+    x: &[f64],
+    out: &mut [f64],
+    tmp: &mut [f64],
+) {
+    mul_k::<N>(n, x, t, tmp);
+    mul_tn_k::<N>(n, t, tmp, out);
+    symmetrise_k::<N>(n, out);
 }
 
 /// In-place Cholesky A = L·Lᵀ of a symmetric positive definite A (lower triangle used); on
 /// success the lower triangle holds L and the strict upper triangle is zeroed. Returns `false`
 /// if a pivot is not positive and finite.
 pub(crate) fn cholesky(n: usize, a: &mut [f64]) -> bool {
+    by_size!(n, cholesky_k(n, a))
+}
+
+#[inline(always)]
+fn cholesky_k<const N: usize>(n: usize, a: &mut [f64]) -> bool {
+    let n = size::<N>(n);
+    let a = &mut a[..n * n];
     for j in 0..n {
         let mut d = a[j + j * n];
         for k in 0..j {
@@ -94,12 +174,13 @@ pub(crate) fn cholesky(n: usize, a: &mut [f64]) -> bool {
         }
         let d = d.sqrt();
         a[j + j * n] = d;
+        let inv = 1.0 / d;
         for i in j + 1..n {
             let mut v = a[i + j * n];
             for k in 0..j {
                 v -= a[i + k * n] * a[j + k * n];
             }
-            a[i + j * n] = v / d;
+            a[i + j * n] = v * inv;
         }
         for i in 0..j {
             a[i + j * n] = 0.0;
@@ -126,7 +207,14 @@ pub(crate) fn lower_inverse(n: usize, l: &[f64], out: &mut [f64]) {
 
 /// out = (A·B + B·A)/2 for symmetric A, B (the Jordan product of the PSD cone). `tmp` is n².
 pub(crate) fn jordan(n: usize, a: &[f64], b: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-    mul(n, a, b, tmp);
+    by_size!(n, jordan_k(n, a, b, out, tmp))
+}
+
+#[inline(always)]
+fn jordan_k<const N: usize>(n: usize, a: &[f64], b: &[f64], out: &mut [f64], tmp: &mut [f64]) {
+    mul_k::<N>(n, a, b, tmp);
+    let n = size::<N>(n);
+    let (out, tmp) = (&mut out[..n * n], &tmp[..n * n]);
     for j in 0..n {
         for i in 0..n {
             out[i + j * n] = 0.5 * (tmp[i + j * n] + tmp[j + i * n]);
@@ -147,7 +235,9 @@ mod tests {
     fn spd(n: usize, seed: u64) -> DMatrix<f64> {
         let mut s = seed;
         let a = DMatrix::from_fn(n, n, |_, _| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         });
         &a * a.transpose() + DMatrix::identity(n, n) * 0.1

@@ -5,6 +5,8 @@
 //! Used for the Nesterov–Todd scaling (with vectors) and for the step length to the cone
 //! boundary (the smallest eigenvalue only).
 
+use crate::dense::{by_size, size};
+
 /// Scratch of one decomposition of size ≤ `cap`.
 #[derive(Debug, Clone)]
 pub(crate) struct EigWork {
@@ -30,30 +32,7 @@ impl EigWork {
         if n == 0 {
             return true;
         }
-        if x[..n * n].iter().any(|t| !t.is_finite()) {
-            return false;
-        }
-        let a = &mut self.a[..n * n];
-        a.copy_from_slice(&x[..n * n]);
-        let (d, e, beta) = (&mut w[..n], &mut self.e[..n], &mut self.beta[..n]);
-        tridiagonalise(n, a, d, e, beta);
-        match v {
-            Some(z) => {
-                let z = &mut z[..n * n];
-                accumulate(n, a, beta, z);
-                if !tridiagonal_qr(n, d, e, Some(z)) {
-                    return false;
-                }
-                sort(n, d, Some(z));
-            }
-            None => {
-                if !tridiagonal_qr(n, d, e, None) {
-                    return false;
-                }
-                sort(n, d, None);
-            }
-        }
-        true
+        by_size!(n, decompose_k(self, n, x, w, v))
     }
 
     /// Smallest eigenvalue of the symmetric n × n `x`; NaN if the iteration fails.
@@ -66,9 +45,52 @@ impl EigWork {
     }
 }
 
+#[inline(always)]
+fn decompose_k<const N: usize>(
+    work: &mut EigWork,
+    n: usize,
+    x: &[f64],
+    w: &mut [f64],
+    v: Option<&mut [f64]>,
+) -> bool {
+    let n = size::<N>(n);
+    if x[..n * n].iter().any(|t| !t.is_finite()) {
+        return false;
+    }
+    let a = &mut work.a[..n * n];
+    a.copy_from_slice(&x[..n * n]);
+    let (d, e, beta) = (&mut w[..n], &mut work.e[..n], &mut work.beta[..n]);
+    tridiagonalise::<N>(n, a, d, e, beta);
+    match v {
+        Some(z) => {
+            let z = &mut z[..n * n];
+            accumulate::<N>(n, a, beta, z);
+            if !tridiagonal_qr::<N>(n, d, e, Some(z)) {
+                return false;
+            }
+            sort(n, d, Some(z));
+        }
+        None => {
+            if !tridiagonal_qr::<N>(n, d, e, None) {
+                return false;
+            }
+            sort(n, d, None);
+        }
+    }
+    true
+}
+
 /// Householder reduction: on return d, e hold the diagonal and sub-diagonal of T = Hᵀ A H, and
 /// column k of `a` below row k + 1 holds the Householder vector v_k (β_k in `beta`).
-fn tridiagonalise(n: usize, a: &mut [f64], d: &mut [f64], e: &mut [f64], beta: &mut [f64]) {
+#[inline(always)]
+fn tridiagonalise<const N: usize>(
+    n: usize,
+    a: &mut [f64],
+    d: &mut [f64],
+    e: &mut [f64],
+    beta: &mut [f64],
+) {
+    let n = size::<N>(n);
     beta.fill(0.0);
     for k in 0..n.saturating_sub(2) {
         let col = k * n;
@@ -118,7 +140,9 @@ fn tridiagonalise(n: usize, a: &mut [f64], d: &mut [f64], e: &mut [f64], beta: &
 }
 
 /// Q = H_0 H_1 ⋯ H_{n−3} (backward accumulation) into `z`.
-fn accumulate(n: usize, a: &[f64], beta: &[f64], z: &mut [f64]) {
+#[inline(always)]
+fn accumulate<const N: usize>(n: usize, a: &[f64], beta: &[f64], z: &mut [f64]) {
+    let n = size::<N>(n);
     z.fill(0.0);
     for i in 0..n {
         z[i + i * n] = 1.0;
@@ -142,13 +166,32 @@ fn accumulate(n: usize, a: &[f64], beta: &[f64], z: &mut [f64]) {
     }
 }
 
+/// √(a² + b²) without libm's slow `hypot` (which guards against overflow this data never
+/// approaches); falls back to it if the squares overflow or underflow.
+#[inline]
+fn pythag(a: f64, b: f64) -> f64 {
+    let s = a * a + b * b;
+    if s.is_finite() && s > f64::MIN_POSITIVE {
+        s.sqrt()
+    } else {
+        a.hypot(b)
+    }
+}
+
 fn negligible(e: f64, d0: f64, d1: f64) -> bool {
     e.abs() <= f64::EPSILON * (d0.abs() + d1.abs()) || e.abs() < f64::MIN_POSITIVE
 }
 
 /// Implicit symmetric QR on the tridiagonal (d, e); rotations accumulated into the columns of
 /// `z` (Z ← Z Pᵀ) if given.
-fn tridiagonal_qr(n: usize, d: &mut [f64], e: &mut [f64], mut z: Option<&mut [f64]>) -> bool {
+#[inline(always)]
+fn tridiagonal_qr<const N: usize>(
+    n: usize,
+    d: &mut [f64],
+    e: &mut [f64],
+    mut z: Option<&mut [f64]>,
+) -> bool {
+    let n = size::<N>(n);
     let mut hi = n - 1;
     let mut steps = 0usize;
     while hi > 0 {
@@ -171,13 +214,17 @@ fn tridiagonal_qr(n: usize, d: &mut [f64], e: &mut [f64], mut z: Option<&mut [f6
         // Wilkinson shift from the trailing 2×2 of the active block.
         let (a, b, c) = (d[hi - 1], e[hi - 1], d[hi]);
         let delta = 0.5 * (a - c);
-        let root = delta.hypot(b);
+        let root = pythag(delta, b);
         let mu = c - b * b / (delta + if delta >= 0.0 { root } else { -root });
         let mut x = d[lo] - mu;
         let mut y = e[lo];
         for k in lo..hi {
-            let r = x.hypot(y);
-            let (c, s) = if r == 0.0 { (1.0, 0.0) } else { (x / r, -y / r) };
+            let r = pythag(x, y);
+            let (c, s) = if r == 0.0 {
+                (1.0, 0.0)
+            } else {
+                (x / r, -y / r)
+            };
             if k > lo {
                 e[k - 1] = r;
             }
@@ -239,10 +286,20 @@ mod tests {
         assert!(work.decompose(n, a.as_slice(), &mut w, Some(&mut v)));
         let vm = DMatrix::from_column_slice(n, n, &v);
         let scale = a.amax().max(1.0);
-        let recon = &vm * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(w.clone())) * vm.transpose();
-        assert!((recon - a).amax() < 1e-13 * scale * n as f64, "reconstruction, n = {n}");
+        let recon =
+            &vm * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(w.clone())) * vm.transpose();
+        assert!(
+            (recon - a).amax() < 1e-13 * scale * n as f64,
+            "reconstruction, n = {n}"
+        );
         assert!((vm.transpose() * &vm - DMatrix::identity(n, n)).amax() < 1e-13 * n as f64);
-        let mut reference: Vec<f64> = a.clone().symmetric_eigen().eigenvalues.iter().copied().collect();
+        let mut reference: Vec<f64> = a
+            .clone()
+            .symmetric_eigen()
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
         reference.sort_by(f64::total_cmp);
         for (x, r) in w.iter().zip(&reference) {
             assert!((x - r).abs() < 1e-13 * scale * n as f64, "{x} vs {r}");
@@ -255,7 +312,9 @@ mod tests {
     fn matches_nalgebra_on_random_and_structured_matrices() {
         let mut s: u64 = 7;
         let mut u = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for n in [1, 2, 3, 4, 5, 8, 13, 40] {
@@ -264,10 +323,20 @@ mod tests {
         }
         // Repeated eigenvalues, a diagonal matrix, an already tridiagonal one, zeros.
         check(&DMatrix::identity(6, 6));
-        check(&DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![3.0, -1.0, 2.0, 2.0])));
-        check(&DMatrix::from_fn(5, 5, |i, j| if i.abs_diff(j) == 1 { 1.0 } else { 0.0 }));
+        check(&DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+            3.0, -1.0, 2.0, 2.0,
+        ])));
+        check(&DMatrix::from_fn(5, 5, |i, j| {
+            if i.abs_diff(j) == 1 { 1.0 } else { 0.0 }
+        }));
         check(&DMatrix::zeros(3, 3));
         // Widely spread magnitudes (an interior-point iterate near convergence).
-        check(&DMatrix::from_fn(4, 4, |i, j| if i == j { 10f64.powi(-3 * i as i32) } else { 1e-9 }));
+        check(&DMatrix::from_fn(4, 4, |i, j| {
+            if i == j {
+                10f64.powi(-3 * i as i32)
+            } else {
+                1e-9
+            }
+        }));
     }
 }

@@ -191,7 +191,7 @@ impl Solver {
                 d_kappa: self.tau * self.kappa,
             };
             self.direction(&aff);
-            let alpha_aff = self.max_step().min(1.0);
+            let alpha_aff = self.max_step(1.0);
             let sigma = (1.0 - alpha_aff).powi(3);
             let (dtau_a, dkappa_a) = (self.dtau, self.dkappa);
             // Corrector: d_s = λ∘λ + Δs̃_a∘Δz̃_a − σμe.
@@ -217,7 +217,8 @@ impl Solver {
                 d_kappa: self.tau * self.kappa + dtau_a * dkappa_a - sigma * mu,
             };
             self.direction(&cor);
-            let alpha = (self.settings.max_step_fraction * self.max_step()).min(1.0);
+            let frac = self.settings.max_step_fraction;
+            let alpha = frac * self.max_step(1.0 / frac);
             if alpha < self.settings.min_terminate_step_length {
                 return self.stop(Status::InsufficientProgress, &info);
             }
@@ -357,7 +358,8 @@ impl Solver {
         }
         self.schur.solve(&self.rhs, &mut self.dx1, refine);
         let bdz1 = eta * self.psi - f0y - dense::dot(&self.h, &self.dx1);
-        let num = -rhs.d_kappa / self.tau + eta * self.r_tau + dense::dot(&self.c, &self.dx1) + bdz1;
+        let num =
+            -rhs.d_kappa / self.tau + eta * self.r_tau + dense::dot(&self.c, &self.dx1) + bdz1;
         let den = self.kappa / self.tau - self.cdx2 - self.bdz2;
         self.dtau = num / den;
         for i in 0..self.dx.len() {
@@ -380,9 +382,9 @@ impl Solver {
         }
     }
 
-    /// Largest step keeping S, Z, τ, κ in their cones (may be ∞).
-    fn max_step(&mut self) -> f64 {
-        let mut alpha = f64::INFINITY;
+    /// min(cap, largest step keeping S, Z, τ, κ in their cones).
+    fn max_step(&mut self, cap: f64) -> f64 {
+        let mut alpha = cap;
         for (x, dx) in [(self.tau, self.dtau), (self.kappa, self.dkappa)] {
             if dx < 0.0 {
                 alpha = alpha.min(-x / dx);
@@ -391,8 +393,8 @@ impl Solver {
         for b in &mut self.blocks {
             let ds = std::mem::take(&mut b.ds);
             let dz = std::mem::take(&mut b.dz);
-            alpha = alpha.min(b.max_step(&ds, &mut self.eig));
-            alpha = alpha.min(b.max_step(&dz, &mut self.eig));
+            alpha = b.max_step(&ds, &mut self.eig, alpha);
+            alpha = b.max_step(&dz, &mut self.eig, alpha);
             b.ds = ds;
             b.dz = dz;
         }

@@ -3,8 +3,8 @@
 //!
 //! M = Σ_k 𝓕_k* H_k⁻¹ 𝓕_k is positive definite when the coefficient matrices are linearly
 //! independent, but near the optimum it is badly conditioned (its eigenvalues spread like 1/μ);
-//! a pivot that rounding makes tiny or negative is raised to ε·max diag(M) and the refinement
-//! removes the perturbation from the solution as far as the conditioning allows.
+//! a pivot that cancellation makes tiny or negative (below ε·M_jj) is raised to ε·M_jj and the
+//! refinement removes the perturbation from the solution as far as the conditioning allows.
 
 use crate::dense;
 
@@ -40,7 +40,7 @@ impl Schur {
         self.mat.fill(0.0);
     }
 
-    /// Mirrors the upper triangle and factors M = L Lᵀ (pivots below eps·max diag raised).
+    /// Mirrors the upper triangle and factors M = L Lᵀ (pivots below eps·M_jj raised).
     /// `false` if M has a non-finite entry or no positive diagonal.
     pub fn factor(&mut self, eps: f64) -> bool {
         let m = self.dim;
@@ -66,8 +66,13 @@ impl Schur {
                 let l = a[j + k * m];
                 d -= l * l;
             }
-            if d < floor {
-                d = floor;
+            // Cancellation is measured against the pivot's own diagonal entry: the diagonal of M
+            // spans many orders of magnitude (variables of very different size), so a global
+            // threshold would regularise accurate pivots of small variables.
+            let mjj = self.mat[j + j * m];
+            let local = if mjj > 0.0 { eps * mjj } else { floor };
+            if d < local {
+                d = local;
                 self.regularised += 1;
             }
             let d = d.sqrt();
@@ -83,35 +88,16 @@ impl Schur {
         true
     }
 
-    fn solve_factor(&self, b: &mut [f64]) {
-        let m = self.dim;
-        let l = &self.fac;
-        for i in 0..m {
-            let mut v = b[i];
-            for k in 0..i {
-                v -= l[i + k * m] * b[k];
-            }
-            b[i] = v / l[i + i * m];
-        }
-        for i in (0..m).rev() {
-            let mut v = b[i];
-            for k in i + 1..m {
-                v -= l[k + i * m] * b[k];
-            }
-            b[i] = v / l[i + i * m];
-        }
-    }
-
     /// x = M⁻¹ b with up to `refine` refinement steps.
     pub fn solve(&mut self, b: &[f64], x: &mut [f64], refine: u32) {
         let m = self.dim;
         x.copy_from_slice(b);
-        self.solve_factor(x);
+        substitute(m, &self.fac, x);
         let bnorm = dense::amax(b).max(f64::MIN_POSITIVE);
         let mut last = f64::INFINITY;
         for _ in 0..refine {
-            for i in 0..m {
-                self.res[i] = b[i] - dense::dot(&self.mat[i * m..(i + 1) * m], x);
+            for ((r, bi), row) in self.res.iter_mut().zip(b).zip(self.mat.chunks_exact(m)) {
+                *r = bi - dense::dot(row, x);
             }
             let r = dense::amax(&self.res);
             if r <= 1e-15 * bnorm || r >= 0.5 * last {
@@ -119,13 +105,29 @@ impl Schur {
             }
             last = r;
             self.corr.copy_from_slice(&self.res);
-            let mut corr = std::mem::take(&mut self.corr);
-            self.solve_factor(&mut corr);
-            for (xi, ci) in x.iter_mut().zip(&corr) {
+            substitute(m, &self.fac, &mut self.corr);
+            for (xi, ci) in x.iter_mut().zip(&self.corr) {
                 *xi += ci;
             }
-            self.corr = corr;
         }
+    }
+}
+
+/// b ← (L Lᵀ)⁻¹ b for the lower-triangular factor L (m × m, column-major).
+fn substitute(m: usize, l: &[f64], b: &mut [f64]) {
+    for i in 0..m {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= l[i + k * m] * b[k];
+        }
+        b[i] = v / l[i + i * m];
+    }
+    for i in (0..m).rev() {
+        let mut v = b[i];
+        for k in i + 1..m {
+            v -= l[k + i * m] * b[k];
+        }
+        b[i] = v / l[i + i * m];
     }
 }
 

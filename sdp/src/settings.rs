@@ -43,8 +43,8 @@ pub struct Settings {
     pub equilibrate_max_iter: u32,
     /// Bounds of the equilibration factors [1/b, b].
     pub equilibrate_bound: f64,
-    /// Pivots of the Schur-complement Cholesky factor below this fraction of its largest
-    /// diagonal entry are raised to it (dynamic regularisation; iterative refinement against the
+    /// Pivots of the Schur-complement Cholesky factor below this fraction of their own diagonal
+    /// entry M_jj are raised to it (dynamic regularisation; iterative refinement against the
     /// unregularised matrix follows).
     pub dynamic_regularization_eps: f64,
     /// Iterative refinement steps of each Schur-complement solve (at most).
@@ -109,7 +109,10 @@ impl Settings {
             ("reduced_tol_infeas_rel", self.reduced_tol_infeas_rel),
             ("reduced_tol_ktratio", self.reduced_tol_ktratio),
             ("min_terminate_step_length", self.min_terminate_step_length),
-            ("dynamic_regularization_eps", self.dynamic_regularization_eps),
+            (
+                "dynamic_regularization_eps",
+                self.dynamic_regularization_eps,
+            ),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0 && v < 1.0) {
@@ -117,7 +120,11 @@ impl Settings {
             }
         }
         if !(self.max_step_fraction > 0.0 && self.max_step_fraction < 1.0) {
-            return bad("max_step_fraction", self.max_step_fraction, "must be in (0, 1)");
+            return bad(
+                "max_step_fraction",
+                self.max_step_fraction,
+                "must be in (0, 1)",
+            );
         }
         if !(self.equilibrate_bound.is_finite() && self.equilibrate_bound >= 1.0) {
             return bad("equilibrate_bound", self.equilibrate_bound, "must be ≥ 1");
