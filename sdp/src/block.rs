@@ -105,15 +105,23 @@ fn add_to_k<const N: usize>(t: &Term, n: usize, beta: f64, u: &mut [f64]) {
 #[inline(always)]
 fn inner_k<const N: usize>(t: &Term, n: usize, u: &[f64]) -> f64 {
     let n = size::<N>(n);
-    let mut s = 0.0;
+    // Four partial sums (vectorised), reduced once at the end.
+    let mut acc = [0.0f64; 4];
+    let mut tail = 0.0;
     for (a, &p) in t.rows.iter().enumerate() {
         let ya = &t.y[a * n..(a + 1) * n];
         let up = &u[p * n..(p + 1) * n];
-        for q in 0..n {
-            s += ya[q] * up[q];
+        let (yc, uc) = (ya.chunks_exact(4), up.chunks_exact(4));
+        for (yr, ur) in yc.remainder().iter().zip(uc.remainder()) {
+            tail += yr * ur;
+        }
+        for (y4, u4) in yc.zip(uc) {
+            for k in 0..4 {
+                acc[k] += y4[k] * u4[k];
+            }
         }
     }
-    2.0 * s
+    2.0 * ((acc[0] + acc[1]) + (acc[2] + acc[3]) + tail)
 }
 
 /// A PSD block: data, iterate, scaling and work space (all allocated once).
@@ -133,10 +141,14 @@ pub(crate) struct Block {
     pub z: Vec<f64>,
     /// NT eigenvalues λ (scaled S and Z are diag(λ)).
     pub lam: Vec<f64>,
+    /// λ^{−½} (entries).
+    pub lam_isqrt: Vec<f64>,
     /// R (W = R Rᵀ).
     pub r: Vec<f64>,
     /// R⁻¹.
     pub rinv: Vec<f64>,
+    /// R⁻ᵀ.
+    pub rinv_t: Vec<f64>,
     /// G = W⁻¹ = R⁻ᵀ R⁻¹.
     pub g: Vec<f64>,
     /// G F₀ G.
@@ -199,8 +211,10 @@ impl Block {
             s: sq(),
             z: sq(),
             lam: vec![0.0; n],
+            lam_isqrt: vec![0.0; n],
             r: sq(),
             rinv: sq(),
+            rinv_t: sq(),
             g: sq(),
             gf0g: sq(),
             rz: sq(),
@@ -222,6 +236,9 @@ impl Block {
     }
 
     /// NT scaling of the current (S, Z); `false` if S or Z is not positive definite.
+    ///
+    /// Every product is written as A·B or A·Bᵀ (column updates, no dot products), with the
+    /// transposes copied once.
     pub fn nt_scaling(&mut self, eig: &mut EigWork) -> bool {
         let n = self.n;
         let l = &mut self.t1;
@@ -229,35 +246,38 @@ impl Block {
         if !dense::cholesky(n, l) {
             return false;
         }
-        // T = Lᵀ Z L (into t3), eigenvectors into r (temporarily).
-        dense::congruence_t(n, l, &self.z, &mut self.t3, &mut self.t2);
+        // T = Lᵀ Z L (into t3; rinv is scratch here), eigenvectors V into g (temporarily).
+        dense::transpose(n, l, &mut self.t2);
+        dense::congruence(n, &self.t2, &self.z, &mut self.t3, &mut self.rinv);
         if !eig.decompose(n, &self.t3, &mut self.lam, Some(&mut self.g)) {
             return false;
         }
         let v = &self.g;
-        for w in self.lam.iter_mut() {
+        for (w, wi) in self.lam.iter_mut().zip(self.lam_isqrt.iter_mut()) {
             if !(*w > 0.0 && w.is_finite()) {
                 return false;
             }
             *w = w.sqrt();
+            *wi = 1.0 / w.sqrt();
         }
         // R = L V Λ^{-1/2}.
         dense::mul(n, l, v, &mut self.r);
         for j in 0..n {
-            let f = 1.0 / self.lam[j].sqrt();
+            let f = self.lam_isqrt[j];
             self.r[j * n..(j + 1) * n].iter_mut().for_each(|x| *x *= f);
         }
-        // R⁻¹ = Λ^{1/2} Vᵀ L⁻¹.
+        // R⁻¹ = Λ^{1/2} Vᵀ L⁻¹ and its transpose.
         dense::lower_inverse(n, l, &mut self.t2);
-        dense::mul_tn(n, v, &self.t2, &mut self.rinv);
+        dense::transpose(n, v, &mut self.t3);
+        dense::mul(n, &self.t3, &self.t2, &mut self.rinv);
         for j in 0..n {
             for i in 0..n {
-                self.rinv[i + j * n] *= self.lam[i].sqrt();
+                self.rinv[i + j * n] *= self.lam[i] * self.lam_isqrt[i];
             }
         }
+        dense::transpose(n, &self.rinv, &mut self.rinv_t);
         // G = R⁻ᵀ R⁻¹.
-        let rinv = &self.rinv;
-        dense::mul_tn(n, rinv, rinv, &mut self.g);
+        dense::mul(n, &self.rinv_t, &self.rinv, &mut self.g);
         dense::symmetrise(n, &mut self.g);
         true
     }
@@ -265,13 +285,14 @@ impl Block {
     /// The unit scaling (G = I, R = I, λ = 1), used for the initial point.
     pub fn unit_scaling(&mut self) {
         let n = self.n;
-        for m in [&mut self.g, &mut self.r, &mut self.rinv] {
+        for m in [&mut self.g, &mut self.r, &mut self.rinv, &mut self.rinv_t] {
             m.fill(0.0);
             for i in 0..n {
                 m[i + i * n] = 1.0;
             }
         }
         self.lam.fill(1.0);
+        self.lam_isqrt.fill(1.0);
     }
 
     /// Adds this block's part of the Schur complement to the upper triangle of `m` (m × m,
@@ -288,8 +309,9 @@ impl Block {
     pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork, cap: f64) -> f64 {
         let n = self.n;
         for j in 0..n {
+            let fj = self.lam_isqrt[j];
             for i in 0..n {
-                self.t1[i + j * n] = d_scaled[i + j * n] / (self.lam[i] * self.lam[j]).sqrt();
+                self.t1[i + j * n] = d_scaled[i + j * n] * (self.lam_isqrt[i] * fj);
             }
         }
         if cap.is_finite() {
@@ -370,16 +392,18 @@ fn gfg_k<const N: usize>(n: usize, g: &[f64], t: &Term, p: &mut [f64], x: &mut [
     let n = size::<N>(n);
     let (g, x) = (&g[..n * n], &mut x[..n * n]);
     let r = t.r();
+    // Row a of P = Σ_i Y[a, i] G[i, :] = Σ_i Y[a, i] G[:, i] (G symmetric): column updates.
     for a in 0..r {
         let ya = &t.y[a * n..(a + 1) * n];
         let pa = &mut p[a * n..(a + 1) * n];
-        for q in 0..n {
-            let gq = &g[q * n..(q + 1) * n];
-            let mut s = 0.0;
-            for i in 0..n {
-                s += ya[i] * gq[i];
+        pa.fill(0.0);
+        for (i, &yai) in ya.iter().enumerate() {
+            if yai != 0.0 {
+                let gi = &g[i * n..(i + 1) * n];
+                for q in 0..n {
+                    pa[q] += yai * gi[q];
+                }
             }
-            pa[q] = s;
         }
     }
     for &q in &t.need {

@@ -1,5 +1,6 @@
 //! Small dense kernels on n × n column-major slices (entry (i, j) at `i + j·n`), allocation-free:
-//! products, congruences T X Tᵀ, Cholesky, triangular inverse, Jordan product.
+//! products A·B and A·Bᵀ (column updates, no dot products), transposes, congruences T X Tᵀ,
+//! Cholesky, triangular inverse, Jordan product.
 //!
 //! Written for the block sizes of LMI problems (1 ≤ n ≤ ~40): plain loops whose innermost index
 //! runs down a column, so the compiler vectorises them, instantiated with compile-time sizes for
@@ -76,24 +77,18 @@ fn mul_nt_k<const N: usize>(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
     }
 }
 
-/// C = Aᵀ·B.
-pub(crate) fn mul_tn(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
-    by_size!(n, mul_tn_k(n, a, b, c))
+/// out = Aᵀ.
+pub(crate) fn transpose(n: usize, a: &[f64], out: &mut [f64]) {
+    by_size!(n, transpose_k(n, a, out))
 }
 
 #[inline(always)]
-fn mul_tn_k<const N: usize>(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+fn transpose_k<const N: usize>(n: usize, a: &[f64], out: &mut [f64]) {
     let n = size::<N>(n);
-    let (a, b, c) = (&a[..n * n], &b[..n * n], &mut c[..n * n]);
+    let (a, out) = (&a[..n * n], &mut out[..n * n]);
     for j in 0..n {
-        let bj = &b[j * n..(j + 1) * n];
         for i in 0..n {
-            let ai = &a[i * n..(i + 1) * n];
-            let mut s = 0.0;
-            for k in 0..n {
-                s += ai[k] * bj[k];
-            }
-            c[i + j * n] = s;
+            out[j + i * n] = a[i + j * n];
         }
     }
 }
@@ -131,24 +126,6 @@ pub(crate) fn congruence(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &
 fn congruence_k<const N: usize>(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
     mul_k::<N>(n, t, x, tmp);
     mul_nt_k::<N>(n, tmp, t, out);
-    symmetrise_k::<N>(n, out);
-}
-
-/// out = Tᵀ·X·T (X symmetric; the result is symmetrised). `tmp` is n² scratch.
-pub(crate) fn congruence_t(n: usize, t: &[f64], x: &[f64], out: &mut [f64], tmp: &mut [f64]) {
-    by_size!(n, congruence_t_k(n, t, x, out, tmp))
-}
-
-#[inline(always)]
-fn congruence_t_k<const N: usize>(
-    n: usize,
-    t: &[f64],
-    x: &[f64],
-    out: &mut [f64],
-    tmp: &mut [f64],
-) {
-    mul_k::<N>(n, x, t, tmp);
-    mul_tn_k::<N>(n, t, tmp, out);
     symmetrise_k::<N>(n, out);
 }
 
@@ -254,13 +231,10 @@ mod tests {
         assert!((DMatrix::from_column_slice(n, n, &c) - &a * &t).amax() < 1e-14);
         mul_nt(n, a.as_slice(), t.as_slice(), &mut c);
         assert!((DMatrix::from_column_slice(n, n, &c) - &a * t.transpose()).amax() < 1e-14);
-        mul_tn(n, t.as_slice(), a.as_slice(), &mut c);
-        assert!((DMatrix::from_column_slice(n, n, &c) - t.transpose() * &a).amax() < 1e-14);
+        transpose(n, t.as_slice(), &mut c);
+        assert_eq!(DMatrix::from_column_slice(n, n, &c), t.transpose());
         congruence(n, t.as_slice(), b.as_slice(), &mut c, &mut tmp);
         let r = &t * &b * t.transpose();
-        assert!((DMatrix::from_column_slice(n, n, &c) - r).amax() < 1e-13);
-        congruence_t(n, t.as_slice(), b.as_slice(), &mut c, &mut tmp);
-        let r = t.transpose() * &b * &t;
         assert!((DMatrix::from_column_slice(n, n, &c) - r).amax() < 1e-13);
     }
 

@@ -223,7 +223,8 @@ fn tridiagonal_qr<const N: usize>(
             let (c, s) = if r == 0.0 {
                 (1.0, 0.0)
             } else {
-                (x / r, -y / r)
+                let inv = 1.0 / r;
+                (x * inv, -y * inv)
             };
             if k > lo {
                 e[k - 1] = r;

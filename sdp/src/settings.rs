@@ -32,7 +32,8 @@ pub struct Settings {
     pub reduced_tol_infeas_rel: f64,
     /// Reduced κ/τ tolerance.
     pub reduced_tol_ktratio: f64,
-    /// Fraction of the step to the cone boundary taken (0, 1).
+    /// Largest fraction of the step to the cone boundary taken, in (0, 1): the native solver
+    /// takes min(this, 0.9 + 0.09·α_aff) with α_aff the affine step length; clarabel takes this.
     pub max_step_fraction: f64,
     /// Stop with `InsufficientProgress` (after trying the previous iterate at reduced tolerance)
     /// when the step length falls below this.

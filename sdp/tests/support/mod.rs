@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod pathfmu;
+pub mod random;
 
 use nalgebra::DMatrix;
 use sdp::{Backend, Problem, Settings, Solution, Status};
