@@ -126,7 +126,10 @@ fn bench_criterion(c: &mut Criterion) {
 
 criterion_group! {
     name = benches;
-    config = Criterion::default().sample_size(10);
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(std::time::Duration::from_secs(1))
+        .measurement_time(std::time::Duration::from_secs(3));
     targets = bench_criterion
 }
 
@@ -175,12 +178,24 @@ fn table() {
         "min / median wall time of {runs} alternating runs (native, clarabel, native, …), tol 1e-7\n"
     );
     println!(
-        "| {:<44} | {:>9} | {:>9} | {:>9} | {:>9} | {:>7} | {:>9} |",
-        "problem", "native min", "median", "clarabel min", "median", "ratio", "iterations"
+        "| {:<44} | {:>10} | {:>10} | {:>12} | {:>12} | {:>13} | {:>11} |",
+        "problem",
+        "native min",
+        "median",
+        "clarabel min",
+        "median",
+        "ratio",
+        "iterations"
     );
     println!(
-        "|{:-<46}|{:-<11}|{:-<11}|{:-<11}|{:-<11}|{:-<9}|{:-<11}|",
-        "", "", "", "", "", "", ""
+        "|{}|{}|{}|{}|{}|{}|{}|",
+        "-".repeat(46),
+        "-".repeat(12),
+        "-".repeat(12),
+        "-".repeat(14),
+        "-".repeat(14),
+        "-".repeat(15),
+        "-".repeat(13)
     );
     for case in cases() {
         let (mut tn, mut tc) = (Vec::new(), Vec::new());
@@ -196,13 +211,15 @@ fn table() {
         }
         let (nmin, nmed) = min_median(tn);
         let (cmin, cmed) = min_median(tc);
+        let ms = |t: f64| format!("{:.2} ms", 1e3 * t);
         println!(
-            "| {:<44} | {:>7.2} ms | {:>7.2} ms | {:>9.2} ms | {:>7.2} ms | {:>6.1}× | {:>4} / {:<4} |",
+            "| {:<44} | {:>10} | {:>10} | {:>12} | {:>12} | {:>4.1}× / {:>4.1}× | {:>4} / {:<4} |",
             case.name(),
-            1e3 * nmin,
-            1e3 * nmed,
-            1e3 * cmin,
-            1e3 * cmed,
+            ms(nmin),
+            ms(nmed),
+            ms(cmin),
+            ms(cmed),
+            cmin / nmin,
             cmed / nmed,
             itn,
             itc
@@ -211,7 +228,9 @@ fn table() {
             println!("|   status: native {stn}, clarabel {stc}");
         }
     }
-    println!("\nratio = clarabel median / native median; iterations native / clarabel");
+    println!(
+        "\nratio = clarabel / native: of the minima / of the medians; iterations native / clarabel"
+    );
 }
 
 fn main() {
