@@ -179,13 +179,7 @@ fn table() {
     );
     println!(
         "| {:<44} | {:>10} | {:>10} | {:>12} | {:>12} | {:>13} | {:>11} |",
-        "problem",
-        "native min",
-        "median",
-        "clarabel min",
-        "median",
-        "ratio",
-        "iterations"
+        "problem", "native min", "median", "clarabel min", "median", "ratio", "iterations"
     );
     println!(
         "|{}|{}|{}|{}|{}|{}|{}|",

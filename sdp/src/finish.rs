@@ -1,10 +1,55 @@
-//! The [`Solution`](crate::Solution) of the native solver from its final iterate: undoing the
-//! homogenisation (÷τ) and the equilibration, or normalising an infeasibility certificate.
+//! The end of a native solve: the previous iterate kept for a step back, the reduced-tolerance
+//! test when the solver stops early, and the [`Solution`](crate::Solution) from the final
+//! iterate (undoing the homogenisation ÷τ and the equilibration, or normalising an
+//! infeasibility certificate).
 
+use crate::info::Info;
 use crate::ipm::Solver;
 use crate::solution::Status;
 
 impl Solver {
+    /// Keeps the current iterate (before a step) for [`Solver::fall_back`].
+    pub(crate) fn save_iterate(&mut self) {
+        self.have_prev = true;
+        self.x_prev.copy_from_slice(&self.x);
+        self.tau_prev = self.tau;
+        self.kappa_prev = self.kappa;
+        for b in &mut self.blocks {
+            b.s_prev.copy_from_slice(&b.s);
+            b.z_prev.copy_from_slice(&b.z);
+        }
+    }
+
+    /// Returns to the iterate kept by [`Solver::save_iterate`].
+    pub(crate) fn restore_iterate(&mut self) {
+        self.x.copy_from_slice(&self.x_prev);
+        self.tau = self.tau_prev;
+        self.kappa = self.kappa_prev;
+        for b in &mut self.blocks {
+            b.s.copy_from_slice(&b.s_prev);
+            b.z.copy_from_slice(&b.z_prev);
+        }
+    }
+
+    /// Stops early: the reduced-tolerance status of the current iterate if it has one.
+    pub(crate) fn stop(&mut self, status: Status, info: &Info) -> Status {
+        info.status(&self.settings, true).unwrap_or(status)
+    }
+
+    /// After a failure: back to the previous iterate, and its reduced-tolerance status if any.
+    pub(crate) fn fall_back(&mut self, status: Status) -> Status {
+        if !self.have_prev {
+            return status;
+        }
+        self.restore_iterate();
+        let info = self.residuals();
+        if info.is_finite() {
+            self.stop(status, &info)
+        } else {
+            status
+        }
+    }
+
     /// Writes the solution for `status` (no allocation: the buffers exist from setup).
     pub(crate) fn finish(&mut self, status: Status) {
         let info = self.info;

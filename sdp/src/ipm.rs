@@ -7,7 +7,7 @@
 //! `Solver::direction`. [`Solver::new`] allocates everything; [`Solver::solve`] allocates
 //! nothing.
 
-use crate::block::{Block, adjoint, apply};
+use crate::block::Block;
 use crate::dense;
 use crate::eig::EigWork;
 use crate::equilibrate::{Scaling, equilibrate};
@@ -16,6 +16,7 @@ use crate::problem::{Problem, SdpError};
 use crate::schur::Schur;
 use crate::settings::Settings;
 use crate::solution::{Solution, Status};
+use crate::support::{adjoint, apply};
 
 /// The native solver for one problem: set up once, then [`Solver::solve`].
 #[derive(Debug, Clone)]
@@ -30,10 +31,10 @@ pub struct Solver {
     pub(crate) x: Vec<f64>,
     pub(crate) tau: f64,
     pub(crate) kappa: f64,
-    x_prev: Vec<f64>,
-    tau_prev: f64,
-    kappa_prev: f64,
-    have_prev: bool,
+    pub(crate) x_prev: Vec<f64>,
+    pub(crate) tau_prev: f64,
+    pub(crate) kappa_prev: f64,
+    pub(crate) have_prev: bool,
     pub(crate) schur: Schur,
     rx: Vec<f64>,
     pub(crate) fz: Vec<f64>,
@@ -407,27 +408,6 @@ impl Solver {
         alpha
     }
 
-    fn save_iterate(&mut self) {
-        self.have_prev = true;
-        self.x_prev.copy_from_slice(&self.x);
-        self.tau_prev = self.tau;
-        self.kappa_prev = self.kappa;
-        for b in &mut self.blocks {
-            b.s_prev.copy_from_slice(&b.s);
-            b.z_prev.copy_from_slice(&b.z);
-        }
-    }
-
-    pub(crate) fn restore_iterate(&mut self) {
-        self.x.copy_from_slice(&self.x_prev);
-        self.tau = self.tau_prev;
-        self.kappa = self.kappa_prev;
-        for b in &mut self.blocks {
-            b.s.copy_from_slice(&b.s_prev);
-            b.z.copy_from_slice(&b.z_prev);
-        }
-    }
-
     fn take_step(&mut self, alpha: f64) {
         for (x, dx) in self.x.iter_mut().zip(&self.dx) {
             *x += alpha * dx;
@@ -442,25 +422,6 @@ impl Solver {
                 b.s[i] += alpha * b.d_s[i];
                 b.z[i] += alpha * b.t1[i];
             }
-        }
-    }
-
-    /// Stops early: the reduced-tolerance status of the current iterate if it has one.
-    fn stop(&mut self, status: Status, info: &Info) -> Status {
-        info.status(&self.settings, true).unwrap_or(status)
-    }
-
-    /// After a failure: back to the previous iterate, and its reduced-tolerance status if any.
-    fn fall_back(&mut self, status: Status) -> Status {
-        if !self.have_prev {
-            return status;
-        }
-        self.restore_iterate();
-        let info = self.residuals();
-        if info.is_finite() {
-            self.stop(status, &info)
-        } else {
-            status
         }
     }
 }

@@ -26,6 +26,43 @@
 //! [`Backend::Native`] and (feature `clarabel`, on by default) [`Backend::Clarabel`] solve the
 //! same [`Problem`] and return the same [`Solution`] form, so every problem can be cross-checked.
 //!
+//! # Example
+//! ```
+//! use nalgebra::DMatrix;
+//! use sdp::{Backend, Lmi, ProblemBuilder, Settings, Status};
+//!
+//! // min t  s.t.  [t, hᵀ; h, Q] ⪰ 0,  Q ⪰ I,  Q₁₁ ≤ 3,  Q₂₂ ≤ 3,  h = (1, 2): t ≥ hᵀQ⁻¹h,
+//! // t* = 4/3 (e.g. at Q = [3, 1.5; 1.5, 3]; the optimal Q are a segment).
+//! let mut b = ProblemBuilder::new();
+//! let q = b.sym_var(2);
+//! let t = b.var();
+//! b.minimise(t, 1.0);
+//! let mut gain = Lmi::new(3);
+//! gain.add_entry(Some(t), 0, 0, 1.0);
+//! gain.add_entry(None, 0, 1, 1.0).add_entry(None, 0, 2, 2.0);
+//! let mut lower = Lmi::new(2);
+//! lower.add_constant(&(-DMatrix::identity(2, 2)));
+//! for i in 0..2 {
+//!     for j in i..2 {
+//!         gain.add_entry(Some(q.at(i, j)), i + 1, j + 1, 1.0);
+//!         lower.add_entry(Some(q.at(i, j)), i, j, 1.0);
+//!     }
+//! }
+//! b.lmi(gain);
+//! b.lmi(lower);
+//! b.inequality(&[(q.at(0, 0), 1.0)], 3.0);
+//! b.inequality(&[(q.at(1, 1), 1.0)], 3.0);
+//! let problem = b.build().unwrap();
+//! let sol = Backend::Native.solve(&problem, &Settings::with_tol(1e-7)).unwrap();
+//! assert_eq!(sol.status, Status::Solved);
+//! assert!((sol.x[t.index()] - 4.0 / 3.0).abs() < 1e-6);
+//! #[cfg(feature = "clarabel")]
+//! {
+//!     let cl = Backend::Clarabel.solve(&problem, &Settings::with_tol(1e-7)).unwrap();
+//!     assert!((cl.x[t.index()] - 4.0 / 3.0).abs() < 1e-6);
+//! }
+//! ```
+//!
 //! See `sdp/README.md` for measured figures.
 #![forbid(unsafe_code)]
 
@@ -42,6 +79,7 @@ mod problem;
 mod schur;
 mod settings;
 pub mod solution;
+mod support;
 
 #[cfg(feature = "clarabel")]
 pub mod clarabel_backend;
