@@ -220,7 +220,8 @@ impl Solver {
             self.direction(&cor);
             // Step-length parameter 0.9 + 0.09·α_aff (as in SDPT3), at most max_step_fraction:
             // a short affine step means the iterate is near the boundary, so stay further
-            // inside (measured: 193 instead of 206 iterations over the test problems).
+            // inside (measured: 193 instead of 206 iterations in total over the four pathfmu
+            // problems and the eight random problems of the bench and tests, README).
             let frac = (0.9 + 0.09 * alpha_aff).min(self.settings.max_step_fraction);
             let alpha = frac * self.max_step(1.0 / frac);
             if alpha < self.settings.min_terminate_step_length {
