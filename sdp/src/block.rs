@@ -1,98 +1,15 @@
-//! One PSD block inside the solver: its (scaled) data in *support form*, its iterate (S, Z), its
-//! Nesterov–Todd scaling and the per-block pieces of the Newton step.
-//!
-//! ## Support form of a coefficient matrix
-//! A symmetric F whose non-zeros all lie in the rows or columns of an index set J (|J| = r) is
-//! F = U Y + Yᵀ Uᵀ with U = I[:, J] and Y = F[J, :] (entries in the J × J part halved). J is a
-//! greedy vertex cover of F's non-zero pattern. For an LMI coefficient such as
-//! Q_ab ↦ A Q + Q Aᵀ (a 2-entry change of Q) r = 2 whatever n is, so
-//! * F(x) costs 2 r n per term instead of n², ⟨F, U⟩ costs r n,
-//! * G F G (the Schur complement's inner product) costs 3 r n² instead of 2 n³.
+//! One PSD block inside the solver: its (scaled) data in support form (`support.rs`), its
+//! iterate (S, Z), its Nesterov–Todd scaling, its part of the Schur complement and its step
+//! length.
 //!
 //! ## Scaling
 //! With S = L Lᵀ and Lᵀ Z L = V Ω Vᵀ, λ = √Ω, R = L V Λ^{−½}: R⁻¹ S R⁻ᵀ = Rᵀ Z R = Λ, and
 //! W = R Rᵀ is the NT scaling point (W Z W = S). G = W⁻¹ = R⁻ᵀ R⁻¹ defines the Schur
 //! complement M_ij = Σ_k ⟨F_ki, G_k F_kj G_k⟩.
 
-use crate::dense;
+use crate::dense::{self, by_size, size};
 use crate::eig::EigWork;
-
-/// One coefficient matrix F = U Y + Yᵀ Uᵀ in support form.
-#[derive(Debug, Clone)]
-pub(crate) struct Term {
-    /// Variable index (`usize::MAX` for F₀).
-    pub var: usize,
-    /// The support J.
-    pub rows: Vec<usize>,
-    /// Y, r × n, row-major (row a is `y[a*n..(a+1)*n]`).
-    pub y: Vec<f64>,
-}
-
-impl Term {
-    /// Support form of the symmetric column-major n × n `f` (entries with |f| ≤ 0 ignored).
-    pub fn new(var: usize, n: usize, f: &[f64]) -> Self {
-        let nz = |i: usize, j: usize| f[i + j * n] != 0.0;
-        let mut in_j = vec![false; n];
-        // Diagonal non-zeros must be covered by their own index.
-        for (p, covered) in in_j.iter_mut().enumerate() {
-            *covered = nz(p, p);
-        }
-        // Greedy cover of the remaining off-diagonal pattern (largest uncovered degree first,
-        // ties to the smaller index: deterministic).
-        loop {
-            let degree = |p: usize, in_j: &[bool]| {
-                (0..n).filter(|&q| q != p && !in_j[q] && nz(p, q)).count()
-            };
-            let best = (0..n)
-                .filter(|&p| !in_j[p])
-                .map(|p| (degree(p, &in_j), p))
-                .filter(|(d, _)| *d > 0)
-                .max_by(|a, b| a.0.cmp(&b.0).then(b.1.cmp(&a.1)));
-            match best {
-                Some((_, p)) => in_j[p] = true,
-                None => break,
-            }
-        }
-        let rows: Vec<usize> = (0..n).filter(|&p| in_j[p]).collect();
-        let mut y = vec![0.0; rows.len() * n];
-        for (a, &p) in rows.iter().enumerate() {
-            for q in 0..n {
-                let half = if in_j[q] { 0.5 } else { 1.0 };
-                y[a * n + q] = half * f[p + q * n];
-            }
-        }
-        Self { var, rows, y }
-    }
-
-    /// Rank bound r = |J|.
-    pub fn r(&self) -> usize {
-        self.rows.len()
-    }
-
-    /// U += β F.
-    pub fn add_to(&self, n: usize, beta: f64, u: &mut [f64]) {
-        if beta == 0.0 {
-            return;
-        }
-        for (a, &p) in self.rows.iter().enumerate() {
-            let ya = &self.y[a * n..(a + 1) * n];
-            for (q, &v) in ya.iter().enumerate() {
-                let t = beta * v;
-                u[p + q * n] += t;
-                u[q + p * n] += t;
-            }
-        }
-    }
-
-    /// ⟨F, U⟩ = tr(F U) for symmetric U.
-    pub fn inner(&self, n: usize, u: &[f64]) -> f64 {
-        let mut s = 0.0;
-        for (a, &p) in self.rows.iter().enumerate() {
-            s += dense::dot(&self.y[a * n..(a + 1) * n], &u[p * n..(p + 1) * n]);
-        }
-        2.0 * s
-    }
-}
+use crate::support::{Term, gfg_k, inner_k};
 
 /// A PSD block: data, iterate, scaling and work space (all allocated once).
 #[derive(Debug, Clone)]
@@ -111,10 +28,14 @@ pub(crate) struct Block {
     pub z: Vec<f64>,
     /// NT eigenvalues λ (scaled S and Z are diag(λ)).
     pub lam: Vec<f64>,
+    /// λ^{−½} (entries).
+    pub lam_isqrt: Vec<f64>,
     /// R (W = R Rᵀ).
     pub r: Vec<f64>,
     /// R⁻¹.
     pub rinv: Vec<f64>,
+    /// R⁻ᵀ.
+    pub rinv_t: Vec<f64>,
     /// G = W⁻¹ = R⁻ᵀ R⁻¹.
     pub g: Vec<f64>,
     /// G F₀ G.
@@ -155,12 +76,20 @@ impl Block {
     /// A block of size n with dense scaled F₀ and terms (var, dense F).
     pub fn new(n: usize, f0: Vec<f64>, terms: Vec<(usize, Vec<f64>)>) -> Self {
         let sq = || vec![0.0; n * n];
-        let f0_term = Term::new(usize::MAX, n, &f0);
-        let terms = terms
+        let mut f0_term = Term::new(usize::MAX, n, &f0);
+        f0_term.need = (0..n).collect();
+        let mut terms: Vec<Term> = terms
             .into_iter()
             .map(|(v, f)| Term::new(v, n, &f))
             .filter(|t| t.r() > 0)
             .collect();
+        let mut seen = vec![false; n];
+        for t in &mut terms {
+            for &p in &t.rows {
+                seen[p] = true;
+            }
+            t.need = (0..n).filter(|&p| seen[p]).collect();
+        }
         Self {
             n,
             f0,
@@ -169,8 +98,10 @@ impl Block {
             s: sq(),
             z: sq(),
             lam: vec![0.0; n],
+            lam_isqrt: vec![0.0; n],
             r: sq(),
             rinv: sq(),
+            rinv_t: sq(),
             g: sq(),
             gf0g: sq(),
             rz: sq(),
@@ -192,6 +123,9 @@ impl Block {
     }
 
     /// NT scaling of the current (S, Z); `false` if S or Z is not positive definite.
+    ///
+    /// Every product is written as A·B or A·Bᵀ (column updates, no dot products), with the
+    /// transposes copied once.
     pub fn nt_scaling(&mut self, eig: &mut EigWork) -> bool {
         let n = self.n;
         let l = &mut self.t1;
@@ -199,35 +133,38 @@ impl Block {
         if !dense::cholesky(n, l) {
             return false;
         }
-        // T = Lᵀ Z L (into t3), eigenvectors into r (temporarily).
-        dense::congruence_t(n, l, &self.z, &mut self.t3, &mut self.t2);
+        // T = Lᵀ Z L (into t3; rinv is scratch here), eigenvectors V into g (temporarily).
+        dense::transpose(n, l, &mut self.t2);
+        dense::congruence(n, &self.t2, &self.z, &mut self.t3, &mut self.rinv);
         if !eig.decompose(n, &self.t3, &mut self.lam, Some(&mut self.g)) {
             return false;
         }
         let v = &self.g;
-        for w in self.lam.iter_mut() {
+        for (w, wi) in self.lam.iter_mut().zip(self.lam_isqrt.iter_mut()) {
             if !(*w > 0.0 && w.is_finite()) {
                 return false;
             }
             *w = w.sqrt();
+            *wi = 1.0 / w.sqrt();
         }
         // R = L V Λ^{-1/2}.
         dense::mul(n, l, v, &mut self.r);
         for j in 0..n {
-            let f = 1.0 / self.lam[j].sqrt();
+            let f = self.lam_isqrt[j];
             self.r[j * n..(j + 1) * n].iter_mut().for_each(|x| *x *= f);
         }
-        // R⁻¹ = Λ^{1/2} Vᵀ L⁻¹.
+        // R⁻¹ = Λ^{1/2} Vᵀ L⁻¹ and its transpose.
         dense::lower_inverse(n, l, &mut self.t2);
-        dense::mul_tn(n, v, &self.t2, &mut self.rinv);
+        dense::transpose(n, v, &mut self.t3);
+        dense::mul(n, &self.t3, &self.t2, &mut self.rinv);
         for j in 0..n {
             for i in 0..n {
-                self.rinv[i + j * n] *= self.lam[i].sqrt();
+                self.rinv[i + j * n] *= self.lam[i] * self.lam_isqrt[i];
             }
         }
+        dense::transpose(n, &self.rinv, &mut self.rinv_t);
         // G = R⁻ᵀ R⁻¹.
-        let rinv = &self.rinv;
-        dense::mul_tn(n, rinv, rinv, &mut self.g);
+        dense::mul(n, &self.rinv_t, &self.rinv, &mut self.g);
         dense::symmetrise(n, &mut self.g);
         true
     }
@@ -235,127 +172,78 @@ impl Block {
     /// The unit scaling (G = I, R = I, λ = 1), used for the initial point.
     pub fn unit_scaling(&mut self) {
         let n = self.n;
-        for m in [&mut self.g, &mut self.r, &mut self.rinv] {
+        for m in [&mut self.g, &mut self.r, &mut self.rinv, &mut self.rinv_t] {
             m.fill(0.0);
             for i in 0..n {
                 m[i + i * n] = 1.0;
             }
         }
         self.lam.fill(1.0);
+        self.lam_isqrt.fill(1.0);
     }
 
     /// Adds this block's part of the Schur complement to the upper triangle of `m` (m × m,
     /// column-major), of h = 𝓕*(G F₀ G) and of φ = ⟨F₀, G F₀ G⟩; stores G F₀ G.
     pub fn schur(&mut self, m: &mut [f64], dim: usize, h: &mut [f64], phi: &mut f64) {
-        let n = self.n;
-        let nt = self.terms.len();
-        for j in 0..=nt {
-            let tj = if j < nt {
-                &self.terms[j]
-            } else {
-                &self.f0_term
-            };
-            let x = if j < nt { &mut self.t3 } else { &mut self.gf0g };
-            gfg(n, &self.g, tj, &mut self.t2, x);
-            let x = if j < nt { &self.t3 } else { &self.gf0g };
-            if j < nt {
-                let vj = tj.var;
-                for ti in &self.terms[..=j] {
-                    let (a, b) = (ti.var.min(vj), ti.var.max(vj));
-                    m[a + b * dim] += ti.inner(n, x);
-                }
-            } else {
-                for ti in &self.terms {
-                    h[ti.var] += ti.inner(n, x);
-                }
-                *phi += tj.inner(n, x);
-            }
-        }
+        by_size!(self.n, schur_k(self, m, dim, h, phi))
     }
 
-    /// Largest α ≤ ∞ with Λ + α D ⪰ 0 for the scaled direction `d` (∞ if D ⪰ 0).
-    pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork) -> f64 {
+    /// min(cap, largest α with Λ + α D ⪰ 0) for the scaled direction `d`.
+    ///
+    /// Λ + αD ⪰ 0 ⟺ I + αB ⪰ 0 with B = Λ^{−½} D Λ^{−½}. A Cholesky factorisation of
+    /// B + I/cap first tests whether this block limits the step below `cap` at all (most do not);
+    /// only then is λ_min(B) computed.
+    pub fn max_step(&mut self, d_scaled: &[f64], eig: &mut EigWork, cap: f64) -> f64 {
         let n = self.n;
         for j in 0..n {
+            let fj = self.lam_isqrt[j];
             for i in 0..n {
-                self.t1[i + j * n] = d_scaled[i + j * n] / (self.lam[i] * self.lam[j]).sqrt();
+                self.t1[i + j * n] = d_scaled[i + j * n] * (self.lam_isqrt[i] * fj);
+            }
+        }
+        if cap.is_finite() {
+            self.t2.copy_from_slice(&self.t1);
+            for i in 0..n {
+                self.t2[i + i * n] += 1.0 / cap;
+            }
+            if dense::cholesky(n, &mut self.t2) {
+                return cap;
             }
         }
         let m = eig.min_eigenvalue(n, &self.t1, &mut self.w);
         if m.is_nan() {
             0.0
         } else if m >= 0.0 {
-            f64::INFINITY
+            cap
         } else {
-            -1.0 / m
+            cap.min(-1.0 / m)
         }
     }
 }
 
-/// U += β Σ_i x_i F_i over `terms` (the linear part 𝓕(x) of a block, not F₀).
-pub(crate) fn apply(terms: &[Term], n: usize, x: &[f64], beta: f64, u: &mut [f64]) {
-    for t in terms {
-        t.add_to(n, beta * x[t.var], u);
-    }
-}
-
-/// out_i += β ⟨F_i, U⟩ over `terms` (the adjoint 𝓕*(U) of a block).
-pub(crate) fn adjoint(terms: &[Term], n: usize, u: &[f64], beta: f64, out: &mut [f64]) {
-    for t in terms {
-        out[t.var] += beta * t.inner(n, u);
-    }
-}
-
-/// X = G F G for F in support form: P = Y G (r × n), X = G[:, J] P + Pᵀ G[J, :].
-fn gfg(n: usize, g: &[f64], t: &Term, p: &mut [f64], x: &mut [f64]) {
-    let r = t.r();
-    for a in 0..r {
-        let ya = &t.y[a * n..(a + 1) * n];
-        for q in 0..n {
-            p[a * n + q] = dense::dot(ya, &g[q * n..(q + 1) * n]);
+#[inline(always)]
+fn schur_k<const N: usize>(b: &mut Block, m: &mut [f64], dim: usize, h: &mut [f64], phi: &mut f64) {
+    let n = size::<N>(b.n);
+    let nt = b.terms.len();
+    for j in 0..nt {
+        let tj = &b.terms[j];
+        gfg_k::<N>(n, &b.g, tj, &mut b.t2, &mut b.t3);
+        let vj = tj.var;
+        for ti in &b.terms[..=j] {
+            m[ti.var + vj * dim] += inner_k::<N>(ti, n, &b.t3);
         }
     }
-    x.fill(0.0);
-    for q in 0..n {
-        let xq = &mut x[q * n..(q + 1) * n];
-        for (a, &ja) in t.rows.iter().enumerate() {
-            let gcol = &g[ja * n..(ja + 1) * n];
-            let paq = p[a * n + q];
-            let gq = g[ja + q * n];
-            let pa = &p[a * n..(a + 1) * n];
-            for i in 0..n {
-                xq[i] += gcol[i] * paq + pa[i] * gq;
-            }
-        }
+    gfg_k::<N>(n, &b.g, &b.f0_term, &mut b.t2, &mut b.gf0g);
+    for ti in &b.terms {
+        h[ti.var] += inner_k::<N>(ti, n, &b.gf0g);
     }
+    *phi += inner_k::<N>(&b.f0_term, n, &b.gf0g);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use nalgebra::DMatrix;
-
-    #[test]
-    fn support_form_reproduces_the_matrix_with_small_rank() {
-        // F = A E + E Aᵀ with E = e_1 e_3ᵀ + e_3 e_1ᵀ: non-zeros in rows/columns 1 and 3 only.
-        let n = 6;
-        let a = DMatrix::from_fn(n, n, |i, j| (1 + i + 2 * j) as f64);
-        let mut e = DMatrix::zeros(n, n);
-        e[(1, 3)] = 1.0;
-        e[(3, 1)] = 1.0;
-        let f = &a * &e + &e * a.transpose();
-        let t = Term::new(0, n, f.as_slice());
-        assert_eq!(t.rows, vec![1, 3]);
-        let mut u = vec![0.0; n * n];
-        t.add_to(n, 1.0, &mut u);
-        assert!((DMatrix::from_column_slice(n, n, &u) - &f).amax() < 1e-14);
-        let w = DMatrix::from_fn(n, n, |i, j| ((i * j) as f64).cos() + ((j * i) as f64).cos());
-        assert!((t.inner(n, w.as_slice()) - (&f * &w).trace()).abs() < 1e-12);
-        let g = &w * w.transpose();
-        let (mut p, mut x) = (vec![0.0; n * n], vec![0.0; n * n]);
-        gfg(n, g.as_slice(), &t, &mut p, &mut x);
-        assert!((DMatrix::from_column_slice(n, n, &x) - &g * &f * &g).amax() < 1e-9);
-    }
 
     #[test]
     fn nt_scaling_maps_s_and_z_to_the_same_diagonal() {

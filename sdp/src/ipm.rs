@@ -7,7 +7,7 @@
 //! `Solver::direction`. [`Solver::new`] allocates everything; [`Solver::solve`] allocates
 //! nothing.
 
-use crate::block::{Block, adjoint, apply};
+use crate::block::Block;
 use crate::dense;
 use crate::eig::EigWork;
 use crate::equilibrate::{Scaling, equilibrate};
@@ -16,6 +16,7 @@ use crate::problem::{Problem, SdpError};
 use crate::schur::Schur;
 use crate::settings::Settings;
 use crate::solution::{Solution, Status};
+use crate::support::{adjoint, apply};
 
 /// The native solver for one problem: set up once, then [`Solver::solve`].
 #[derive(Debug, Clone)]
@@ -30,10 +31,10 @@ pub struct Solver {
     pub(crate) x: Vec<f64>,
     pub(crate) tau: f64,
     pub(crate) kappa: f64,
-    x_prev: Vec<f64>,
-    tau_prev: f64,
-    kappa_prev: f64,
-    have_prev: bool,
+    pub(crate) x_prev: Vec<f64>,
+    pub(crate) tau_prev: f64,
+    pub(crate) kappa_prev: f64,
+    pub(crate) have_prev: bool,
     pub(crate) schur: Schur,
     rx: Vec<f64>,
     pub(crate) fz: Vec<f64>,
@@ -191,7 +192,7 @@ impl Solver {
                 d_kappa: self.tau * self.kappa,
             };
             self.direction(&aff);
-            let alpha_aff = self.max_step().min(1.0);
+            let alpha_aff = self.max_step(1.0);
             let sigma = (1.0 - alpha_aff).powi(3);
             let (dtau_a, dkappa_a) = (self.dtau, self.dkappa);
             // Corrector: d_s = λ∘λ + Δs̃_a∘Δz̃_a − σμe.
@@ -209,7 +210,7 @@ impl Solver {
                         b.xc[i + j * n] = 2.0 * d / (b.lam[i] + b.lam[j]);
                     }
                 }
-                dense::congruence_t(n, &b.rinv, &b.xc, &mut b.yc, &mut b.t2);
+                dense::congruence(n, &b.rinv_t, &b.xc, &mut b.yc, &mut b.t2);
             }
             let cor = Rhs {
                 first: false,
@@ -217,7 +218,12 @@ impl Solver {
                 d_kappa: self.tau * self.kappa + dtau_a * dkappa_a - sigma * mu,
             };
             self.direction(&cor);
-            let alpha = (self.settings.max_step_fraction * self.max_step()).min(1.0);
+            // Step-length parameter 0.9 + 0.09·α_aff (as in SDPT3), at most max_step_fraction:
+            // a short affine step means the iterate is near the boundary, so stay further
+            // inside (measured: 193 instead of 206 iterations in total over the four pathfmu
+            // problems and the eight random problems of the bench and tests, README).
+            let frac = (0.9 + 0.09 * alpha_aff).min(self.settings.max_step_fraction);
+            let alpha = frac * self.max_step(1.0 / frac);
             if alpha < self.settings.min_terminate_step_length {
                 return self.stop(Status::InsufficientProgress, &info);
             }
@@ -253,6 +259,9 @@ impl Solver {
             apply(&b.terms, n, &self.x, 1.0, &mut b.s);
             b.z.fill(0.0);
             apply(&b.terms, n, &self.dx, 1.0, &mut b.z);
+        }
+        for b in &mut self.blocks {
+            let n = b.n;
             for which in 0..2 {
                 let m = if which == 0 { &mut b.s } else { &mut b.z };
                 let lmin = self.eig.min_eigenvalue(n, m, &mut b.w);
@@ -381,9 +390,9 @@ impl Solver {
         }
     }
 
-    /// Largest step keeping S, Z, τ, κ in their cones (may be ∞).
-    fn max_step(&mut self) -> f64 {
-        let mut alpha = f64::INFINITY;
+    /// min(cap, largest step keeping S, Z, τ, κ in their cones).
+    fn max_step(&mut self, cap: f64) -> f64 {
+        let mut alpha = cap;
         for (x, dx) in [(self.tau, self.dtau), (self.kappa, self.dkappa)] {
             if dx < 0.0 {
                 alpha = alpha.min(-x / dx);
@@ -392,33 +401,12 @@ impl Solver {
         for b in &mut self.blocks {
             let ds = std::mem::take(&mut b.ds);
             let dz = std::mem::take(&mut b.dz);
-            alpha = alpha.min(b.max_step(&ds, &mut self.eig));
-            alpha = alpha.min(b.max_step(&dz, &mut self.eig));
+            alpha = b.max_step(&ds, &mut self.eig, alpha);
+            alpha = b.max_step(&dz, &mut self.eig, alpha);
             b.ds = ds;
             b.dz = dz;
         }
         alpha
-    }
-
-    fn save_iterate(&mut self) {
-        self.have_prev = true;
-        self.x_prev.copy_from_slice(&self.x);
-        self.tau_prev = self.tau;
-        self.kappa_prev = self.kappa;
-        for b in &mut self.blocks {
-            b.s_prev.copy_from_slice(&b.s);
-            b.z_prev.copy_from_slice(&b.z);
-        }
-    }
-
-    pub(crate) fn restore_iterate(&mut self) {
-        self.x.copy_from_slice(&self.x_prev);
-        self.tau = self.tau_prev;
-        self.kappa = self.kappa_prev;
-        for b in &mut self.blocks {
-            b.s.copy_from_slice(&b.s_prev);
-            b.z.copy_from_slice(&b.z_prev);
-        }
     }
 
     fn take_step(&mut self, alpha: f64) {
@@ -430,30 +418,11 @@ impl Solver {
         for b in &mut self.blocks {
             let n = b.n;
             // ΔZ = R⁻ᵀ Δz̃ R⁻¹.
-            dense::congruence_t(n, &b.rinv, &b.dz, &mut b.t1, &mut b.t2);
+            dense::congruence(n, &b.rinv_t, &b.dz, &mut b.t1, &mut b.t2);
             for i in 0..n * n {
                 b.s[i] += alpha * b.d_s[i];
                 b.z[i] += alpha * b.t1[i];
             }
-        }
-    }
-
-    /// Stops early: the reduced-tolerance status of the current iterate if it has one.
-    fn stop(&mut self, status: Status, info: &Info) -> Status {
-        info.status(&self.settings, true).unwrap_or(status)
-    }
-
-    /// After a failure: back to the previous iterate, and its reduced-tolerance status if any.
-    fn fall_back(&mut self, status: Status) -> Status {
-        if !self.have_prev {
-            return status;
-        }
-        self.restore_iterate();
-        let info = self.residuals();
-        if info.is_finite() {
-            self.stop(status, &info)
-        } else {
-            status
         }
     }
 }

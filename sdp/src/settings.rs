@@ -32,7 +32,8 @@ pub struct Settings {
     pub reduced_tol_infeas_rel: f64,
     /// Reduced κ/τ tolerance.
     pub reduced_tol_ktratio: f64,
-    /// Fraction of the step to the cone boundary taken (0, 1).
+    /// Largest fraction of the step to the cone boundary taken, in (0, 1): the native solver
+    /// takes min(this, 0.9 + 0.09·α_aff) with α_aff the affine step length; clarabel takes this.
     pub max_step_fraction: f64,
     /// Stop with `InsufficientProgress` (after trying the previous iterate at reduced tolerance)
     /// when the step length falls below this.
@@ -43,8 +44,8 @@ pub struct Settings {
     pub equilibrate_max_iter: u32,
     /// Bounds of the equilibration factors [1/b, b].
     pub equilibrate_bound: f64,
-    /// Pivots of the Schur-complement Cholesky factor below this fraction of its largest
-    /// diagonal entry are raised to it (dynamic regularisation; iterative refinement against the
+    /// Pivots of the Schur-complement Cholesky factor below this fraction of their own diagonal
+    /// entry M_jj are raised to it (dynamic regularisation; iterative refinement against the
     /// unregularised matrix follows).
     pub dynamic_regularization_eps: f64,
     /// Iterative refinement steps of each Schur-complement solve (at most).
