@@ -19,6 +19,7 @@ pub mod integrator;
 pub mod load_transfer;
 pub mod params;
 pub mod plant;
+pub mod plant_io;
 pub mod single_track;
 pub mod two_track;
 pub mod tyre;

@@ -27,6 +27,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::model::error_model::{ErrorModel, FrozenParams};
+
 /// State dimension of the design model.
 pub const NX: usize = 7;
 
@@ -135,21 +137,33 @@ impl AwareModel {
         out
     }
 
-    /// (A, B) at speed coordinates (v, w), parameters `c` and actuator (τ, T).
+    /// (A, B) at speed coordinates (v, w), parameters `c` and actuator (τ, T): the vehicle block
+    /// is the error model's A and B1 (eq. 12–13, [`crate::model::error_model`], in the same
+    /// multi-affine coordinates), bordered by the integral of e_y and the actuator.
     pub fn matrices(&self, v: f64, w: f64, c: &Corner, tau: f64, t_pade: f64) -> (M7, V7) {
-        let (lf, lr) = (self.lf, self.lr);
-        let Corner { cf, cr, a, b } = *c;
+        let em = ErrorModel {
+            lf: self.lf,
+            lr: self.lr,
+        }
+        .matrices(
+            v,
+            w,
+            &FrozenParams {
+                cf: c.cf,
+                cr: c.cr,
+                a: c.a,
+                b: c.b,
+            },
+        );
         let mut am = M7::zeros();
         am[(0, 1)] = 1.0;
-        am[(1, 2)] = v;
-        am[(1, 3)] = 1.0;
-        am[(2, 4)] = 1.0;
-        am[(3, 3)] = -(cf + cr) * a * w;
-        am[(3, 4)] = -v - (cf * lf - cr * lr) * a * w;
-        am[(3, 6)] = cf * a;
-        am[(4, 3)] = (cr * lr - cf * lf) * b * w;
-        am[(4, 4)] = -(cf * lf * lf + cr * lr * lr) * b * w;
-        am[(4, 6)] = cf * lf * b;
+        for i in 0..4 {
+            for j in 0..4 {
+                am[(1 + i, 1 + j)] = em.A[(i, j)];
+            }
+            // δ̃ (the actuator's output) enters where δ_fb enters the error model.
+            am[(1 + i, 6)] = em.B1[i];
+        }
         am[(5, 5)] = -2.0 / t_pade;
         am[(6, 5)] = 2.0 / tau;
         am[(6, 6)] = -1.0 / tau;

@@ -5,6 +5,7 @@
 //! a-posteriori verification ([`certificate`], [`sampled`]). The law it designs runs in
 //! [`crate::lateral::aware`].
 
+pub mod blocks;
 pub mod certificate;
 pub mod design_model;
 pub mod sampled;

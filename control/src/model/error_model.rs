@@ -1,6 +1,7 @@
 //! The path-following error model (paper eq. 11–13, errata 4 and 7): the one definition of the
 //! state x, the input u, the disturbance w and the matrices A, B1, B2. Used by the LMI synthesis
-//! and its verification ([`crate::lmi`]) and by the LQR ([`crate::lateral::lqr`]).
+//! and its verification ([`crate::lmi`]), by the LQR ([`crate::lateral::lqr`]) and by the
+//! actuator-aware design model ([`crate::aware::design_model`], the vehicle block of its A).
 //!
 //! x = \[e_y, Δψ, v_y, r\], u = δ_fb, w = \[w1, ρ, w2, w3, δ_ffw\]. With a small heading error
 //! (eq. 11) ė_y = vx Δψ + v_y + w1 and Δψ̇ = r − vx ρ; with the single-track lateral and yaw
