@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{1f0b7743-eb6d-fa7c-7c11-9dfe866c923d}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{31564a30-5f3f-4e55-48d2-5916df287883}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -448,16 +448,80 @@
       <Real unit="m" min="0" max="200" start="10"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (for designs that model the actuator; no controller of this version reads it; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (read by the actuator-aware designs; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="2" start="0.1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (no controller of this version reads it; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (read by the actuator-aware designs; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (no controller of this version reads it; 30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_rate_max" valueReference="101" description="Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.01" max="10" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="lateral_design" valueReference="102" description="Lateral design of controllers 1 and 2: 1 = the paper&apos;s robust LMI state feedback (errata-corrected), 2 = the actuator-aware design (docs/controller.md section 7)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="aware_vx_min" valueReference="103" description="Lower end of the actuator-aware design&apos;s speed triangle (lateral_design = 2, lqr_actuator)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="100" start="8"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="aware_vx_max" valueReference="104" description="Upper end of the actuator-aware design&apos;s speed triangle; must exceed aware_vx_min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="100" start="30"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="aware_gamma_factor" valueReference="105" description="f in gamma = f * gamma* of the actuator-aware synthesis&apos; minimum-gain-energy step (errata 12), before the back-off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.01" max="20" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="aware_tol_ey" valueReference="106" description="Lateral-error tolerance of the actuator-aware design&apos;s performance output (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="aware_tol_epsi" valueReference="107" description="Heading-error tolerance of the actuator-aware design (Bryson&apos;s rule; 0.5 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.00001" max="1" start="0.008727"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="aware_tol_delta" valueReference="108" description="Feedback-steering tolerance of the actuator-aware design (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0001" max="1" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="aware_tol_tint" valueReference="109" description="Time scale of the integral of e_y in the actuator-aware design&apos;s performance output" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="adapt_stiffness" valueReference="110" description="The actuator-aware design estimates the cornering stiffness online for its feedforward" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="adapt_min" valueReference="111" description="Lower bound of the stiffness estimate as a factor of the nominal ratios (below the certified box on purpose)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="1" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="adapt_max" valueReference="112" description="Upper bound of the stiffness estimate as a factor of the nominal ratios" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="10" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="adapt_t_forget" valueReference="113" description="Forgetting time constant of the stiffness estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.1" max="1000" start="5"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="adapt_alpha_min" valueReference="114" description="Smallest filtered slip angle that updates the stiffness estimate (excitation gate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0" max="0.5" start="0.004"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="ff_inverse" valueReference="115" description="The actuator-aware feedforward inverts the single-track model along the path (false: steady state of the previewed curvature)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="lqr_actuator" valueReference="116" description="Controller 3 is the LQR on the actuator-augmented error model with steady-state-compensated errors (false: the plain LQR)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="sample_time" valueReference="117" description="Sample time the actuator-aware design is certified for (the communication step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="1" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
