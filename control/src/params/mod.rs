@@ -224,7 +224,7 @@ pub struct ControllerParams {
     /// `lateral_design`: the lateral design of controllers 1 and 2: 1 = the paper's robust LMI
     /// state feedback as corrected by the errata ([`crate::lmi`]), 2 = the actuator-aware design
     /// ([`crate::aware`], issue 11). Default 1 in this version: design 2 is selected explicitly
-    /// (it is not yet an FMU parameter; the FMU runs design 1).
+    /// (the paper's design stays the default until design 2 reports its certificate).
     pub lateral_design: i32,
     /// `aware_vx_min`: lower end of design 2's speed polytope \[m/s\]. Default 8: over
     /// [5, 30] m/s no gains of design 2 are both accurate and robust (γ* 88 instead of 15;
@@ -268,8 +268,7 @@ pub struct ControllerParams {
     /// `lqr_actuator`: controller 3 is the LQR "made fair" (issue 10 item 3): designed on the
     /// error model augmented with the told actuator and the integral of e_y, fed back on
     /// steady-state-compensated errors ([`crate::lateral::lqr_aware`]); false: the plain LQR on
-    /// the 4-state error model with the `lqr_*` weights. Default false in this version (not yet
-    /// an FMU parameter).
+    /// the 4-state error model with the `lqr_*` weights. Default false in this version.
     pub lqr_actuator: bool,
     /// `sample_time`: the sample time (communication step) design 2 is certified for \[s\].
     /// Default 0.01.
