@@ -381,20 +381,76 @@ fn restore_rejects_an_invalid_mpc_state() {
 
 #[test]
 fn bad_parameters_are_refused_with_the_name() {
-    for (name, value) in [
-        ("mpc_horizon", 0.0),
-        ("mpc_horizon", 2.5),
-        ("mpc_horizon", f64::NAN),
-        ("mpc_dt", 0.0),
-        ("mpc_dt", -0.05),
-        ("mpc_dt", f64::NAN),
-        ("mpc_max_iter", 0.0),
-        ("mpc_r", 0.0),
-        ("mpc_q_ey", f64::INFINITY),
-        ("mpc_time_limit", -1.0),
+    let d = params();
+    for (name, value, p) in [
+        (
+            "mpc_horizon",
+            0.0,
+            ControllerParams {
+                mpc_horizon: 0.0,
+                ..d
+            },
+        ),
+        (
+            "mpc_horizon",
+            2.5,
+            ControllerParams {
+                mpc_horizon: 2.5,
+                ..d
+            },
+        ),
+        (
+            "mpc_horizon",
+            f64::NAN,
+            ControllerParams {
+                mpc_horizon: f64::NAN,
+                ..d
+            },
+        ),
+        ("mpc_dt", 0.0, ControllerParams { mpc_dt: 0.0, ..d }),
+        ("mpc_dt", -0.05, ControllerParams { mpc_dt: -0.05, ..d }),
+        (
+            "mpc_dt",
+            f64::NAN,
+            ControllerParams {
+                mpc_dt: f64::NAN,
+                ..d
+            },
+        ),
+        (
+            "mpc_max_iter",
+            0.0,
+            ControllerParams {
+                mpc_max_iter: 0.0,
+                ..d
+            },
+        ),
+        ("mpc_r", 0.0, ControllerParams { mpc_r: 0.0, ..d }),
+        (
+            "mpc_q_ey",
+            f64::INFINITY,
+            ControllerParams {
+                mpc_q_ey: f64::INFINITY,
+                ..d
+            },
+        ),
+        (
+            "mpc_time_limit",
+            -1.0,
+            ControllerParams {
+                mpc_time_limit: -1.0,
+                ..d
+            },
+        ),
+        (
+            "steer_tau",
+            0.0,
+            ControllerParams {
+                steer_tau: 0.0,
+                ..d
+            },
+        ),
     ] {
-        let mut p = params();
-        assert!(p.set(name, value));
         match design::build(p, dlc()) {
             Err(DesignError::Param(e)) => {
                 assert_eq!(e.name, name);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{6b2cb4ad-62a1-593d-ab29-d80ef3aea99d}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{dd3e7b9c-517c-879f-dd97-7a491bf85a0f}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -268,15 +268,15 @@
       <Real unit="kg.m2" min="100" max="20000" start="1081"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="m_min" valueReference="54" description="Smallest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_min" valueReference="54" description="Smallest mass of the robust design box (eq. 15, errata 5) and of the mass estimate&apos;s band (errata 19); must be &lt;= m_max (controller 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="200" max="10000" start="1200"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="m_max" valueReference="55" description="Largest mass of the robust design box (eq. 15, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_max" valueReference="55" description="Largest mass of the robust design box (eq. 15, errata 5) and of the mass estimate&apos;s band (errata 19)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="200" max="10000" start="1600"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="Iz_min" valueReference="56" description="Smallest yaw inertia of the robust design box (eq. 16, errata 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iz_min" valueReference="56" description="Smallest yaw inertia of the robust design box (eq. 16, errata 5); must be &lt;= Iz_max (controller 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="100" max="20000" start="1081"/>
     </ScalarVariable>
     <!-- index 58 -->
@@ -312,12 +312,12 @@
       <Real unit="m" min="0.5" max="3" start="1.675"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="vx_min" valueReference="65" description="Lower end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="80" start="5"/>
+    <ScalarVariable name="vx_min" valueReference="65" description="Lower end of the speed-scheduling polytope (eq. 18); must be &lt; vx_max (controllers 1-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="79.5" start="5"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="vx_max" valueReference="66" description="Upper end of the speed-scheduling polytope (eq. 18)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="80" start="30"/>
+    <ScalarVariable name="vx_max" valueReference="66" description="Upper end of the speed-scheduling polytope (eq. 18); must be &gt; vx_min (controllers 1-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1" max="80" start="30"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="gamma_factor" valueReference="67" description="gamma = gamma_factor * gamma* in the regularised synthesis (errata 12); raised automatically (x1.25 up to 20) until the loop is stable with the 0.1 s steering lag and 0.05 s dead time (errata 14)" causality="parameter" variability="fixed" initial="exact">
@@ -352,23 +352,23 @@
       <Real unit="m/s2" min="0.1" max="15" start="3"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="Fx_max" valueReference="75" description="Largest drive force command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Fx_max" valueReference="75" description="Largest drive force command (0: no drive force)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="100000" start="8000"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="Fx_min" valueReference="76" description="Most negative (braking) force command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Fx_min" valueReference="76" description="Most negative (braking) force command (0: no braking)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-100000" max="0" start="-15000"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="xi" valueReference="77" description="xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xi" valueReference="77" description="xi of the sliding surface S = e_x + xi * int(e_x) (eq. 44; 0: S = e_x)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="eta" valueReference="78" description="Reaching term eta (eq. 45; eq. 58 per smc2_literal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta" valueReference="78" description="Reaching term eta (eq. 45; eq. 58 per smc2_literal); eta and k_s must not both be 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="0.2"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="k_s" valueReference="79" description="Proportional reaching gain k_s (eq. 45)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_s" valueReference="79" description="Proportional reaching gain k_s (eq. 45); eta and k_s must not both be 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="1.5"/>
     </ScalarVariable>
     <!-- index 81 -->
@@ -376,7 +376,7 @@
       <Real unit="m/s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="int_max" valueReference="81" description="Anti-windup clamp of |int(e_x)|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="int_max" valueReference="81" description="Anti-windup clamp of |int(e_x)| (0: no integral)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <!-- index 83 -->
@@ -408,16 +408,16 @@
       <Real unit="1/s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="w_max" valueReference="89" description="Projection bound of the w5 weights" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_max" valueReference="89" description="Projection bound of the w5 weights (0: no disturbance estimate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="3"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="lqr_q_ey" valueReference="90" description="LQR baseline weight on e_y^2 (controller 3), 1/m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000" start="0.05"/>
+      <Real unit="1" min="1e-6" max="1000000" start="0.05"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="lqr_q_epsi" valueReference="91" description="LQR baseline weight on e_psi^2 (controller 3), 1/rad2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000" start="1"/>
+      <Real unit="1" min="1e-6" max="1000000" start="1"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="lqr_q_vy" valueReference="92" description="LQR baseline weight on v_y^2 (controller 3), s2/m2" causality="parameter" variability="fixed" initial="exact">
@@ -433,11 +433,11 @@
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="k_stanley" valueReference="95" description="Stanley baseline cross-track gain (controller 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" max="100" start="1"/>
+      <Real unit="1/s" min="0.001" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="k_soft" valueReference="96" description="Stanley baseline softening speed (controller 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="100" start="1"/>
+      <Real unit="m/s" min="0.001" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="k_yaw" valueReference="97" description="Stanley baseline yaw-rate damping (controller 4)" causality="parameter" variability="fixed" initial="exact">
@@ -448,11 +448,11 @@
       <Real unit="m" min="0" max="200" start="10"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (designs that model the actuator; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_tau" valueReference="99" description="First-order lag of the steering actuator the controller is told about (read by the actuator-aware designs and the MPC, controller 5; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="2" start="0.1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steer_delay" valueReference="100" description="Dead time of the steering actuator the controller is told about (read by the actuator-aware designs and the MPC, controller 5; default = the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 102 -->
@@ -460,43 +460,107 @@
       <Real unit="rad/s" min="0.01" max="10" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mpc_q_ey" valueReference="102" description="MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    <ScalarVariable name="lateral_design" valueReference="102" description="Lateral design of controllers 1 and 2: 1 = the paper&apos;s robust LMI state feedback (errata-corrected), 2 = the actuator-aware design (docs/controller.md section 7)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mpc_q_epsi" valueReference="103" description="MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000000" start="13131.225400046977"/>
+    <ScalarVariable name="aware_vx_min" valueReference="103" description="Lower end of the actuator-aware design&apos;s speed triangle (lateral_design = 2, lqr_actuator)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="100" start="8"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="mpc_r" valueReference="104" description="MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    <ScalarVariable name="aware_vx_max" valueReference="104" description="Upper end of the actuator-aware design&apos;s speed triangle; must exceed aware_vx_min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.5" max="100" start="30"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="mpc_r_rate" valueReference="105" description="MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000000" start="3.6475626111241604"/>
+    <ScalarVariable name="aware_gamma_factor" valueReference="105" description="f in gamma = f * gamma* of the actuator-aware synthesis&apos; minimum-gain-energy step (errata 12), before the back-off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1.01" max="20" start="1.5"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mpc_horizon" valueReference="106" description="MPC prediction horizon N in steps of mpc_dt (a whole number)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1" max="200" start="40"/>
+    <ScalarVariable name="aware_tol_ey" valueReference="106" description="Lateral-error tolerance of the actuator-aware design&apos;s performance output (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mpc_dt" valueReference="107" description="MPC prediction step (exact zero-order-hold discretisation per speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
+    <ScalarVariable name="aware_tol_epsi" valueReference="107" description="Heading-error tolerance of the actuator-aware design (Bryson&apos;s rule; 0.5 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.00001" max="1" start="0.008727"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="mpc_max_iter" valueReference="108" description="MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1" max="1000" start="50"/>
+    <ScalarVariable name="aware_tol_delta" valueReference="108" description="Feedback-steering tolerance of the actuator-aware design (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0001" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="mpc_time_limit" valueReference="109" description="MPC wall-clock budget per QP, 0 = none (a simulation&apos;s result then does not depend on the machine&apos;s load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10" start="0"/>
+    <ScalarVariable name="aware_tol_tint" valueReference="109" description="Time scale of the integral of e_y in the actuator-aware design&apos;s performance output" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.01" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mpc_fallbacks" valueReference="110" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="adapt_stiffness" valueReference="110" description="The actuator-aware design estimates the cornering stiffness online for its feedforward" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mpc_iterations" valueReference="111" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="adapt_min" valueReference="111" description="Lower bound of the stiffness estimate as a factor of the nominal ratios (below the certified box on purpose)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="1" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="adapt_max" valueReference="112" description="Upper bound of the stiffness estimate as a factor of the nominal ratios" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="10" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="adapt_t_forget" valueReference="113" description="Forgetting time constant of the stiffness estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.1" max="1000" start="5"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="adapt_alpha_min" valueReference="114" description="Smallest filtered slip angle that updates the stiffness estimate (excitation gate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0" max="0.5" start="0.004"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="ff_inverse" valueReference="115" description="The actuator-aware feedforward inverts the single-track model along the path (false: steady state of the previewed curvature)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="lqr_actuator" valueReference="116" description="Controller 3 is the LQR on the actuator-augmented error model with steady-state-compensated errors (false: the plain LQR)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="sample_time" valueReference="117" description="Sample time the actuator-aware design is certified for (the communication step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="1" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="mpc_q_ey" valueReference="118" description="MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="mpc_q_epsi" valueReference="119" description="MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000" start="13131.225400046977"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="mpc_r" valueReference="120" description="MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="mpc_r_rate" valueReference="121" description="MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000" start="3.6475626111241604"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="mpc_horizon" valueReference="122" description="MPC prediction horizon N in steps of mpc_dt (a whole number)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="200" start="40"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="mpc_dt" valueReference="123" description="MPC prediction step (exact zero-order-hold discretisation per speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.005" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="mpc_max_iter" valueReference="124" description="MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1" max="1000" start="50"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="mpc_time_limit" valueReference="125" description="MPC wall-clock budget per QP, 0 = none (a simulation&apos;s result then does not depend on the machine&apos;s load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="mpc_fallbacks" valueReference="126" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="mpc_iterations" valueReference="127" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -520,8 +584,8 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -564,8 +628,8 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -345,7 +345,7 @@ def _huge_input_outcomes(controller: Fmu, kind: int, names: list[str]) -> list[s
     return bad
 
 
-@pytest.mark.parametrize("kind", (1, 2, 3, 4))
+@pytest.mark.parametrize("kind", (1, 2, 3, 4, 5))
 def test_huge_position_heading_and_rate_inputs_never_fail_silently(controller: Fmu, kind: int) -> None:
     """X, Y, psi, vy, r to huge finite values: rejected at set time by the declared ranges, or the
     step must error/discard with a message, or give finite commands inside their limits."""
@@ -353,7 +353,7 @@ def test_huge_position_heading_and_rate_inputs_never_fail_silently(controller: F
     assert not bad, "\n".join(bad)
 
 
-@pytest.mark.parametrize("kind", (3, 4))
+@pytest.mark.parametrize("kind", (3, 4, 5))
 def test_huge_speed_input_never_fails_silently(controller: Fmu, kind: int) -> None:
     """vx to huge values (its declared range rejects them at set time): same contract as the other inputs."""
     bad = _huge_input_outcomes(controller, kind, ["vx"])

@@ -14,10 +14,12 @@
 pub mod actuators;
 pub mod chassis;
 pub mod drivetrain;
+pub mod fast_math;
 pub mod integrator;
 pub mod load_transfer;
 pub mod params;
 pub mod plant;
+pub mod plant_io;
 pub mod single_track;
 pub mod two_track;
 pub mod tyre;

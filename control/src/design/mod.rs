@@ -19,11 +19,18 @@
 //! designed law goes into the controller. [`from_gains`] rebuilds a controller from its
 //! parameters and already calculated LMI gains without a new synthesis (the FMU's state
 //! restore).
+//!
+//! Which parameters a controller reads is [`uses`] (from the parts of each controller,
+//! [`crate::params::Part`]); only those are validated, so e.g. `lqr_q_ey` = 0 is refused with
+//! `controller = 3` and ignored with `controller = 1`.
 
 use std::fmt;
 
+use crate::aware::design_model::Corner;
+use crate::aware::synthesis::{AwareError, AwareGains};
 use crate::controller::PathController;
 use crate::lateral::LateralLaw;
+use crate::lateral::aware::LawGains;
 use crate::lateral::lqr::{LqrError, LqrSchedule};
 use crate::lateral::mpc::{MpcError, MpcLaw, QpForm};
 use crate::lateral::scheduling::ScheduledGains;
@@ -45,8 +52,11 @@ pub struct DesignOptions {
 pub struct Design {
     /// The controller, ready to step.
     pub controller: PathController,
-    /// The verified LMI synthesis behind its gains (controllers 1 and 2), `None` otherwise.
+    /// The verified LMI synthesis behind its gains (controllers 1 and 2 with
+    /// `lateral_design = 1`), `None` otherwise.
     pub synthesis: Option<SynthesisResult>,
+    /// The verified actuator-aware synthesis (controllers 1 and 2 with `lateral_design = 2`).
+    pub aware: Option<AwareReport>,
 }
 
 /// Why no controller could be designed.
@@ -60,6 +70,13 @@ pub enum DesignError {
         controller: i32,
         /// What failed.
         error: SynthesisError,
+    },
+    /// The actuator-aware synthesis or its verification failed.
+    Aware {
+        /// The `controller` parameter.
+        controller: i32,
+        /// What failed.
+        error: AwareError,
     },
     /// The LQR design failed.
     Lqr(LqrError),
@@ -79,6 +96,12 @@ impl fmt::Display for DesignError {
             DesignError::Synthesis { controller, error } => {
                 write!(f, "LMI synthesis for controller {controller}: {error}")
             }
+            DesignError::Aware { controller, error } => {
+                write!(
+                    f,
+                    "actuator-aware synthesis for controller {controller}: {error}"
+                )
+            }
             DesignError::Lqr(e) => write!(f, "{e}"),
             DesignError::Mpc(e) => write!(f, "{e}"),
             DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
@@ -92,6 +115,41 @@ impl From<ParamError> for DesignError {
     fn from(e: ParamError) -> Self {
         DesignError::Param(e)
     }
+}
+
+/// Whether designing and running the controller `params` select reads the parameter `name`
+/// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
+/// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
+/// Only what is read is validated ([`ControllerParams::validate`]).
+pub fn uses(params: &ControllerParams, name: &str) -> bool {
+    match name {
+        "path" => true,
+        "formulation" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
+        _ => params.reads(name),
+    }
+}
+
+/// Every parameter of the design step: `path`, `formulation` and the fields of
+/// [`ControllerParams`] ([`ControllerParams::parameter_names`]).
+pub fn parameter_names() -> Vec<&'static str> {
+    let mut names = vec!["path", "formulation"];
+    names.extend(ControllerParams::parameter_names());
+    names
+}
+
+/// The controllers that read the parameter `name` ([`uses`]) with the other selection
+/// parameters at their defaults, in `controller` order.
+pub fn users(name: &str) -> Vec<ControllerKind> {
+    ControllerKind::ALL
+        .into_iter()
+        .filter(|&k| {
+            let p = ControllerParams {
+                controller: k.index(),
+                ..ControllerParams::default()
+            };
+            uses(&p, name)
+        })
+        .collect()
 }
 
 /// Design the controller for `params` on `path` with the default [`DesignOptions`].
@@ -186,16 +244,46 @@ pub fn lqr_nominal(params: &ControllerParams) -> (ErrorModel, NominalParams) {
     )
 }
 
+/// Rebuild the controller for `params` (`lateral_design = 2`) on `path` with already calculated
+/// actuator-aware vertex gains (no new synthesis: the FMU's state restore).
+pub fn from_aware_gains(
+    params: ControllerParams,
+    path: Path,
+    gains: AwareGains,
+) -> Result<PathController, DesignError> {
+    assemble(params, path, Gains::GivenAware(gains)).map(|d| d.controller)
+}
+
 /// Where the LMI gains of controllers 1 and 2 come from.
 enum Gains<'a> {
     Synthesize(&'a DesignOptions),
     Given(ScheduledGains),
+    GivenAware(AwareGains),
 }
 
 fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<Design, DesignError> {
     params.validate()?;
     let kind = params.kind().expect("validated");
+    let mut aware = None;
     let (lateral, synthesis) = match kind {
+        ControllerKind::Integrated | ControllerKind::Comparison if params.lateral_design == 2 => {
+            let g = match gains {
+                Gains::GivenAware(g) => {
+                    check_aware_gains(&g, &params)?;
+                    g
+                }
+                _ => {
+                    let r = aware_synthesis(&params, kind)?;
+                    let g = r.solution.gains;
+                    aware = Some(r);
+                    g
+                }
+            };
+            (
+                LateralLaw::Aware(Box::new(aware_law(&params, kind, LawGains::Certified(g)))),
+                None,
+            )
+        }
         ControllerKind::Integrated | ControllerKind::Comparison => match gains {
             Gains::Synthesize(opts) => {
                 let r = synthesize(&params, kind, opts)?;
@@ -205,7 +293,33 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
                 check_gains(&g, &params)?;
                 (LateralLaw::LmiScheduled(g), None)
             }
+            Gains::GivenAware(_) => {
+                return Err(DesignError::BadGains {
+                    what: "actuator-aware gains given for lateral_design = 1".into(),
+                });
+            }
         },
+        ControllerKind::Lqr if params.lqr_actuator => {
+            let model = aware_model(&params, kind);
+            let nominal = Corner {
+                cf: params.cf0,
+                cr: params.cr0,
+                a: 1.0 / params.m_nom,
+                b: 1.0 / params.iz_nom,
+            };
+            let table = crate::lateral::lqr_aware::design(
+                &model,
+                &nominal,
+                &told_actuator(&params),
+                params.sample_time,
+                &aware_options(&params).tolerances,
+            )
+            .map_err(DesignError::Lqr)?;
+            (
+                LateralLaw::Aware(Box::new(aware_law(&params, kind, LawGains::Lqr(table)))),
+                None,
+            )
+        }
         ControllerKind::Lqr => (LateralLaw::Lqr(lqr_schedule(&params)?), None),
         ControllerKind::Stanley => (
             LateralLaw::Stanley(Stanley {
@@ -227,6 +341,7 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
     Ok(Design {
         controller,
         synthesis,
+        aware,
     })
 }
 
@@ -282,6 +397,9 @@ fn check_gains(g: &ScheduledGains, p: &ControllerParams) -> Result<(), DesignErr
     }
     Ok(())
 }
+
+mod aware;
+pub use aware::*;
 
 #[cfg(test)]
 mod tests;

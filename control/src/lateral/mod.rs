@@ -9,7 +9,9 @@
 //! - [`LateralLaw::Lqr`] (controller 3): LQR on the same error model ([`lqr`]);
 //! - [`LateralLaw::Stanley`] (controller 4): the Stanley steering law ([`stanley`]);
 //! - [`LateralLaw::Mpc`] (controller 5): linear time-varying MPC with the steering actuator
-//!   ([`mpc`]), which has internal state (saved after the common part).
+//!   ([`mpc`]), which has internal state (saved after the common part);
+//! - [`LateralLaw::Aware`] (controllers 1 and 2 with `lateral_design = 2`): the actuator-aware
+//!   robust law with its own feedforward ([`aware`]).
 //!
 //! A law is designed before the controller is built ([`crate::design`]). At each sample the
 //! controller hands it a [`LateralContext`] (errors, measurement, path and s for a preview, the
@@ -17,17 +19,22 @@
 //! the law's own state); after the limits it tells the law the command actually applied
 //! ([`LateralLaw::applied`]). A law's internal state is saved and restored with the controller's
 //! ([`LateralLaw::save_state`], [`LateralLaw::restore_state`]): it is appended after the
-//! [`crate::controller::STATE_LEN`] values every controller writes. The laws of controllers 1–4
-//! are stateless (empty state); the MPC's state is its command history, actuator estimate and
-//! previous plan ([`mpc`]).
+//! [`crate::controller::STATE_LEN`] values every controller writes. The paper's law, LQR and
+//! Stanley are stateless (empty state); the MPC's state is its command history, actuator
+//! estimate and previous plan ([`mpc`]); the actuator-aware law's is described in [`aware`].
 
+pub mod aware;
 pub mod feedforward;
+pub mod inverse_feedforward;
 pub mod limits;
 pub mod lqr;
+pub mod lqr_aware;
 pub mod mpc;
 pub mod scheduling;
 pub mod stanley;
+pub mod stiffness_estimator;
 
+use aware::AwareLaw;
 use feedforward::FeedforwardOutput;
 use lqr::LqrSchedule;
 use mpc::MpcLaw;
@@ -82,12 +89,45 @@ pub enum LateralLaw {
     Stanley(Stanley),
     /// Linear time-varying MPC (controller 5).
     Mpc(Box<MpcLaw>),
+    /// The actuator-aware robust law with its own feedforward (controllers 1 and 2 with
+    /// `lateral_design = 2`, [`aware`]).
+    Aware(Box<AwareLaw>),
+}
+
+/// The steering angles of one sample before the limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralOutput {
+    /// Feedforward angle \[rad\] (the common δ_ffw of eq. 7–9, or the law's own).
+    pub delta_ffw: f64,
+    /// Feedback angle δ_fb \[rad\].
+    pub delta_fb: f64,
+    /// The curvature the feedforward previewed \[1/m\].
+    pub kappa_preview: f64,
 }
 
 impl LateralLaw {
+    /// Feedforward and feedback of this sample (advances the law's own state). Every law but
+    /// [`LateralLaw::Aware`] uses the common feedforward of the context.
+    pub fn command(&mut self, ctx: &LateralContext<'_>) -> LateralOutput {
+        if let LateralLaw::Aware(a) = self {
+            let (delta_ffw, delta_fb) = a.command(ctx);
+            return LateralOutput {
+                delta_ffw,
+                delta_fb,
+                kappa_preview: a.diagnostics().kappa_preview,
+            };
+        }
+        LateralOutput {
+            delta_ffw: ctx.feedforward.delta_ffw,
+            delta_fb: self.feedback(ctx),
+            kappa_preview: ctx.feedforward.kappa_preview,
+        }
+    }
+
     /// δ_fb \[rad\] for this sample.
     pub fn feedback(&mut self, ctx: &LateralContext<'_>) -> f64 {
         match self {
+            LateralLaw::Aware(a) => a.command(ctx).1,
             LateralLaw::LmiScheduled(g) => g.feedback(ctx.meas.vx, &ctx.error_state()),
             LateralLaw::Lqr(l) => l.feedback(ctx.meas.vx, &ctx.error_state()),
             LateralLaw::Stanley(s) => {
@@ -102,6 +142,7 @@ impl LateralLaw {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
             LateralLaw::Mpc(m) => m.applied(ctx, delta_cmd),
+            LateralLaw::Aware(a) => a.applied(delta_cmd),
         }
     }
 
@@ -110,6 +151,7 @@ impl LateralLaw {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => 0,
             LateralLaw::Mpc(m) => m.state_len(),
+            LateralLaw::Aware(a) => a.state_len(),
         }
     }
 
@@ -118,6 +160,7 @@ impl LateralLaw {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
             LateralLaw::Mpc(m) => m.save_state(out),
+            LateralLaw::Aware(a) => a.save_state(out),
         }
     }
 
@@ -129,6 +172,7 @@ impl LateralLaw {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => Ok(()),
             LateralLaw::Mpc(m) => m.restore_state(data),
+            LateralLaw::Aware(a) => a.restore_state(data),
         }
     }
 
@@ -137,6 +181,15 @@ impl LateralLaw {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
             LateralLaw::Mpc(m) => m.reset(),
+            LateralLaw::Aware(a) => a.reset(),
+        }
+    }
+
+    /// The actuator-aware law's diagnostics, if this is one.
+    pub fn aware_diagnostics(&self) -> Option<aware::AwareDiagnostics> {
+        match self {
+            LateralLaw::Aware(a) => Some(a.diagnostics()),
+            _ => None,
         }
     }
 }
