@@ -75,7 +75,7 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
     ParamTable::new(
         CtrlVar::Controller.vr(),
         &[
-            param!(Integer "controller" => params.controller, [1, 4], "1 = the paper's integrated controller (robust LMI + RBF-SMC), 2 = the paper's controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward"),
+            param!(Integer "controller" => params.controller, [1, 5], "1 = the paper's integrated controller (robust LMI + RBF-SMC), 2 = the paper's controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward, 5 = linear time-varying MPC of the steering (QP per sample, curvature preview, steering actuator model) + the RBF-SMC speed loop"),
             param!(String "path" => path, "Reference path: 'dlc' (double lane change), 'ramp' (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU's resources, then the working directory)"),
             param!(Integer "formulation" => design.formulation, [1, 2], "LMI formulation: 1 = exact vertex LMIs (errata 11), 2 = the paper's Theorem 1 as printed (eq. 28; infeasible for the paper's uncertainty set, errata 10)"),
             param!(Boolean "smc2_literal" => params.smc2_literal, "Controller 2 uses eq. 58 literally (eta, k_s in N) instead of the fair reading scaled by m_nom (errata 21)"),
@@ -134,8 +134,8 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Real "k_yaw" => params.k_yaw, "s", [0.0, 10.0], "Stanley baseline yaw-rate damping (controller 4)"),
             // Appended after the first release of the table: value references of existing parameters stay.
             param!(Real "profile_smoothing" => params.profile_smoothing, "m", [0.0, 200.0], "Window of the safe speed profile's smoothing (moving minimum then moving average; never above the unsmoothed profile)"),
-            param!(Real "steer_tau" => params.steer_tau, "s", [0.001, 2.0], "First-order lag of the steering actuator the controller is told about (read by the actuator-aware designs; default = the plant's)"),
-            param!(Real "steer_delay" => params.steer_delay, "s", [0.0, 1.0], "Dead time of the steering actuator the controller is told about (read by the actuator-aware designs; default = the plant's)"),
+            param!(Real "steer_tau" => params.steer_tau, "s", [0.001, 2.0], "First-order lag of the steering actuator the controller is told about (read by the actuator-aware designs and the MPC, controller 5; default = the plant's)"),
+            param!(Real "steer_delay" => params.steer_delay, "s", [0.0, 1.0], "Dead time of the steering actuator the controller is told about (read by the actuator-aware designs and the MPC, controller 5; default = the plant's)"),
             param!(Real "steer_rate_max" => params.steer_rate_max, "rad/s", [0.01, 10.0], "Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant's)"),
             param!(Integer "lateral_design" => params.lateral_design, [1, 2], "Lateral design of controllers 1 and 2: 1 = the paper's robust LMI state feedback (errata-corrected), 2 = the actuator-aware design (docs/controller.md section 7)"),
             param!(Real "aware_vx_min" => params.aware_vx_min, "m/s", [0.5, 100.0], "Lower end of the actuator-aware design's speed triangle (lateral_design = 2, lqr_actuator)"),
@@ -153,9 +153,38 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Boolean "ff_inverse" => params.ff_inverse, "The actuator-aware feedforward inverts the single-track model along the path (false: steady state of the previewed curvature)"),
             param!(Boolean "lqr_actuator" => params.lqr_actuator, "Controller 3 is the LQR on the actuator-augmented error model with steady-state-compensated errors (false: the plain LQR)"),
             param!(Real "sample_time" => params.sample_time, "s", [1.0e-4, 1.0], "Sample time the actuator-aware design is certified for (the communication step)"),
+            // The MPC (controller 5); ranges = control::params::MPC_RANGES.
+            param!(Real "mpc_q_ey" => params.mpc_q_ey, "1", [1.0e-6, 1.0e9], "MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson's rule)"),
+            param!(Real "mpc_q_epsi" => params.mpc_q_epsi, "1", [0.0, 1.0e9], "MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2"),
+            param!(Real "mpc_r" => params.mpc_r, "1", [1.0e-6, 1.0e9], "MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2"),
+            param!(Real "mpc_r_rate" => params.mpc_r_rate, "1", [0.0, 1.0e9], "MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2"),
+            param!(Real "mpc_horizon" => params.mpc_horizon, "1", [1.0, 200.0], "MPC prediction horizon N in steps of mpc_dt (a whole number)"),
+            param!(Real "mpc_dt" => params.mpc_dt, "s", [0.005, 0.5], "MPC prediction step (exact zero-order-hold discretisation per speed)"),
+            param!(Real "mpc_max_iter" => params.mpc_max_iter, "1", [1.0, 1000.0], "MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command"),
+            param!(Real "mpc_time_limit" => params.mpc_time_limit, "s", [0.0, 10.0], "MPC wall-clock budget per QP, 0 = none (a simulation's result then does not depend on the machine's load)"),
         ],
     ),
 ];
+
+/// Real outputs declared after all parameters (added after the parameter table; the value
+/// references before them stay): name, unit, description.
+pub const LATE_OUTPUTS: &[(&str, &str, &str)] = &[
+    (
+        "mpc_fallbacks",
+        "1",
+        "MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4",
+    ),
+    (
+        "mpc_iterations",
+        "1",
+        "MPC (controller 5): interior-point iterations of this sample's QP; 0 for controllers 1-4",
+    ),
+];
+
+/// Value reference of the i-th of [`LATE_OUTPUTS`] (after the last parameter).
+pub fn late_output_vr(i: usize) -> u32 {
+    PARAMETERS[1].first_vr() + (PARAMETERS[1].params().len() + i) as u32
+}
 
 /// Every parameter with its value reference, in declaration order of the blocks.
 pub fn parameters() -> impl Iterator<Item = (u32, &'static Param<ControllerSetup>)> {
@@ -349,6 +378,16 @@ pub fn variables() -> Vec<Variable> {
             var
         })
         .chain(PARAMETERS[1].variables(&ControllerSetup::default()))
+        .chain(
+            LATE_OUTPUTS
+                .iter()
+                .enumerate()
+                .map(|(i, (name, unit, description))| {
+                    let mut var = Variable::output(name, unit, description);
+                    var.value_reference = late_output_vr(i);
+                    var
+                }),
+        )
         .collect()
 }
 

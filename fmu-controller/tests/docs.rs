@@ -79,7 +79,7 @@ fn read_by(name: &str) -> String {
         .collect();
     match users.len() {
         0 => "none".into(),
-        4 => "all".into(),
+        n if n == control::params::ControllerKind::ALL.len() => "all".into(),
         _ => users.join(", "),
     }
 }

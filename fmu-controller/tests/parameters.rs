@@ -401,11 +401,11 @@ fn parameters_the_controller_does_not_read_are_reported_not_refused() {
     let w = warnings(&logs);
     assert_eq!(w.len(), 5, "{w:?}");
     let expect = [
-        "parameter `vx_min` = 40 has no effect with controller = 4: only controllers 1, 2, 3 read it",
+        "parameter `vx_min` = 40 has no effect with controller = 4: only controllers 1, 2, 3, 5 read it",
         "parameter `vx_max` = 35 has no effect",
         "parameter `lqr_q_ey` = 5 has no effect with controller = 4: only controller 3 reads it",
         "parameter `formulation` = 2 has no effect with controller = 4: only controllers 1, 2 read it",
-        "parameter `steer_tau` = 0.2 has no effect with controller = 4: no controller of this version reads it",
+        "parameter `steer_tau` = 0.2 has no effect with controller = 4: only controller 5 reads it",
     ];
     for e in expect {
         assert!(w.iter().any(|m| m.contains(e)), "{e} not in {w:?}");

@@ -249,6 +249,7 @@ impl PathController {
             kappa: proj.kappa,
             feedforward: &ff,
             dt,
+            profile: &self.profile,
         };
         let lat = self.lateral.command(&ctx);
         let delta_fb = lat.delta_fb;

@@ -7,7 +7,11 @@
 //!   δ_fb = Σ h_i(vx) K_i x (eq. 18–19, 22, 36, [`scheduling`]) with vertex gains from the robust
 //!   LMI synthesis ([`crate::lmi`]);
 //! - [`LateralLaw::Lqr`] (controller 3): LQR on the same error model ([`lqr`]);
-//! - [`LateralLaw::Stanley`] (controller 4): the Stanley steering law ([`stanley`]).
+//! - [`LateralLaw::Stanley`] (controller 4): the Stanley steering law ([`stanley`]);
+//! - [`LateralLaw::Mpc`] (controller 5): linear time-varying MPC with the steering actuator
+//!   ([`mpc`]), which has internal state (saved after the common part);
+//! - [`LateralLaw::Aware`] (controllers 1 and 2 with `lateral_design = 2`): the actuator-aware
+//!   robust law with its own feedforward ([`aware`]).
 //!
 //! A law is designed before the controller is built ([`crate::design`]). At each sample the
 //! controller hands it a [`LateralContext`] (errors, measurement, path and s for a preview, the
@@ -15,8 +19,9 @@
 //! the law's own state); after the limits it tells the law the command actually applied
 //! ([`LateralLaw::applied`]). A law's internal state is saved and restored with the controller's
 //! ([`LateralLaw::save_state`], [`LateralLaw::restore_state`]): it is appended after the
-//! [`crate::controller::STATE_LEN`] values every controller writes. Today's laws are stateless,
-//! so their state is empty and the saved layout is the same for all four controllers.
+//! [`crate::controller::STATE_LEN`] values every controller writes. The paper's law, LQR and
+//! Stanley are stateless (empty state); the MPC's state is its command history, actuator
+//! estimate and previous plan ([`mpc`]); the actuator-aware law's is described in [`aware`].
 
 pub mod aware;
 pub mod feedforward;
@@ -24,6 +29,7 @@ pub mod inverse_feedforward;
 pub mod limits;
 pub mod lqr;
 pub mod lqr_aware;
+pub mod mpc;
 pub mod scheduling;
 pub mod stanley;
 pub mod stiffness_estimator;
@@ -31,9 +37,11 @@ pub mod stiffness_estimator;
 use aware::AwareLaw;
 use feedforward::FeedforwardOutput;
 use lqr::LqrSchedule;
+use mpc::MpcLaw;
 use scheduling::ScheduledGains;
 use stanley::Stanley;
 
+use crate::longitudinal::speed_profile::SpeedProfile;
 use crate::model::error_model::NX;
 use crate::path::Path;
 use crate::signals::Measurement;
@@ -57,6 +65,8 @@ pub struct LateralContext<'a> {
     pub feedforward: &'a FeedforwardOutput,
     /// Sample time \[s\].
     pub dt: f64,
+    /// The safe speed profile (the speeds along a prediction horizon).
+    pub profile: &'a SpeedProfile,
 }
 
 impl LateralContext<'_> {
@@ -77,6 +87,8 @@ pub enum LateralLaw {
     Lqr(LqrSchedule),
     /// Stanley steering law (controller 4).
     Stanley(Stanley),
+    /// Linear time-varying MPC (controller 5).
+    Mpc(Box<MpcLaw>),
     /// The actuator-aware robust law with its own feedforward (controllers 1 and 2 with
     /// `lateral_design = 2`, [`aware`]).
     Aware(Box<AwareLaw>),
@@ -121,13 +133,15 @@ impl LateralLaw {
             LateralLaw::Stanley(s) => {
                 s.feedback(ctx.e_y, ctx.e_psi, ctx.meas.vx, ctx.meas.r, ctx.kappa)
             }
+            LateralLaw::Mpc(m) => m.feedback(ctx, ctx.profile),
         }
     }
 
     /// Told the steering command actually applied this sample, δ_cmd after the limits \[rad\].
-    pub fn applied(&mut self, _ctx: &LateralContext<'_>, delta_cmd: f64) {
+    pub fn applied(&mut self, ctx: &LateralContext<'_>, delta_cmd: f64) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.applied(ctx, delta_cmd),
             LateralLaw::Aware(a) => a.applied(delta_cmd),
         }
     }
@@ -136,6 +150,7 @@ impl LateralLaw {
     pub fn state_len(&self) -> usize {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => 0,
+            LateralLaw::Mpc(m) => m.state_len(),
             LateralLaw::Aware(a) => a.state_len(),
         }
     }
@@ -144,6 +159,7 @@ impl LateralLaw {
     pub fn save_state(&self, out: &mut Vec<f64>) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.save_state(out),
             LateralLaw::Aware(a) => a.save_state(out),
         }
     }
@@ -155,6 +171,7 @@ impl LateralLaw {
         debug_assert_eq!(data.len(), self.state_len());
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => Ok(()),
+            LateralLaw::Mpc(m) => m.restore_state(data),
             LateralLaw::Aware(a) => a.restore_state(data),
         }
     }
@@ -163,6 +180,7 @@ impl LateralLaw {
     pub fn reset(&mut self) {
         match self {
             LateralLaw::LmiScheduled(_) | LateralLaw::Lqr(_) | LateralLaw::Stanley(_) => {}
+            LateralLaw::Mpc(m) => m.reset(),
             LateralLaw::Aware(a) => a.reset(),
         }
     }

@@ -40,8 +40,9 @@ pub enum Part {
     /// The Stanley law (controller 4): `k_stanley`, `k_soft`, `k_yaw`.
     Stanley,
     /// The steering actuator the controller is told about (`steer_tau`, `steer_delay`,
-    /// `steer_rate_max`): for designs that model the actuator; no controller of this version
-    /// reads it (the LMI check uses its own actuator model, [`crate::lmi::ActuatorModel`]).
+    /// `steer_rate_max`): for designs that model the actuator (the MPC, controller 5; the
+    /// actuator-aware designs when selected; the paper's LMI check uses its own actuator model,
+    /// [`crate::lmi::ActuatorModel`]).
     SteeringActuator,
     /// The choice of lateral design of controllers 1 and 2: `lateral_design`.
     LateralDesign,
@@ -51,11 +52,14 @@ pub enum Part {
     /// 2 with `lateral_design = 2`, and its tolerances, speed range and sample time for
     /// controller 3 with `lqr_actuator`): `aware_*`, `adapt_*`, `ff_inverse`, `sample_time`.
     ActuatorAware,
+    /// The MPC (controller 5, [`crate::lateral::mpc`]): `mpc_q_ey`, `mpc_q_epsi`, `mpc_r`,
+    /// `mpc_r_rate`, `mpc_horizon`, `mpc_dt`, `mpc_max_iter`, `mpc_time_limit`.
+    Mpc,
 }
 
 impl Part {
     /// Every part.
-    pub const ALL: [Part; 13] = [
+    pub const ALL: [Part; 14] = [
         Part::Common,
         Part::SpeedRange,
         Part::LmiSynthesis,
@@ -69,16 +73,18 @@ impl Part {
         Part::LateralDesign,
         Part::LqrChoice,
         Part::ActuatorAware,
+        Part::Mpc,
     ];
 }
 
 impl ControllerKind {
     /// Every controller, in the order of the `controller` parameter.
-    pub const ALL: [ControllerKind; 4] = [
+    pub const ALL: [ControllerKind; 5] = [
         ControllerKind::Integrated,
         ControllerKind::Comparison,
         ControllerKind::Lqr,
         ControllerKind::Stanley,
+        ControllerKind::Mpc,
     ];
 
     /// The `controller` parameter of this kind.
@@ -108,6 +114,14 @@ impl ControllerKind {
             ],
             ControllerKind::Lqr => &[Common, SpeedRange, NominalInertia, Lqr, RbfSmc, LqrChoice],
             ControllerKind::Stanley => &[Common, Stanley, RbfSmc],
+            ControllerKind::Mpc => &[
+                Common,
+                SpeedRange,
+                NominalInertia,
+                SteeringActuator,
+                Mpc,
+                RbfSmc,
+            ],
         }
     }
 }
@@ -137,7 +151,7 @@ impl ControllerParams {
         let aware = match kind {
             ControllerKind::Integrated | ControllerKind::Comparison => self.lateral_design == 2,
             ControllerKind::Lqr => self.lqr_actuator,
-            ControllerKind::Stanley => false,
+            ControllerKind::Stanley | ControllerKind::Mpc => false,
         };
         if aware {
             parts.extend([Part::ActuatorAware, Part::SteeringActuator]);
@@ -201,17 +215,18 @@ mod tests {
                 .map(ControllerKind::index)
                 .collect()
         };
-        assert_eq!(users("v_cruise"), [1, 2, 3, 4]);
-        assert_eq!(users("m_min"), [1, 3, 4], "the τ̂ band of the RBF-SMC");
+        assert_eq!(users("v_cruise"), [1, 2, 3, 4, 5]);
+        assert_eq!(users("m_min"), [1, 3, 4, 5], "the τ̂ band of the RBF-SMC");
         assert_eq!(users("Iz_min"), [1]);
-        assert_eq!(users("Iz_nom"), [2, 3]);
-        assert_eq!(users("vx_max"), [1, 2, 3]);
+        assert_eq!(users("Iz_nom"), [2, 3, 5]);
+        assert_eq!(users("vx_max"), [1, 2, 3, 5]);
         assert_eq!(users("gamma_factor"), [1, 2]);
         assert_eq!(users("smc2_literal"), [2]);
-        assert_eq!(users("sigma_w"), [1, 3, 4]);
+        assert_eq!(users("sigma_w"), [1, 3, 4, 5]);
         assert_eq!(users("lqr_r"), [3]);
         assert_eq!(users("k_soft"), [4]);
-        assert_eq!(users("steer_tau"), Vec::<i32>::new());
+        assert_eq!(users("steer_tau"), [5]);
+        assert_eq!(users("mpc_horizon"), [5]);
         assert!(!Integrated.uses("no_such_parameter"));
         for k in ControllerKind::ALL {
             assert_eq!(ControllerKind::from_index(k.index()), Some(k));

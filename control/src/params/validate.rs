@@ -15,6 +15,19 @@ use super::usage::Part;
 use super::{ControllerParams, ParamError};
 use crate::lmi::SynthesisOptions;
 
+/// The MPC's parameters (controller 5) with their declared ranges (the FMU declares the same
+/// bounds); `mpc_horizon` and `mpc_max_iter` must also be whole numbers.
+pub const MPC_RANGES: [(&str, f64, f64); 8] = [
+    ("mpc_q_ey", 1e-6, 1e9),
+    ("mpc_q_epsi", 0.0, 1e9),
+    ("mpc_r", 1e-6, 1e9),
+    ("mpc_r_rate", 0.0, 1e9),
+    ("mpc_horizon", 1.0, 200.0),
+    ("mpc_dt", 0.005, 0.5),
+    ("mpc_max_iter", 1.0, 1000.0),
+    ("mpc_time_limit", 0.0, 10.0),
+];
+
 /// One rule: a parameter, the value seen and whether it satisfies the requirement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rule {
@@ -65,7 +78,7 @@ impl ControllerParams {
                         "controller",
                         f64::from(p.controller),
                         p.kind().is_some(),
-                        "must be 1, 2, 3 or 4",
+                        "must be 1, 2, 3, 4 or 5",
                     ),
                     rule(
                         "v_cruise",
@@ -308,6 +321,30 @@ impl ControllerParams {
                 in_closed("steer_delay", p.steer_delay, 0.0, 1.0),
                 in_closed("steer_rate_max", p.steer_rate_max, 0.01, 10.0),
             ],
+            Part::Mpc => {
+                let values = [
+                    p.mpc_q_ey,
+                    p.mpc_q_epsi,
+                    p.mpc_r,
+                    p.mpc_r_rate,
+                    p.mpc_horizon,
+                    p.mpc_dt,
+                    p.mpc_max_iter,
+                    p.mpc_time_limit,
+                ];
+                let mut r: Vec<Rule> = MPC_RANGES
+                    .into_iter()
+                    .zip(values)
+                    .map(|((n, lo, hi), v)| in_closed(n, v, lo, hi))
+                    .collect();
+                for (n, v) in [
+                    ("mpc_horizon", p.mpc_horizon),
+                    ("mpc_max_iter", p.mpc_max_iter),
+                ] {
+                    r.push(rule(n, v, v.fract() == 0.0, "must be a whole number"));
+                }
+                r
+            }
         }
     }
 
@@ -319,7 +356,7 @@ impl ControllerParams {
             return Err(ParamError {
                 name: "controller",
                 value: f64::from(self.controller),
-                requirement: "must be 1, 2, 3 or 4".into(),
+                requirement: "must be 1, 2, 3, 4 or 5".into(),
             });
         }
         self.validate_parts(&self.parts())
