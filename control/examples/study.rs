@@ -261,6 +261,11 @@ fn main() {
                 if std::env::var("ONLY").is_ok_and(|s| s != i.to_string()) {
                     continue;
                 }
+                if std::env::var("ONLY").is_ok() {
+                    eprintln!(
+                        "draw {i}: m {m:?} mu {mu:?} tyre_lky {lky:?} steer_tau {tau:?} steer_delay {delay:?}"
+                    );
+                }
                 let r = run(&p, &case);
                 match &r {
                     Ok(x) => println!(

@@ -21,6 +21,7 @@
 pub mod aware;
 pub mod controller;
 pub mod design;
+pub mod eigen;
 pub mod lateral;
 pub mod lmi;
 pub mod longitudinal;

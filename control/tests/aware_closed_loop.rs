@@ -307,3 +307,21 @@ fn actuator_aware_lqr_settles_at_the_corners_of_the_monte_carlo_box() {
         }
     }
 }
+
+/// A told actuator whose verification once never finished: one of the sampled closed loops of
+/// the certificate's grid made nalgebra's unbounded real-Schur iteration run for minutes
+/// (Monte Carlo seed 2, draw 72 of the `study` example). With the eigenvalues capped
+/// (`control::eigen`) the design finishes, and what it accepts is verified.
+#[test]
+fn a_told_actuator_whose_eigenvalues_once_did_not_converge_designs_in_bounded_time() {
+    let p = ControllerParams {
+        steer_tau: 0.08093275439343003,
+        steer_delay: 0.08886158712874209,
+        ..aware()
+    };
+    let r = design::aware_synthesis(&p, control::ControllerKind::Integrated)
+        .expect("the design synthesises and verifies");
+    let v = &r.verification;
+    assert!(v.lmi_max_eig < 0.0 && v.q_min_eig > 0.0, "{v:?}");
+    assert!(v.sampled_max_radius < 1.0, "{v:?}");
+}

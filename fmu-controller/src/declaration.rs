@@ -138,8 +138,8 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Real "steer_delay" => params.steer_delay, "s", [0.0, 1.0], "Dead time of the steering actuator the controller is told about (read by the actuator-aware designs and the MPC, controller 5; default = the plant's)"),
             param!(Real "steer_rate_max" => params.steer_rate_max, "rad/s", [0.01, 10.0], "Road-wheel steering-rate limit the controller is told about (30 deg/s = the plant's)"),
             param!(Integer "lateral_design" => params.lateral_design, [1, 2], "Lateral design of controllers 1 and 2: 1 = the paper's robust LMI state feedback (errata-corrected), 2 = the actuator-aware design (docs/controller.md section 7)"),
-            param!(Real "aware_vx_min" => params.aware_vx_min, "m/s", [0.5, 100.0], "Lower end of the actuator-aware design's speed triangle (lateral_design = 2, lqr_actuator)"),
-            param!(Real "aware_vx_max" => params.aware_vx_max, "m/s", [0.5, 100.0], "Upper end of the actuator-aware design's speed triangle; must exceed aware_vx_min"),
+            param!(Real "aware_vx_min" => params.aware_vx_min, "m/s", [0.5, 79.5], "Lower end of the actuator-aware design's speed triangle (lateral_design = 2, lqr_actuator)"),
+            param!(Real "aware_vx_max" => params.aware_vx_max, "m/s", [1.0, 80.0], "Upper end of the actuator-aware design's speed triangle; must exceed aware_vx_min"),
             param!(Real "aware_gamma_factor" => params.aware_gamma_factor, "1", [1.01, 20.0], "f in gamma = f * gamma* of the actuator-aware synthesis' minimum-gain-energy step (errata 12), before the back-off"),
             param!(Real "aware_tol_ey" => params.aware_tol_ey, "m", [1.0e-4, 10.0], "Lateral-error tolerance of the actuator-aware design's performance output (Bryson's rule)"),
             param!(Real "aware_tol_epsi" => params.aware_tol_epsi, "rad", [1.0e-5, 1.0], "Heading-error tolerance of the actuator-aware design (Bryson's rule; 0.5 deg)"),
@@ -165,26 +165,6 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
         ],
     ),
 ];
-
-/// Real outputs declared after all parameters (added after the parameter table; the value
-/// references before them stay): name, unit, description.
-pub const LATE_OUTPUTS: &[(&str, &str, &str)] = &[
-    (
-        "mpc_fallbacks",
-        "1",
-        "MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4",
-    ),
-    (
-        "mpc_iterations",
-        "1",
-        "MPC (controller 5): interior-point iterations of this sample's QP; 0 for controllers 1-4",
-    ),
-];
-
-/// Value reference of the i-th of [`LATE_OUTPUTS`] (after the last parameter).
-pub fn late_output_vr(i: usize) -> u32 {
-    PARAMETERS[1].first_vr() + (PARAMETERS[1].params().len() + i) as u32
-}
 
 /// Every parameter with its value reference, in declaration order of the blocks.
 pub fn parameters() -> impl Iterator<Item = (u32, &'static Param<ControllerSetup>)> {
@@ -319,12 +299,12 @@ pub fn declare(v: CtrlVar) -> Variable {
         GammaStar => Variable::calculated(
             "gamma_star",
             "1",
-            "Optimal H-infinity level gamma* of the LMI synthesis (0 for controllers 3, 4)",
+            "Optimal H-infinity level gamma* of the LMI synthesis, the paper's (lateral_design = 1) or the actuator-aware one (lateral_design = 2) (0 for controllers 3-5)",
         ),
         Gamma => Variable::calculated(
             "gamma",
             "1",
-            "H-infinity level gamma = gamma_factor * gamma* certified by the gains",
+            "H-infinity level certified by the gains: gamma_factor * gamma* (lateral_design = 1) or aware_gamma_factor * aware_backoff * gamma* (lateral_design = 2)",
         ),
         SynthesisTime => Variable::calculated(
             "synthesis_time",
@@ -339,12 +319,12 @@ pub fn declare(v: CtrlVar) -> Variable {
         LmiMaxEig => Variable::calculated(
             "lmi_max_eig",
             "1",
-            "Largest eigenvalue over all rebuilt LMIs (a posteriori check, must be < 0)",
+            "Largest eigenvalue over all rebuilt LMIs (a posteriori check, must be < 0; scaled units with lateral_design = 2)",
         ),
         ClosedLoopMaxRe => Variable::calculated(
             "closed_loop_max_re",
             "1/s",
-            "Largest closed-loop eigenvalue real part over the frozen parameter grid (must be < 0)",
+            "Largest closed-loop eigenvalue real part over the frozen parameter grid (must be < 0; lateral_design = 1: the sampled check of lateral_design = 2 is aware_sampled_max_radius)",
         ),
         _ => {
             let k = (v.vr() - K1Ey.vr()) as usize;
@@ -359,7 +339,7 @@ pub fn declare(v: CtrlVar) -> Variable {
                 &format!("K{}_{}", vertex + 1, STATES[state]),
                 "1",
                 &format!(
-                    "Vertex gain K{} {vtx} on {} (eq. 36; delta_fb = sum h_i K_i x)",
+                    "Vertex gain K{} {vtx} on {} (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)",
                     vertex + 1,
                     STATES[state]
                 ),
@@ -378,16 +358,7 @@ pub fn variables() -> Vec<Variable> {
             var
         })
         .chain(PARAMETERS[1].variables(&ControllerSetup::default()))
-        .chain(
-            LATE_OUTPUTS
-                .iter()
-                .enumerate()
-                .map(|(i, (name, unit, description))| {
-                    let mut var = Variable::output(name, unit, description);
-                    var.value_reference = late_output_vr(i);
-                    var
-                }),
-        )
+        .chain(crate::late::variables())
         .collect()
 }
 

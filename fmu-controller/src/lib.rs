@@ -6,6 +6,7 @@
 //! `fmi2ExitInitializationMode` from the FMU's parameters.
 
 pub mod declaration;
+pub mod late;
 pub mod model;
 
 pub use model::ControllerModel;

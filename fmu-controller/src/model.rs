@@ -19,9 +19,12 @@
 //!   bit-identically.
 
 use crate::declaration::{
-    ControllerSetup, CtrlVar, DEFAULT_STEP_SIZE, PARAMETERS, late_output_vr, model_info, parameters,
+    ControllerSetup, CtrlVar, DEFAULT_STEP_SIZE, PARAMETERS, model_info, parameters,
 };
-use control::design;
+use crate::late::{AWARE_STATES, LateVar, aware_gain_vr, late_vr};
+use control::aware::design_model::SpeedTriangle;
+use control::aware::synthesis::AwareGains;
+use control::design::{self, AwareReport};
 use control::lateral::LateralLaw;
 use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::lmi::SynthesisResult;
@@ -34,6 +37,15 @@ use fmi2::{CoSimModel, Context, ModelError, Status, Value, Values};
 /// PathController's model state.
 pub struct ControllerModel {
     ctrl: Option<PathController>,
+    /// Warnings of the actuator-aware law already logged (each once per initialization).
+    warned: Warned,
+}
+
+/// The once-only warnings of the actuator-aware law.
+#[derive(Debug, Default, Clone, Copy)]
+struct Warned {
+    outside_box: bool,
+    sample_time: bool,
 }
 
 /// The parameters from the FMU's values: every entry of [`PARAMETERS`] writes its field (value
@@ -156,8 +168,107 @@ fn write_mpc(v: &mut Values, ctrl: &PathController, ctx: &Context<'_>) {
         }
         _ => (0.0, 0.0),
     };
-    v.set_real(late_output_vr(0), fallbacks);
-    v.set_real(late_output_vr(1), iterations);
+    v.set_real(late_vr(LateVar::MpcFallbacks), fallbacks);
+    v.set_real(late_vr(LateVar::MpcIterations), iterations);
+}
+
+/// The actuator-aware synthesis' results as calculated parameters (docs/controller.md §7).
+fn write_aware_synthesis(v: &mut Values, r: &AwareReport, p: &ControllerParams) {
+    use CtrlVar::*;
+    let (s, ver) = (&r.solution, &r.verification);
+    v.set_real(GammaStar, s.gamma_star);
+    v.set_real(Gamma, s.gamma);
+    v.set_real(SynthesisTime, s.solve_time_s);
+    v.set_real(SynthesisIterations, f64::from(s.iterations));
+    v.set_real(LmiMaxEig, ver.lmi_max_eig);
+    v.set_real(
+        late_vr(LateVar::AwareBackoff),
+        s.gamma / (p.aware_gamma_factor * s.gamma_star),
+    );
+    v.set_real(late_vr(LateVar::AwareQMinEig), ver.q_min_eig);
+    v.set_real(
+        late_vr(LateVar::AwareSampledMaxRadius),
+        ver.sampled_max_radius,
+    );
+    let (tau, delay) = ver
+        .actuator_box
+        .as_ref()
+        .map_or(([p.steer_tau; 2], [p.steer_delay; 2]), |b| (b.tau, b.delay));
+    v.set_real(late_vr(LateVar::AwareCertTauMin), tau[0]);
+    v.set_real(late_vr(LateVar::AwareCertTauMax), tau[1]);
+    v.set_real(late_vr(LateVar::AwareCertDelayMin), delay[0]);
+    v.set_real(late_vr(LateVar::AwareCertDelayMax), delay[1]);
+    let coverage = if ver.actuator_box.is_some() {
+        ver.coverage_radius
+    } else {
+        ver.sampled_max_radius
+    };
+    v.set_real(late_vr(LateVar::AwareCoverageRadius), coverage);
+    for (i, k) in s.gains.k.iter().enumerate() {
+        for (j, x) in k.iter().enumerate() {
+            v.set_real(aware_gain_vr(i, j), *x);
+        }
+    }
+}
+
+/// The actuator-aware gains stored in the calculated parameters (the FMU state restore).
+fn aware_gains_from(v: &Values, p: &ControllerParams) -> AwareGains {
+    let mut k = [[0.0; AWARE_STATES.len()]; 3];
+    for (i, row) in k.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = v.real(aware_gain_vr(i, j));
+        }
+    }
+    AwareGains {
+        speeds: SpeedTriangle {
+            vx_min: p.aware_vx_min,
+            vx_max: p.aware_vx_max,
+        },
+        k,
+    }
+}
+
+/// The actuator-aware law's outputs of this sample (0 / false for the other laws) and its
+/// once-only warnings: a stiffness estimate outside the certified box, a communication step
+/// other than the certified sample time.
+fn write_aware(
+    v: &mut Values,
+    c: &Command,
+    p: &ControllerParams,
+    warned: &mut Warned,
+    ctx: &Context<'_>,
+) {
+    let d = c.aware.unwrap_or_default();
+    let th = d.theta;
+    v.set_real(late_vr(LateVar::AwareIntEy), d.int_ey);
+    v.set_real(late_vr(LateVar::CfHat), th[0] * p.m_nom);
+    v.set_real(late_vr(LateVar::CrHat), th[1] * p.m_nom);
+    v.set_real(late_vr(LateVar::CfHatYaw), th[2] * p.iz_nom);
+    v.set_real(late_vr(LateVar::CrHatYaw), th[3] * p.iz_nom);
+    v.set_real(
+        late_vr(LateVar::KUsHat),
+        if c.aware.is_some() { d.k_us } else { 0.0 },
+    );
+    v.set_boolean(late_vr(LateVar::StiffnessOutsideBox), d.outside_box);
+    v.set_boolean(late_vr(LateVar::SampleTimeMismatch), d.dt_mismatch);
+    if d.outside_box && !warned.outside_box {
+        warned.outside_box = true;
+        ctx.logger.warning(&format!(
+            "PathController: at s = {:.1} m the cornering-stiffness estimate (Cf = {:.0}, Cr = {:.0} N/rad with m_nom; Cf = {:.0}, Cr = {:.0} N/rad with Iz_nom) left the box the feedback is certified for (C_unc, m and Iz ranges): the plant looks outside the certificate",
+            c.s,
+            th[0] * p.m_nom,
+            th[1] * p.m_nom,
+            th[2] * p.iz_nom,
+            th[3] * p.iz_nom
+        ));
+    }
+    if d.dt_mismatch && !warned.sample_time {
+        warned.sample_time = true;
+        ctx.logger.warning(&format!(
+            "PathController: the communication step differs from sample_time = {} s, the step the actuator-aware design is certified for; the controller's actuator copies follow the actual step, the certificate does not",
+            p.sample_time
+        ));
+    }
 }
 
 fn write_synthesis(v: &mut Values, r: &SynthesisResult) {
@@ -223,6 +334,30 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
         );
         write_synthesis(values, r);
     }
+    if let Some(r) = &d.aware {
+        let (s, ver) = (&r.solution, &r.verification);
+        ctx.logger.log(
+            Status::Ok,
+            "logSynthesis",
+            &format!(
+                "actuator-aware synthesis (controller {}): {} iterations, {:.1} ms; gamma* = {:.6}, gamma = {:.6} (back-off {:.4}); max LMI eigenvalue {:.3e}, min eig Q {:.3e}, sampled closed loop max radius {:.6} over {} grid points (worst {}); actuator box {:?}; K = {:?}",
+                p.controller,
+                s.iterations,
+                1e3 * s.solve_time_s,
+                s.gamma_star,
+                s.gamma,
+                s.gamma / (p.aware_gamma_factor * s.gamma_star),
+                ver.lmi_max_eig,
+                ver.q_min_eig,
+                ver.sampled_max_radius,
+                ver.grid_points,
+                ver.sampled_worst,
+                ver.actuator_box,
+                s.gains.k
+            ),
+        );
+        write_aware_synthesis(values, r, &p);
+    }
     Ok(d.controller)
 }
 
@@ -232,7 +367,10 @@ impl CoSimModel for ControllerModel {
     }
 
     fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
-        Ok(ControllerModel { ctrl: None })
+        Ok(ControllerModel {
+            ctrl: None,
+            warned: Warned::default(),
+        })
     }
 
     fn exit_initialization(
@@ -245,8 +383,16 @@ impl CoSimModel for ControllerModel {
         // preview on a copy; the controller's state is untouched), so that masters reading the
         // outputs before the first doStep see a meaningful command.
         let h = DEFAULT_STEP_SIZE;
+        self.warned = Warned::default();
         if let Ok(c) = ctrl.clone().step(&measurement(values), h) {
             write_command(values, &c);
+            // The preview warns of nothing (its step is the default one, not the master's).
+            let mut silent = Warned {
+                outside_box: true,
+                sample_time: true,
+            };
+            write_aware(values, &c, ctrl.params(), &mut silent, ctx);
+            values.set_boolean(late_vr(LateVar::SampleTimeMismatch), false);
         }
         self.ctrl = Some(ctrl);
         Ok(())
@@ -274,6 +420,8 @@ impl CoSimModel for ControllerModel {
             .map_err(|e| ModelError::discard(e.to_string()))?;
         write_command(values, &c);
         write_mpc(values, ctrl, ctx);
+        let p = *ctrl.params();
+        write_aware(values, &c, &p, &mut self.warned, ctx);
         Ok(())
     }
 
@@ -304,8 +452,17 @@ impl CoSimModel for ControllerModel {
         let p = setup.params;
         p.kind().ok_or("invalid controller in the state")?;
         let path = load_path(&setup.path, ctx)?;
-        let mut ctrl =
-            design::from_gains(p, path, gains_from(values, &p)).map_err(|e| e.to_string())?;
+        let aware = p.lateral_design == 2
+            && matches!(
+                p.kind(),
+                Some(control::ControllerKind::Integrated | control::ControllerKind::Comparison)
+            );
+        let mut ctrl = if aware {
+            design::from_aware_gains(p, path, aware_gains_from(values, &p))
+        } else {
+            design::from_gains(p, path, gains_from(values, &p))
+        }
+        .map_err(|e| e.to_string())?;
         ctrl.restore(&xs).map_err(|e| e.to_string())?;
         self.ctrl = Some(ctrl);
         Ok(())

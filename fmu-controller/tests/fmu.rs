@@ -41,9 +41,16 @@ fn golden_model_description() {
     );
 }
 
+/// An instance with the paper's design (`lateral_design = 1`, the default before version 0.2).
+fn paper_ctrl() -> Ctrl {
+    let c = ctrl();
+    assert_eq!(c.set_integer("lateral_design", 1), 0);
+    c
+}
+
 #[test]
 fn synthesis_results_are_exposed_and_the_loop_steers_back() {
-    let c = ctrl();
+    let c = paper_ctrl();
     feed(&c, 0.0, 0.0);
     assert_eq!(c.try_init(), fmi2Status_fmi2OK);
     let (gs, g) = (c.real("gamma_star"), c.real("gamma"));
@@ -70,16 +77,106 @@ fn synthesis_results_are_exposed_and_the_loop_steers_back() {
         c.real("delta_fb")
     );
     assert!((c.real("vx_ref") - 25.0).abs() < 1e-9);
+    assert_eq!(
+        c.real("aware_K1_ey"),
+        0.0,
+        "no actuator-aware gains with design 1"
+    );
+}
+
+/// The default design (`lateral_design = 2`) reports its certificate: γ and the back-off rung,
+/// the a-posteriori checks, the actuator box the sampled loop was verified for (containing the
+/// told actuator), the vertex gains, and the stiffness in use.
+#[test]
+fn the_actuator_aware_certificate_is_exposed_and_the_loop_steers_back() {
+    let c = ctrl();
+    feed(&c, 0.0, 0.0);
+    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+    let (gs, g, backoff) = (
+        c.real("gamma_star"),
+        c.real("gamma"),
+        c.real("aware_backoff"),
+    );
+    assert!(gs > 0.0 && gs.is_finite(), "gamma* {gs}");
+    // The told actuator is the nominal one: the first rung (aware_gamma_factor 1.5) is accepted.
+    assert!((backoff - 1.0).abs() < 1e-9, "back-off {backoff}");
+    assert!((g / gs - 1.5).abs() < 1e-9, "gamma {g} vs gamma* {gs}");
+    assert!(c.real("synthesis_time") > 0.0 && c.real("synthesis_iterations") > 0.0);
+    assert!(c.real("lmi_max_eig") < 0.0 && c.real("aware_q_min_eig") > 0.0);
+    assert!(c.real("aware_sampled_max_radius") < 1.0);
+    assert!(c.real("aware_coverage_radius") < 1.0);
+    let (t0, t1) = (c.real("aware_cert_tau_min"), c.real("aware_cert_tau_max"));
+    let (d0, d1) = (
+        c.real("aware_cert_delay_min"),
+        c.real("aware_cert_delay_max"),
+    );
+    assert!(t0 <= 0.1 && 0.1 <= t1 && t0 < t1, "tau box [{t0}, {t1}]");
+    assert!(
+        d0 <= 0.05 && 0.05 <= d1 && d0 < d1,
+        "delay box [{d0}, {d1}]"
+    );
+    assert!(c.real("aware_K1_ey") < 0.0 && c.real("aware_K3_ey") < 0.0);
+    assert_eq!(c.real("K1_ey"), 0.0, "no paper gains with design 2");
+    // Before any excitation the stiffness in use is the nominal one.
+    assert!(
+        (c.real("Cf_hat") - 160000.0).abs() < 1e-6,
+        "{}",
+        c.real("Cf_hat")
+    );
+    assert!(
+        (c.real("Cr_hat") - 103500.0).abs() < 1e-6,
+        "{}",
+        c.real("Cr_hat")
+    );
+    assert!(
+        c.real("K_us_hat") > 0.0,
+        "understeer with the nominal stiffness"
+    );
+    feed(&c, 0.0, 0.5);
+    assert_eq!(c.step(0.0, 0.01), 0);
+    assert!(c.real("delta_fb") < 0.0 && c.real("delta_cmd") < 0.0);
+    assert!(
+        c.real("aware_int_ey") == 0.0,
+        "|e_y| = 0.5 m is outside the integral band"
+    );
+}
+
+/// A communication step other than the certified `sample_time` is reported (output and one
+/// warning), not silently accepted.
+#[test]
+fn a_step_other_than_the_certified_sample_time_is_reported_once() {
+    let c = Ctrl::with("ctrl", true, None);
+    feed(&c, 0.0, 0.0);
+    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+    let vr = fmu_controller::declaration::model_info()
+        .variables
+        .iter()
+        .find(|v| v.name == "sample_time_mismatch")
+        .map(|v| v.value_reference)
+        .unwrap();
+    assert_eq!(c.get_booleans(&[vr]).1, [0]);
+    for i in 0..3 {
+        feed(&c, 0.02 * i as f64, 0.0);
+        assert_eq!(c.step(0.02 * i as f64, 0.02), 0);
+    }
+    assert_eq!(c.get_booleans(&[vr]).1, [1]);
+    let logs = c.logs();
+    let n = logs
+        .iter()
+        .filter(|r| r.level == Level::Warn && r.message.contains("certified for"))
+        .count();
+    assert_eq!(n, 1, "{logs:?}");
 }
 
 #[test]
 fn paper_theorem1_is_reported_infeasible() {
-    let c = ctrl();
+    let c = paper_ctrl();
     feed(&c, 0.0, 0.0);
     assert_eq!(c.set_integer("formulation", 2), 0);
     assert_eq!(c.try_init(), fmi2Status_fmi2Error);
     // The instance is in the error state; reset makes it usable again with the default formulation.
     assert_eq!(c.reset(), 0);
+    assert_eq!(c.set_integer("lateral_design", 1), 0);
     feed(&c, 0.0, 0.0);
     assert_eq!(c.try_init(), fmi2Status_fmi2OK);
 }
@@ -98,9 +195,18 @@ fn inconsistent_parameters_fail_exit_initialization() {
     assert_eq!(d.real("mu_est"), 0.75);
 }
 
+/// Both designs: the restore rebuilds the controller from the stored gains (the paper's K_i or
+/// the actuator-aware aware_K_i), no new synthesis.
 #[test]
 fn fmu_state_restores_into_another_instance_bit_exactly() {
+    for design in [1, 2] {
+        restores_bit_exactly(design);
+    }
+}
+
+fn restores_bit_exactly(design: i32) {
     let a = ctrl();
+    assert_eq!(a.set_integer("lateral_design", design), 0);
     feed(&a, 0.0, 0.3);
     assert_eq!(a.try_init(), 0);
     let h = 0.01;
@@ -114,6 +220,7 @@ fn fmu_state_restores_into_another_instance_bit_exactly() {
     let bytes = a.serialize(st);
     a.free_state(st);
     let b = ctrl();
+    assert_eq!(b.set_integer("lateral_design", design), 0);
     let (s, st2) = b.deserialize(&bytes);
     assert_eq!(s, 0);
     assert_eq!(b.set_state(st2), 0);
@@ -125,7 +232,11 @@ fn fmu_state_restores_into_another_instance_bit_exactly() {
         assert_eq!(a.step(t, h), 0);
         assert_eq!(b.step(t, h), 0);
         for n in ["delta_cmd", "Fx_cmd", "m_hat", "w5_hat", "S", "s"] {
-            assert_eq!(a.real(n).to_bits(), b.real(n).to_bits(), "{n} at step {i}");
+            assert_eq!(
+                a.real(n).to_bits(),
+                b.real(n).to_bits(),
+                "design {design}: {n} at step {i}"
+            );
         }
     }
 }

@@ -3,6 +3,8 @@
 //! a parameter the selected controller does not read is neither checked nor silently taken: it
 //! is reported at initialization (issue 14 item 3, issue 15 item 2).
 
+use control::aware::design_model::SpeedTriangle;
+use control::aware::synthesis::AwareGains;
 use control::design;
 use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::{Measurement, Path};
@@ -182,10 +184,11 @@ fn values_outside_the_declared_range_are_refused_at_initialization_too() {
 /// The rules across parameters: walking one of a pair to a bound moves its partner to the bound
 /// of its own range that keeps the pair consistent (`m_min <= m_max`, `Iz_min <= Iz_max`,
 /// `vx_min < vx_max`).
-const PAIRS: [(&str, &str); 3] = [
+const PAIRS: [(&str, &str); 4] = [
     ("m_min", "m_max"),
     ("Iz_min", "Iz_max"),
     ("vx_min", "vx_max"),
+    ("aware_vx_min", "aware_vx_max"),
 ];
 
 /// The parameter values of a walk step: `name = value` and the partner moved if needed.
@@ -338,8 +341,19 @@ fn every_declared_bound_initialises_with_the_controllers_that_read_it() {
                     },
                     k: [[-0.05, -0.6, -0.01, -0.05]; 4],
                 };
-                let mut ctrl = design::from_gains(p, path.clone(), gains)
-                    .unwrap_or_else(|e| panic!("{what}: {e}"));
+                let aware = AwareGains {
+                    speeds: SpeedTriangle {
+                        vx_min: p.aware_vx_min,
+                        vx_max: p.aware_vx_max,
+                    },
+                    k: [[0.05, -0.3, -0.6, -0.01, -0.05, 0.1, 0.1]; 3],
+                };
+                let built = if p.lateral_design == 2 {
+                    design::from_aware_gains(p, path.clone(), aware)
+                } else {
+                    design::from_gains(p, path.clone(), gains)
+                };
+                let mut ctrl = built.unwrap_or_else(|e| panic!("{what}: {e}"));
                 let m = Measurement {
                     x: 0.0,
                     y: 0.2,
@@ -405,7 +419,7 @@ fn parameters_the_controller_does_not_read_are_reported_not_refused() {
         "parameter `vx_max` = 35 has no effect",
         "parameter `lqr_q_ey` = 5 has no effect with controller = 4: only controller 3 reads it",
         "parameter `formulation` = 2 has no effect with controller = 4: only controllers 1, 2 read it",
-        "parameter `steer_tau` = 0.2 has no effect with controller = 4: only controller 5 reads it",
+        "parameter `steer_tau` = 0.2 has no effect with controller = 4: only controllers 1, 2, 3, 5 read it",
     ];
     for e in expect {
         assert!(w.iter().any(|m| m.contains(e)), "{e} not in {w:?}");

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{dd3e7b9c-517c-879f-dd97-7a491bf85a0f}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{1e97578c-50db-ca05-32a2-bcf9a1c67ba4}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -38,6 +38,12 @@
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad.s2/m">
+      <BaseUnit m="-1" s="2" rad="1"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -164,11 +170,11 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="gamma_star" valueReference="28" description="Optimal H-infinity level gamma* of the LMI synthesis (0 for controllers 3, 4)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="gamma_star" valueReference="28" description="Optimal H-infinity level gamma* of the LMI synthesis, the paper&apos;s (lateral_design = 1) or the actuator-aware one (lateral_design = 2) (0 for controllers 3-5)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="gamma" valueReference="29" description="H-infinity level gamma = gamma_factor * gamma* certified by the gains" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="gamma" valueReference="29" description="H-infinity level certified by the gains: gamma_factor * gamma* (lateral_design = 1) or aware_gamma_factor * aware_backoff * gamma* (lateral_design = 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 31 -->
@@ -180,75 +186,75 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="lmi_max_eig" valueReference="32" description="Largest eigenvalue over all rebuilt LMIs (a posteriori check, must be &lt; 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="lmi_max_eig" valueReference="32" description="Largest eigenvalue over all rebuilt LMIs (a posteriori check, must be &lt; 0; scaled units with lateral_design = 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="closed_loop_max_re" valueReference="33" description="Largest closed-loop eigenvalue real part over the frozen parameter grid (must be &lt; 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="closed_loop_max_re" valueReference="33" description="Largest closed-loop eigenvalue real part over the frozen parameter grid (must be &lt; 0; lateral_design = 1: the sampled check of lateral_design = 2 is aware_sampled_max_radius)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="K1_ey" valueReference="34" description="Vertex gain K1 (vx_min, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K1_ey" valueReference="34" description="Vertex gain K1 (vx_min, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="K1_epsi" valueReference="35" description="Vertex gain K1 (vx_min, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K1_epsi" valueReference="35" description="Vertex gain K1 (vx_min, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="K1_vy" valueReference="36" description="Vertex gain K1 (vx_min, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K1_vy" valueReference="36" description="Vertex gain K1 (vx_min, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="K1_r" valueReference="37" description="Vertex gain K1 (vx_min, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K1_r" valueReference="37" description="Vertex gain K1 (vx_min, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="K2_ey" valueReference="38" description="Vertex gain K2 (vx_min, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K2_ey" valueReference="38" description="Vertex gain K2 (vx_min, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="K2_epsi" valueReference="39" description="Vertex gain K2 (vx_min, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K2_epsi" valueReference="39" description="Vertex gain K2 (vx_min, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="K2_vy" valueReference="40" description="Vertex gain K2 (vx_min, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K2_vy" valueReference="40" description="Vertex gain K2 (vx_min, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="K2_r" valueReference="41" description="Vertex gain K2 (vx_min, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K2_r" valueReference="41" description="Vertex gain K2 (vx_min, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="K3_ey" valueReference="42" description="Vertex gain K3 (vx_max, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K3_ey" valueReference="42" description="Vertex gain K3 (vx_max, 1/vx_min) on ey (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="K3_epsi" valueReference="43" description="Vertex gain K3 (vx_max, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K3_epsi" valueReference="43" description="Vertex gain K3 (vx_max, 1/vx_min) on epsi (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="K3_vy" valueReference="44" description="Vertex gain K3 (vx_max, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K3_vy" valueReference="44" description="Vertex gain K3 (vx_max, 1/vx_min) on vy (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="K3_r" valueReference="45" description="Vertex gain K3 (vx_max, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K3_r" valueReference="45" description="Vertex gain K3 (vx_max, 1/vx_min) on r (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="K4_ey" valueReference="46" description="Vertex gain K4 (vx_max, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K4_ey" valueReference="46" description="Vertex gain K4 (vx_max, 1/vx_max) on ey (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="K4_epsi" valueReference="47" description="Vertex gain K4 (vx_max, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K4_epsi" valueReference="47" description="Vertex gain K4 (vx_max, 1/vx_max) on epsi (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="K4_vy" valueReference="48" description="Vertex gain K4 (vx_max, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K4_vy" valueReference="48" description="Vertex gain K4 (vx_max, 1/vx_max) on vy (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="K4_r" valueReference="49" description="Vertex gain K4 (vx_max, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="K4_r" valueReference="49" description="Vertex gain K4 (vx_max, 1/vx_max) on r (eq. 36; delta_fb = sum h_i K_i x; lateral_design = 1, see aware_K* for 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -461,15 +467,15 @@
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="lateral_design" valueReference="102" description="Lateral design of controllers 1 and 2: 1 = the paper&apos;s robust LMI state feedback (errata-corrected), 2 = the actuator-aware design (docs/controller.md section 7)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="aware_vx_min" valueReference="103" description="Lower end of the actuator-aware design&apos;s speed triangle (lateral_design = 2, lqr_actuator)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="100" start="8"/>
+      <Real unit="m/s" min="0.5" max="79.5" start="8"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="aware_vx_max" valueReference="104" description="Upper end of the actuator-aware design&apos;s speed triangle; must exceed aware_vx_min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.5" max="100" start="30"/>
+      <Real unit="m/s" min="1" max="80" start="30"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="aware_gamma_factor" valueReference="105" description="f in gamma = f * gamma* of the actuator-aware synthesis&apos; minimum-gain-energy step (errata 12), before the back-off" causality="parameter" variability="fixed" initial="exact">
@@ -517,7 +523,7 @@
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="lqr_actuator" valueReference="116" description="Controller 3 is the LQR on the actuator-augmented error model with steady-state-compensated errors (false: the plain LQR)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="sample_time" valueReference="117" description="Sample time the actuator-aware design is certified for (the communication step)" causality="parameter" variability="fixed" initial="exact">
@@ -563,6 +569,154 @@
     <ScalarVariable name="mpc_iterations" valueReference="127" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="aware_backoff" valueReference="128" description="Rung of the back-off ladder the verification accepted: gamma = aware_gamma_factor * aware_backoff * gamma* (1 = the first rung) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="aware_q_min_eig" valueReference="129" description="Smallest eigenvalue of the common Lyapunov matrix Q in scaled units (a posteriori check, must be &gt; 0) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="aware_sampled_max_radius" valueReference="130" description="Largest spectral radius of the exact sampled closed loop with the told actuator over the frozen parameter grid (must be &lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="aware_cert_tau_min" valueReference="131" description="Smallest steering lag of the actuator box the sampled closed loop was verified for (the told steer_tau lies inside) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="aware_cert_tau_max" valueReference="132" description="Largest steering lag of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="aware_cert_delay_min" valueReference="133" description="Smallest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="aware_cert_delay_max" valueReference="134" description="Largest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="aware_coverage_radius" valueReference="135" description="Largest spectral radius of the sampled closed loop inside the verified actuator box (&lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="aware_int_ey" valueReference="136" description="Integral of e_y of the actuator-aware law (frozen while the command saturates or |e_y| &gt; 2 aware_tol_ey); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="Cf_hat" valueReference="137" description="Front axle cornering stiffness the actuator-aware feedforward uses: the online estimate of C_f/m (lateral equation) times m_nom, or Cf0 with adapt_stiffness = false; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="Cr_hat" valueReference="138" description="Rear axle cornering stiffness in use, C_r/m (lateral equation) times m_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="Cf_hat_yaw" valueReference="139" description="Front axle cornering stiffness in use from the yaw equation, C_f/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="Cr_hat_yaw" valueReference="140" description="Rear axle cornering stiffness in use from the yaw equation, C_r/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="K_us_hat" valueReference="141" description="Understeer gradient of the stiffness in use (errata 1); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad.s2/m"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="stiffness_outside_box" valueReference="142" description="The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="sample_time_mismatch" valueReference="143" description="The communication step differs from sample_time, the step the actuator-aware design is certified for (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="aware_K1_int_ey" valueReference="144" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="aware_K1_ey" valueReference="145" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="aware_K1_epsi" valueReference="146" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="aware_K1_vy" valueReference="147" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="aware_K1_r" valueReference="148" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="aware_K1_p" valueReference="149" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="aware_K1_delta" valueReference="150" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="aware_K2_int_ey" valueReference="151" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="aware_K2_ey" valueReference="152" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="aware_K2_epsi" valueReference="153" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="aware_K2_vy" valueReference="154" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="aware_K2_r" valueReference="155" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="aware_K2_p" valueReference="156" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="aware_K2_delta" valueReference="157" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="aware_K3_int_ey" valueReference="158" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="aware_K3_ey" valueReference="159" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="aware_K3_epsi" valueReference="160" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="aware_K3_vy" valueReference="161" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="aware_K3_r" valueReference="162" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="aware_K3_p" valueReference="163" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="aware_K3_delta" valueReference="164" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -586,6 +740,14 @@
       <Unknown index="24"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -630,6 +792,43 @@
       <Unknown index="50"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

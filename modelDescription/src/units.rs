@@ -40,6 +40,7 @@ pub const UNITS: &[(&str, BaseUnit)] = &[
     ("1/s", bu(0, 0, -1, 0)),
     ("s2/m", bu(0, -1, 2, 0)),
     ("rad.s2/m", bu(0, -1, 2, 1)),
+    ("m.s", bu(0, 1, 1, 0)),
 ];
 
 /// Base units of a unit name, if it is in [`UNITS`].

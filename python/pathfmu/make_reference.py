@@ -6,7 +6,8 @@ the script prints the checks below and writes review plots to ``results/referenc
 - plant step steer, model 1 and 2 (see :mod:`pathfmu.reference`): prints the steady yaw rate
   against the single-track prediction r = vx·δ/(L + K·vx²) (paper eq. 6) using the plant's own
   m, lf, lr, Cf, Cr and the speed at the end of the run;
-- closed-loop scenarios dlc and ramp with controllers 1 and 2: prints the metrics.
+- closed-loop scenarios dlc and ramp with controllers 1 and 2, the default design and the
+  paper's (:mod:`pathfmu.designs`): prints the metrics.
 
 Usage: ``.venv/bin/python -m pathfmu.make_reference [--plant] [--scenarios]`` (default both;
 ``scripts/make_reference.py`` is a thin wrapper kept for one release).
@@ -24,6 +25,7 @@ from fmpy.util import write_csv
 from pathfmu import fmu as pf
 from pathfmu import paths
 from pathfmu import reference as ref
+from pathfmu.designs import with_design
 from pathfmu.run import run_scenario
 from pathfmu.scenario import resolve_scenario
 
@@ -72,15 +74,15 @@ def make_plant(plant_fmu: Path) -> None:
 
 
 def make_scenarios() -> None:
-    """Closed-loop references for dlc and ramp, controllers 1 and 2."""
-    for name, controller in ref.REFERENCE_SCENARIOS:
-        scenario = resolve_scenario(name).with_overrides(controller=controller)
+    """Closed-loop references for dlc and ramp, controllers 1 and 2, both designs."""
+    for name, controller, design in ref.REFERENCE_SCENARIOS:
+        scenario = with_design(resolve_scenario(name), design).with_overrides(controller=controller)
         record = run_scenario(scenario, stop_on_error=True)
         data = ref.resample(record.result.data, ref.SCENARIO_COLUMNS, ref.SCENARIO_SAMPLE)
-        out = ref.scenario_reference_path(name, controller)
+        out = ref.scenario_reference_path(name, controller, design)
         write_csv(str(out), data)
         m = record.metrics
-        print(f"{name} ctrl{controller}: wrote {out} ({len(data)} rows); RMS e_v {m.rms_ev:.4f} "
+        print(f"{name} ctrl{controller} ({design}): wrote {out} ({len(data)} rows); RMS e_v {m.rms_ev:.4f} "
               f"e_y {m.rms_ey:.4f} e_psi {m.rms_epsi:.5f}; max|e_y| {m.max_ey:.3f} util {m.max_util:.3f} "
               f"corridor {'PASS' if m.corridor_pass else 'FAIL'}")
 

@@ -1,9 +1,12 @@
 """Reproduce the paper's Sect. 4 comparison end to end from the packaged FMUs.
 
 Runs the ``dlc`` and ``ramp`` scenarios with every controller the PathController.fmu offers
-(1 and 2, plus 3 and 4 when its XML declares them), writes each run's CSV and JSON to the results
-directory, reruns controllers 1 and 2 for a few single-change variants (:data:`SENSITIVITY`,
-``results/sensitivity/``), writes ``report.md`` with the figures, and prints the comparison table.
+(1 and 2, plus 3 and 4 when its XML declares them) **with the paper's design**
+(:data:`pathfmu.designs.PAPER`: the rows of the reproduction do not move when the FMU's default
+does), writes each run's CSV and JSON to the results directory, reruns controllers 1 and 2 for a
+few single-change variants (:data:`SENSITIVITY`, ``results/sensitivity/``), runs the FMU's
+default design beside them (:func:`run_default`, ``results/default_design/``), writes
+``report.md`` with the figures, and prints the comparison tables.
 
 Command line: ``pathfmu main [--results DIR] [--scenarios dlc ramp]`` (:mod:`pathfmu.commands.main`).
 Build the FMUs first (``cargo xtask fmu``).
@@ -18,6 +21,7 @@ from typing import Sequence
 
 from pathfmu import fmu as pf
 from pathfmu import report
+from pathfmu.designs import with_design
 from pathfmu.progress import progress_bar
 from pathfmu.run import RunRecord, apply_sets, run_scenario, write_outputs
 from pathfmu.scenario import resolve_scenario
@@ -48,7 +52,7 @@ def run_sensitivity(results: Path, scenarios: Sequence[str], progress: str = "au
         out.mkdir(parents=True, exist_ok=True)
         (out / "variant.json").write_text(json.dumps({"key": key, "description": description, "set": list(sets)}) + "\n")
         for name in scenarios:
-            base = apply_sets(resolve_scenario(name), sets)
+            base = apply_sets(with_design(resolve_scenario(name), "paper"), sets)
             for c in controllers:
                 sc = base.with_overrides(controller=c)
                 bar = progress_bar(f"{key}: {name} ctrl{c}", progress)
@@ -80,15 +84,15 @@ def comparison_table(records: dict[str, dict[int, RunRecord]]) -> str:
 
 def run_all(results: Path, scenarios: Sequence[str], controllers: Sequence[int] | None = None,
             progress: str = "auto", fmu_dir: Path | None = None) -> dict[str, dict[int, RunRecord]]:
-    """Run every scenario with every controller; write the outputs; return the records
-    (``progress``: a :func:`~pathfmu.progress.progress_bar` mode)."""
+    """Run every scenario with every controller with the paper's design; write the outputs;
+    return the records (``progress``: a :func:`~pathfmu.progress.progress_bar` mode)."""
     plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME, fmu_dir))
     controller_info = pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME, fmu_dir))
     offered = [c for c in pf.controller_options(controller_info) if 1 <= c <= 4]
     chosen = [c for c in (controllers or offered) if c in offered]
     records: dict[str, dict[int, RunRecord]] = {}
     for name in scenarios:
-        base = resolve_scenario(name)
+        base = with_design(resolve_scenario(name), "paper")
         for c in chosen:
             sc = base.with_overrides(controller=c)
             bar = progress_bar(f"{name} ctrl{c}", progress)
@@ -96,5 +100,36 @@ def run_all(results: Path, scenarios: Sequence[str], controllers: Sequence[int] 
             write_outputs(rec, results)
             if rec.result.error:
                 print(f"  {name} ctrl{c} stopped early: {rec.result.error}", file=sys.stderr)
+            records.setdefault(name, {})[c] = rec
+    return records
+
+
+DEFAULT_DIR = "default_design"
+"""Subdirectory of the results with the runs of the FMU's default design (:func:`run_default`)."""
+
+DEFAULT_CONTROLLERS = (1, 2, 3)
+"""Controllers whose default differs from the paper's design (``lateral_design = 2`` for 1 and 2,
+``lqr_actuator`` for 3)."""
+
+
+def run_default(results: Path, scenarios: Sequence[str], progress: str = "auto",
+                fmu_dir: Path | None = None) -> dict[str, dict[int, RunRecord]]:
+    """Run :data:`DEFAULT_CONTROLLERS` with PathController's defaults (the actuator-aware design,
+    docs/controller.md §7) into ``results/default_design/``; return the records."""
+    plant_info = pf.load_info(pf.require_fmu(pf.PLANT_NAME, fmu_dir))
+    controller_info = pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME, fmu_dir))
+    offered = set(pf.controller_options(controller_info))
+    out = results / DEFAULT_DIR
+    out.mkdir(parents=True, exist_ok=True)
+    records: dict[str, dict[int, RunRecord]] = {}
+    for name in scenarios:
+        base = with_design(resolve_scenario(name), "default")
+        for c in (c for c in DEFAULT_CONTROLLERS if c in offered):
+            bar = progress_bar(f"{name} ctrl{c} (default design)", progress)
+            rec = run_scenario(base.with_overrides(controller=c), progress=bar, plant_info=plant_info,
+                               controller_info=controller_info)
+            write_outputs(rec, out)
+            if rec.result.error:
+                print(f"  {name} ctrl{c} (default design) stopped early: {rec.result.error}", file=sys.stderr)
             records.setdefault(name, {})[c] = rec
     return records

@@ -6,8 +6,9 @@ cannot drift apart:
 - plant step steer (``plant_step_steer_model{1,2}.csv``): VehiclePlant alone through
   ``fmpy.simulate_fmu`` (Co-Simulation), vx0 = 20 m/s, μ = 1, flat road, no longitudinal force,
   road-wheel command δ_cmd = 0 until 0.5 s then 2°, 5 s, communication step 10 ms;
-- closed-loop scenarios (``scenario_<name>_ctrl<N>.csv``): the named scenario through
-  :func:`pathfmu.run.run_scenario`, a subset of columns resampled every 50 ms.
+- closed-loop scenarios (``scenario_<name>_ctrl<N>.csv`` with the default design,
+  ``scenario_<name>_ctrl<N>_paper.csv`` with the paper's, :mod:`pathfmu.designs`): the named
+  scenario through :func:`pathfmu.run.run_scenario`, a subset of columns resampled every 50 ms.
 
 Band: a sample passes when |y − y_ref| <= atol_frac · range(y_ref) + rtol · |y_ref| + 1e-9, where
 range is max − min of the reference signal (see :data:`PLANT_BAND`, :data:`SCENARIO_BAND`).
@@ -37,7 +38,9 @@ PLANT_COLUMNS = ("X", "Y", "psi", "vx", "vy", "r", "ay", "beta", "delta")
 SCENARIO_COLUMNS = ("X", "Y", "psi", "vx", "vy", "r", "beta", "delta", "delta_cmd", "Fx_cmd",
                     "e_y", "e_psi", "s", "vx_ref")
 SCENARIO_SAMPLE = 0.05
-REFERENCE_SCENARIOS = (("dlc", 1), ("dlc", 2), ("ramp", 1), ("ramp", 2))
+REFERENCE_SCENARIOS = tuple((name, c, design) for design in ("default", "paper")
+                            for name in ("dlc", "ramp") for c in (1, 2))
+"""(scenario, controller, design) of every closed-loop reference."""
 
 
 @dataclass(frozen=True)
@@ -89,9 +92,10 @@ def plant_reference_path(model: int) -> Path:
     return REFERENCE_DIR / f"plant_step_steer_model{model}.csv"
 
 
-def scenario_reference_path(name: str, controller: int) -> Path:
-    """Reference CSV of a closed-loop scenario run."""
-    return REFERENCE_DIR / f"scenario_{name}_ctrl{controller}.csv"
+def scenario_reference_path(name: str, controller: int, design: str = "default") -> Path:
+    """Reference CSV of a closed-loop scenario run with ``design`` (:mod:`pathfmu.designs`)."""
+    suffix = "" if design == "default" else f"_{design}"
+    return REFERENCE_DIR / f"scenario_{name}_ctrl{controller}{suffix}.csv"
 
 
 def resample(data: np.ndarray, columns: tuple[str, ...], interval: float) -> np.ndarray:

@@ -170,6 +170,22 @@ def design_choices(runs_by_scenario: dict[str, dict[int, Run]]) -> list[str]:
     return lines
 
 
+def default_design_section(results: Path) -> list[str]:
+    """The FMU's default design beside the paper's rows (``results/default_design/``, written by
+    :func:`pathfmu.paper.run_default`); nothing when those runs are absent."""
+    runs = load_runs(results / "default_design")
+    if not runs:
+        return []
+    lines = ["## PathController's default design beside the paper's", "",
+             "The tables above are the paper's design (`lateral_design = 1`, `lqr_actuator = false`). "
+             "PathController's default is the actuator-aware design of docs/controller.md §7 "
+             "(controllers 1 and 2: `lateral_design = 2`; controller 3: the LQR made fair); the same "
+             "scenarios with it (`results/default_design/`):", ""]
+    for name, sruns in runs.items():
+        lines += [f"### {name}", ""] + rms_table(name, sruns) + [""] + metrics_table(sruns) + [""]
+    return lines
+
+
 def build_report(results: Path, plant_fmu: Path | None = None, measure_stiffness: bool = True) -> Path:
     """Write ``results/report.md`` (and figures) from the runs in ``results``; returns its path."""
     runs = load_runs(results)
@@ -211,6 +227,7 @@ def build_report(results: Path, plant_fmu: Path | None = None, measure_stiffness
     if measure_stiffness and plant_fmu is not None and plant_fmu.is_file():
         pp = first["plant_parameters"]
         stiffness = measure_cornering_stiffness(plant_fmu, pp)
+    lines += default_design_section(results)
     lines += findings(results, runs)
     lines += mismatch_section(runs, stiffness)
     lines += sensitivity_section(results, runs)

@@ -651,10 +651,11 @@ def test_self_intersecting_path_is_accepted_and_followed_through_the_crossing(
 def test_paper_theorem_1_as_printed_is_reported_infeasible(
         controller: Fmu, controller_reference: np.ndarray) -> None:
     """formulation = 2 (the paper's Theorem 1 as printed, eq. 28) is infeasible for the paper's
-    uncertainty set: fmi2ExitInitializationMode is an fmi2Error saying so; fmi2Reset recovers."""
+    uncertainty set: fmi2ExitInitializationMode is an fmi2Error saying so; fmi2Reset recovers.
+    (The formulation is that of the paper's design, lateral_design = 1.)"""
     slave, log = controller.slave()
     with slave:
-        slave.enter_initialization({"formulation": 2}, 0.0, None)
+        slave.enter_initialization({"formulation": 2, "lateral_design": 1}, 0.0, None)
         slave.set(controller.inputs)
         problem = expect_error(log, slave.exit_initialization, "infeasible")
         assert problem is None, f"PathController formulation = 2: {problem}"

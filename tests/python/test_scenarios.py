@@ -1,8 +1,9 @@
 """Closed-loop scenarios through fmpy: sanity bounds and reference-trajectory regression.
 
-Each (scenario, controller) pair runs once per session. Bounds are the issue's requirements,
+Each (scenario, controller, design) runs once per session. Bounds are the issue's requirements,
 not fitted to results: stay within the 1 m corridor, no NaN, the ramp's safe speed profile
-keeps tyre utilisation below 1 for controller 1.
+keeps tyre utilisation below 1 for controller 1; the default (actuator-aware) design meets the
+accuracy targets of docs/controller.md §7 through both FMUs.
 """
 
 from __future__ import annotations
@@ -15,21 +16,22 @@ from fmpy.util import read_csv
 
 from pathfmu import fmu as pf
 from pathfmu import reference as ref
+from pathfmu.designs import with_design
 from pathfmu.run import RunRecord, run_scenario
 from pathfmu.scenario import resolve_scenario
 
-_CACHE: dict[tuple[str, int], RunRecord] = {}
+_CACHE: dict[tuple[str, int, str], RunRecord] = {}
 
 
 @pytest.fixture(scope="session")
 def run(plant_fmu, controller_fmu):  # noqa: ANN001, ANN201 - fixture returning a function
-    """run(name, controller) -> RunRecord, cached for the session."""
+    """run(name, controller, design="default") -> RunRecord, cached for the session."""
     plant_info, controller_info = pf.load_info(plant_fmu), pf.load_info(controller_fmu)
 
-    def _run(name: str, controller: int) -> RunRecord:
-        key = (name, controller)
+    def _run(name: str, controller: int, design: str = "default") -> RunRecord:
+        key = (name, controller, design)
         if key not in _CACHE:
-            sc = resolve_scenario(name).with_overrides(controller=controller)
+            sc = with_design(resolve_scenario(name), design).with_overrides(controller=controller)
             _CACHE[key] = run_scenario(sc, plant_info=plant_info, controller_info=controller_info)
         return _CACHE[key]
 
@@ -91,13 +93,36 @@ def test_physical_sanity(run, name: str, controller: int) -> None:  # noqa: ANN0
     assert 0.0 < m.vx_min and m.vx_max < 30.0
 
 
-@pytest.mark.parametrize("name, controller", ref.REFERENCE_SCENARIOS)
-def test_reference_trajectory(run, name: str, controller: int) -> None:  # noqa: ANN001
-    path = ref.scenario_reference_path(name, controller)
+@pytest.mark.parametrize("name, controller, design", ref.REFERENCE_SCENARIOS)
+def test_reference_trajectory(run, name: str, controller: int, design: str) -> None:  # noqa: ANN001
+    path = ref.scenario_reference_path(name, controller, design)
     assert path.is_file(), f"{path} missing: run `python -m pathfmu.make_reference --scenarios` and review it"
-    report = ref.band_violations(run(name, controller).result.data, read_csv(str(path)), ref.SCENARIO_BAND)
+    report = ref.band_violations(run(name, controller, design).result.data, read_csv(str(path)), ref.SCENARIO_BAND)
     bad = {k: v for k, v in report.items() if v["outside"]}
-    assert not bad, f"{name} ctrl{controller} outside the reference band: {bad}"
+    assert not bad, f"{name} ctrl{controller} ({design}) outside the reference band: {bad}"
+
+
+def test_default_design_meets_the_accuracy_targets_on_the_dlc(run) -> None:  # noqa: ANN001
+    """Issue targets for the default controller on the DLC (docs/controller.md §7)."""
+    m = run("dlc", 1).metrics
+    assert m.finite and m.corridor_pass
+    assert m.max_ey <= 0.05, m.max_ey
+    assert m.rms_ey <= 0.015, m.rms_ey
+    assert math.degrees(m.rms_epsi) <= 0.5, math.degrees(m.rms_epsi)
+
+
+def test_default_design_meets_the_accuracy_target_on_the_ramp(run) -> None:  # noqa: ANN001
+    m = run("ramp", 1).metrics
+    assert m.finite and m.corridor_pass
+    assert m.max_ey <= 0.05, m.max_ey
+    assert m.max_util < 1.0, m.max_util
+
+
+@pytest.mark.parametrize("name", ["dlc", "ramp"])
+def test_default_design_is_more_accurate_than_the_papers(run, name: str) -> None:  # noqa: ANN001
+    for c in (1, 2):
+        new, paper = run(name, c).metrics, run(name, c, "paper").metrics
+        assert new.max_ey < paper.max_ey and new.rms_ey < paper.rms_ey, (name, c, new.max_ey, paper.max_ey)
 
 
 def test_extra_controllers_complete(run, controller_info) -> None:  # noqa: ANN001

@@ -3,7 +3,7 @@
 //! and disturbance channels, the variable layout (Q, Y_i, the scalar), and the bounded-real
 //! matrix in full (13×13) and Schur-reduced (11×11) form.
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::DMatrix;
 
 use super::design_model::{AwareModel, NX};
 use super::synthesis::{STATE_SCALE, Tolerances};
@@ -177,9 +177,7 @@ pub(super) fn brl_reduced(
 
 /// Largest eigenvalue of a symmetric matrix.
 pub fn max_eig(m: &DMatrix<f64>) -> f64 {
-    SymmetricEigen::new(0.5 * (m + m.transpose()))
-        .eigenvalues
-        .max()
+    crate::eigen::symmetric_max(m)
 }
 
 /// The bounded-real matrix in physical units for the verification (rebuilt from Q, K_i, γ).

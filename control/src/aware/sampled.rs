@@ -152,12 +152,9 @@ pub fn closed_loop(
 }
 
 /// Spectral radius of a square matrix (largest |λ|, from the real Schur form).
+/// +∞ when the eigenvalues cannot be computed ([`crate::eigen`]).
 pub fn spectral_radius(a: &DMatrix<f64>) -> f64 {
-    a.clone()
-        .complex_eigenvalues()
-        .iter()
-        .map(|z| z.norm())
-        .fold(0.0, f64::max)
+    crate::eigen::spectral_radius(a)
 }
 
 #[cfg(test)]

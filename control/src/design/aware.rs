@@ -12,6 +12,12 @@ use crate::params::{ControllerKind, ControllerParams};
 
 use super::{DesignError, design_model};
 
+/// The integral of e_y is frozen while |e_y| exceeds this factor times `aware_tol_ey` (integral
+/// separation, [`AwareLaw::with_integral_band`]): the integrator removes offsets of the size the
+/// design tolerates, larger errors are transients. Any factor from 2 to 4 settled all 150 draws
+/// of the Monte Carlo (seed 1) and left the DLC and the ramp unchanged; 2 is the smallest.
+pub const INTEGRAL_BAND_FACTOR: f64 = 2.0;
+
 /// The actuator-aware synthesis behind a controller and its verification.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AwareReport {
@@ -153,6 +159,7 @@ pub fn aware_law(params: &ControllerParams, kind: ControllerKind, gains: LawGain
         (lo, hi),
         estimator,
     )
+    .with_integral_band(INTEGRAL_BAND_FACTOR * params.aware_tol_ey)
 }
 
 pub(super) fn check_aware_gains(g: &AwareGains, p: &ControllerParams) -> Result<(), DesignError> {

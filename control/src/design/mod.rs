@@ -272,7 +272,12 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
                     check_aware_gains(&g, &params)?;
                     g
                 }
-                _ => {
+                Gains::Given(_) => {
+                    return Err(DesignError::BadGains {
+                        what: "the paper design's gains given for lateral_design = 2".into(),
+                    });
+                }
+                Gains::Synthesize(_) => {
                     let r = aware_synthesis(&params, kind)?;
                     let g = r.solution.gains;
                     aware = Some(r);

@@ -27,7 +27,14 @@
 //!   ran into the certified box's lower end, and the lateral error fell from 0.100 m to 0.041 m
 //!   once the estimate could go lower; measured with the `study` example). An estimate outside
 //!   the certified box is reported ([`AwareDiagnostics::outside_box`]).
-//! - The integral of e_y is frozen while the command saturates (conditional integration).
+//! - The integral of e_y is frozen while the command saturates (conditional integration) and
+//!   while |e_y| exceeds a band (integral separation; the design step sets it to twice the
+//!   design's lateral tolerance `aware_tol_ey`). The integrator is there for the small offsets
+//!   the model mismatch leaves; a large error is a transient the state feedback handles, and
+//!   integrating it (at the friction limit, where the tyres cannot follow anyway) only winds
+//!   the integral up and leaves a slow tail afterwards: with the band 4 of 150 Monte Carlo
+//!   draws (all at μ ≈ 0.5, tyres saturated) went from unsettled to settled, the DLC and the
+//!   ramp unchanged (docs/controller.md §7).
 //! - |u_ff| is limited by the steady-state yaw-rate limit of eq. (9) (errata 3), as δ_ffw is.
 
 use crate::aware::design_model::NX;
@@ -123,6 +130,8 @@ pub struct AwareLaw {
     ref_now: ReferenceModel,
     ref_pre: ReferenceModel,
     integral: f64,
+    /// |e_y| above which the integral is frozen (integral separation) \[m\].
+    int_band: f64,
     saturated: bool,
     started: bool,
     s_last: f64,
@@ -165,6 +174,7 @@ impl AwareLaw {
             ref_now: ReferenceModel { z: [0.0; 2] },
             ref_pre: ReferenceModel { z: [0.0; 2] },
             integral: 0.0,
+            int_band: f64::INFINITY,
             saturated: false,
             started: false,
             s_last: 0.0,
@@ -172,6 +182,13 @@ impl AwareLaw {
             u_fb: 0.0,
             diag: AwareDiagnostics::default(),
         }
+    }
+
+    /// Freeze the integral while |e_y| exceeds `band` \[m\] (integral separation; infinite by
+    /// default).
+    pub fn with_integral_band(mut self, band: f64) -> Self {
+        self.int_band = band;
+        self
     }
 
     /// The designed gains.
@@ -251,7 +268,7 @@ impl AwareLaw {
         let dpsi_ref = z_now[0];
         let vy_ref = -v * dpsi_ref;
         let r_ref = z_now[1] + v * rho;
-        if !self.saturated {
+        if !self.saturated && ctx.e_y.abs() <= self.int_band {
             self.integral += ctx.dt * ctx.e_y;
         }
         let x = [

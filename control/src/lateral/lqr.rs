@@ -100,7 +100,7 @@ pub fn care(a: &M4, b: &V4, q: &M4, r: f64) -> Result<(M4, [f64; 4]), String> {
     if res.norm() > 1e-6 * scale {
         return Err(format!("Riccati residual {:.3e} too large", res.norm()));
     }
-    let min_eig = p.symmetric_eigenvalues().min();
+    let min_eig = crate::eigen::symmetric_min(&p);
     if min_eig < -1e-9 * p.norm() {
         return Err(format!(
             "P is not positive semidefinite (smallest eigenvalue {min_eig:.3e})"
@@ -108,7 +108,7 @@ pub fn care(a: &M4, b: &V4, q: &M4, r: f64) -> Result<(M4, [f64; 4]), String> {
     }
     let k = b.transpose() * p / r;
     let acl = a - b * k;
-    if acl.complex_eigenvalues().iter().any(|e| e.re >= 0.0) {
+    if crate::eigen::max_real_part(&acl) >= 0.0 {
         return Err("closed loop not stable".into());
     }
     Ok((p, [k[0], k[1], k[2], k[3]]))

@@ -12,7 +12,7 @@
 //! P from its stable invariant subspace), here for the 7-state model, and each solution is
 //! checked (residual, P ⪰ 0, closed loop Hurwitz).
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 use super::lqr::{LQR_SPEEDS, LqrError};
 use crate::aware::design_model::{AwareModel, Corner, NX};
@@ -37,6 +37,39 @@ impl GainTable {
         let u = ((v - s[j]) / (s[j + 1] - s[j])).clamp(0.0, 1.0);
         std::array::from_fn(|i| self.k[j][i] + u * (self.k[j + 1][i] - self.k[j][i]))
     }
+}
+
+/// Newton–Kleinman iteration for the CARE from `p0`: with K = R⁻¹BᵀP, solve the Lyapunov
+/// equation (A − BK)ᵀP⁺ + P⁺(A − BK) + Q + KᵀRK = 0 (Kronecker form, n² unknowns) and repeat;
+/// quadratic convergence from a stabilising K. `None` when K does not stabilise or a solve fails.
+fn newton_kleinman(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: f64,
+    p0: &DMatrix<f64>,
+) -> Option<DMatrix<f64>> {
+    let n = a.nrows();
+    let id = DMatrix::<f64>::identity(n, n);
+    let mut p = p0.clone();
+    for _ in 0..20 {
+        let k = b.transpose() * &p / r;
+        let acl_t = (a - b * &k).transpose();
+        if crate::eigen::max_real_part(&acl_t) >= 0.0 {
+            return None;
+        }
+        let m = id.kronecker(&acl_t) + acl_t.kronecker(&id);
+        let c = -(q + k.transpose() * &k * r);
+        let x = m.lu().solve(&DVector::from_column_slice(c.as_slice()))?;
+        let next = DMatrix::from_column_slice(n, n, x.as_slice());
+        let next = (&next + next.transpose()) * 0.5;
+        let step = (&next - &p).norm() / next.norm().max(f64::MIN_POSITIVE);
+        p = next;
+        if step < 1e-14 {
+            break;
+        }
+    }
+    p.iter().all(|x| x.is_finite()).then_some(p)
 }
 
 /// Solves AᵀP + PA − PBR⁻¹BᵀP + Q = 0 for a single input; returns (P, K = R⁻¹BᵀP).
@@ -74,11 +107,6 @@ pub fn care_dense(
             break;
         }
     }
-    if !converged {
-        return Err(
-            "matrix sign iteration did not converge (eigenvalues near the imaginary axis?)".into(),
-        );
-    }
     let id = DMatrix::<f64>::identity(n, n);
     let w11 = z.view((0, 0), (n, n)).into_owned();
     let w12 = z.view((0, n), (n, n)).into_owned();
@@ -91,13 +119,32 @@ pub fn care_dense(
     rhs.view_mut((0, 0), (n, n)).copy_from(&(-(w11 + &id)));
     rhs.view_mut((n, 0), (n, n)).copy_from(&(-w21));
     let p = lhs.svd(true, true).solve(&rhs, 1e-14)?;
-    let p = (&p + p.transpose()) * 0.5;
-    let res = a.transpose() * &p + &p * a - &p * &s * &p + q;
-    let scale = (a.transpose() * &p).norm() + q.norm() + 1.0;
-    if res.norm() > 1e-6 * scale {
-        return Err(format!("Riccati residual {:.3e} too large", res.norm()));
+    let mut p = (&p + p.transpose()) * 0.5;
+    let residual = |p: &DMatrix<f64>| {
+        let res = a.transpose() * p + p * a - p * &s * p + q;
+        let scale = (a.transpose() * p).norm() + q.norm() + 1.0;
+        (res.norm(), scale)
+    };
+    let (mut res, mut scale) = residual(&p);
+    if !converged || res > 1e-6 * scale {
+        // Badly scaled weights (e.g. a tolerance at its declared bound) leave the sign
+        // iteration unconverged or its P inaccurate; Newton–Kleinman steps from its gain fix
+        // that when the gain stabilises.
+        if let Some(refined) = newton_kleinman(a, b, q, r, &p) {
+            p = refined;
+            (res, scale) = residual(&p);
+        }
     }
-    let min_eig = p.clone().symmetric_eigenvalues().min();
+    if res > 1e-6 * scale {
+        return Err(if converged {
+            format!("Riccati residual {res:.3e} too large")
+        } else {
+            "matrix sign iteration did not converge (eigenvalues near the imaginary axis?) and \
+             the Newton-Kleinman refinement did not recover"
+                .into()
+        });
+    }
+    let min_eig = crate::eigen::symmetric_min(&p);
     if min_eig < -1e-9 * p.norm() {
         return Err(format!(
             "P is not positive semidefinite (smallest eigenvalue {min_eig:.3e})"
@@ -105,7 +152,7 @@ pub fn care_dense(
     }
     let k = b.transpose() * &p / r;
     let acl = a - b * &k;
-    if acl.complex_eigenvalues().iter().any(|e| e.re >= 0.0) {
+    if crate::eigen::max_real_part(&acl) >= 0.0 {
         return Err("closed loop not stable".into());
     }
     Ok((p, k))

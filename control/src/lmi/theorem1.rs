@@ -15,7 +15,7 @@
 
 use std::time::Instant;
 
-use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
+use nalgebra::{DMatrix, SMatrix};
 
 use super::design_model::{DesignModel, dense};
 use super::solve::{AffineLmi, Sdp};
@@ -298,7 +298,7 @@ pub(crate) fn solve_theorem1(
         }
     }
     let Q = q_of(x);
-    let q_min_eig = SymmetricEigen::new(Q).eigenvalues.min();
+    let q_min_eig = crate::eigen::symmetric_min(&Q);
     let Qinv = Q
         .try_inverse()
         .ok_or_else(|| SynthesisError::VerificationFailed {

@@ -10,7 +10,7 @@
 //!    given in the options, a positive real part is a failure.
 #![allow(non_snake_case)]
 
-use nalgebra::{DMatrix, SMatrix, SymmetricEigen};
+use nalgebra::{DMatrix, SMatrix};
 
 use super::design_model::{DesignModel, dense};
 use super::vertex::{Performance, VertexPoint, brl_matrix, point_name};
@@ -47,16 +47,11 @@ pub struct Verification {
 
 /// Largest eigenvalue of a symmetric matrix.
 pub(crate) fn max_eig(M: &DMatrix<f64>) -> f64 {
-    let s = 0.5 * (M + M.transpose());
-    SymmetricEigen::new(s).eigenvalues.max()
+    crate::eigen::symmetric_max(M)
 }
 
 fn max_re<const N: usize>(M: SMatrix<f64, N, N>) -> f64 {
-    let d = DMatrix::from_fn(N, N, |i, j| M[(i, j)]);
-    d.complex_eigenvalues()
-        .iter()
-        .map(|z| z.re)
-        .fold(f64::NEG_INFINITY, f64::max)
+    crate::eigen::max_real_part(&M)
 }
 
 /// Closed loop of the design model with the actuator: u_cmd = K x, Padé dead time
@@ -155,7 +150,7 @@ pub(crate) fn verify(
     actuator: Option<&ActuatorModel>,
     tol: f64,
 ) -> Result<Verification, SynthesisError> {
-    let q_min_eig = SymmetricEigen::new(*Q).eigenvalues.min();
+    let q_min_eig = crate::eigen::symmetric_min(Q);
     if q_min_eig.is_nan() || q_min_eig <= tol {
         return Err(SynthesisError::VerificationFailed {
             which: "Q ≻ 0 (Lyapunov matrix)".into(),

@@ -215,9 +215,8 @@ pub struct ControllerParams {
     /// `k_yaw`: Stanley yaw-rate damping on r − vx ρ \[s\]. Default 0.05.
     pub k_yaw: f64,
     /// `steer_tau`: first-order lag τ of the steering actuator the controller is told about
-    /// \[s\] (issue 10 item 5; for designs that model the actuator: no controller of this
-    /// version reads `steer_tau`, `steer_delay`, `steer_rate_max`). Default 0.1 = the plant's
-    /// `steer_tau`.
+    /// \[s\] (issue 10 item 5; read by the designs that model the actuator: `lateral_design` =
+    /// 2, `lqr_actuator`, the MPC). Default 0.1 = the plant's `steer_tau`.
     pub steer_tau: f64,
     /// `steer_delay`: dead time d of the steering actuator the controller is told about \[s\].
     /// Default 0.05 = the plant's `steer_delay`.
@@ -227,8 +226,8 @@ pub struct ControllerParams {
     pub steer_rate_max: f64,
     /// `lateral_design`: the lateral design of controllers 1 and 2: 1 = the paper's robust LMI
     /// state feedback as corrected by the errata ([`crate::lmi`]), 2 = the actuator-aware design
-    /// ([`crate::aware`], issue 11). Default 1 in this version: design 2 is selected explicitly
-    /// (the paper's design stays the default until design 2 reports its certificate).
+    /// ([`crate::aware`], issue 11). Default 2, the best certified design (docs/controller.md
+    /// §7); 1 reproduces the paper.
     pub lateral_design: i32,
     /// `aware_vx_min`: lower end of design 2's speed polytope \[m/s\]. Default 8: over
     /// [5, 30] m/s no gains of design 2 are both accurate and robust (γ* 88 instead of 15;
@@ -272,7 +271,8 @@ pub struct ControllerParams {
     /// `lqr_actuator`: controller 3 is the LQR "made fair" (issue 10 item 3): designed on the
     /// error model augmented with the told actuator and the integral of e_y, fed back on
     /// steady-state-compensated errors ([`crate::lateral::lqr_aware`]); false: the plain LQR on
-    /// the 4-state error model with the `lqr_*` weights. Default false in this version.
+    /// the 4-state error model with the `lqr_*` weights. Default true (the baseline a user would
+    /// pick); false reproduces the paper-era LQR baseline.
     pub lqr_actuator: bool,
     /// `sample_time`: the sample time (communication step) design 2 is certified for \[s\].
     /// Default 0.01.
@@ -361,7 +361,7 @@ impl Default for ControllerParams {
             steer_tau: 0.1,
             steer_delay: 0.05,
             steer_rate_max: 30f64.to_radians(),
-            lateral_design: 1,
+            lateral_design: 2,
             aware_vx_min: 8.0,
             aware_vx_max: 30.0,
             aware_gamma_factor: 1.5,
@@ -375,7 +375,7 @@ impl Default for ControllerParams {
             adapt_t_forget: 5.0,
             adapt_alpha_min: 0.004,
             ff_inverse: true,
-            lqr_actuator: false,
+            lqr_actuator: true,
             sample_time: 0.01,
             mpc_q_ey: bryson(0.05),
             mpc_q_epsi: bryson(0.5f64.to_radians()),

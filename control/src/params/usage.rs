@@ -225,7 +225,10 @@ mod tests {
         assert_eq!(users("sigma_w"), [1, 3, 4, 5]);
         assert_eq!(users("lqr_r"), [3]);
         assert_eq!(users("k_soft"), [4]);
-        assert_eq!(users("steer_tau"), [5]);
+        // The default design of 1, 2 (lateral_design = 2) and 3 (lqr_actuator) models the
+        // actuator, as the MPC does.
+        assert_eq!(users("steer_tau"), [1, 2, 3, 5]);
+        assert_eq!(users("aware_tol_ey"), [1, 2, 3]);
         assert_eq!(users("mpc_horizon"), [5]);
         assert!(!Integrated.uses("no_such_parameter"));
         for k in ControllerKind::ALL {
@@ -236,11 +239,23 @@ mod tests {
     #[test]
     fn a_selection_reads_the_parts_of_its_controller() {
         for k in ControllerKind::ALL {
-            let p = ControllerParams {
+            let paper = ControllerParams {
+                controller: k.index(),
+                lateral_design: 1,
+                lqr_actuator: false,
+                ..ControllerParams::default()
+            };
+            assert_eq!(paper.parts(), k.parts(), "{k:?}");
+            // The defaults select the actuator-aware designs of 1, 2 and 3.
+            let default = ControllerParams {
                 controller: k.index(),
                 ..ControllerParams::default()
             };
-            assert_eq!(p.parts(), k.parts(), "{k:?}");
+            let mut expected = k.parts().to_vec();
+            if k.index() <= 3 {
+                expected.extend([Part::ActuatorAware, Part::SteeringActuator]);
+            }
+            assert_eq!(default.parts(), expected, "{k:?}");
         }
         let invalid = ControllerParams {
             controller: 9,

@@ -285,8 +285,8 @@ impl ControllerParams {
             )],
             Part::ActuatorAware => {
                 let mut r = vec![
-                    in_closed("aware_vx_min", p.aware_vx_min, 0.5, 100.0),
-                    in_closed("aware_vx_max", p.aware_vx_max, 0.5, 100.0),
+                    in_closed("aware_vx_min", p.aware_vx_min, 0.5, 79.5),
+                    in_closed("aware_vx_max", p.aware_vx_max, 1.0, 80.0),
                     rule(
                         "aware_vx_max",
                         p.aware_vx_max,

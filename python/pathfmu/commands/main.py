@@ -2,10 +2,12 @@
 `bash scripts/main.sh` runs after building them).
 
 Runs the `dlc` and `ramp` scenarios with every controller the PathController.fmu offers (1 and
-2, plus 3 and 4 when its XML declares them), writes each run's CSV and JSON to the results
-directory, reruns controllers 1 and 2 for the single-change variants of the report's
-sensitivity table (results/sensitivity/), writes report.md with its figures and prints the
-comparison table. --report-only rebuilds report.md from the runs already there."""
+2, plus 3 and 4 when its XML declares them) with the paper's design (lateral_design = 1,
+lqr_actuator = false), writes each run's CSV and JSON to the results directory, reruns
+controllers 1 and 2 for the single-change variants of the report's sensitivity table
+(results/sensitivity/), runs controllers 1-3 with the FMU's default (actuator-aware) design
+beside them (results/default_design/), writes report.md with its figures and prints both
+comparison tables. --report-only rebuilds report.md from the runs already there."""
 
 from __future__ import annotations
 
@@ -40,6 +42,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="same as --progress off")
     parser.add_argument("--no-sensitivity", action="store_true",
                         help="skip the single-change variants of the report's sensitivity table")
+    parser.add_argument("--no-default-design", action="store_true",
+                        help="skip the runs of the FMU's default (actuator-aware) design beside the paper's")
     parser.add_argument("--report-only", action="store_true",
                         help="run nothing: rebuild report.md and the figures from the runs in --results")
     parser.add_argument("--no-stiffness", action="store_true",
@@ -57,11 +61,19 @@ def execute(args: argparse.Namespace) -> int:
                             fmu_dir=args.fmu_dir)
     if not args.no_sensitivity:
         paper.run_sensitivity(args.results, args.scenarios, progress=args.progress, fmu_dir=args.fmu_dir)
+    default = {}
+    if not args.no_default_design:
+        default = paper.run_default(args.results, args.scenarios, progress=args.progress, fmu_dir=args.fmu_dir)
     print()
+    print("the paper's design (lateral_design = 1, lqr_actuator = false):")
     print(paper.comparison_table(records))
+    if default:
+        print("PathController's default design (actuator-aware, docs/controller.md section 7):")
+        print(paper.comparison_table(default))
     path = report.build_report(args.results, plant_fmu=plant_fmu, measure_stiffness=not args.no_stiffness)
     print(f"report : {path}")
     print(f"figures: {args.results / 'figures'}")
     print(f"runs   : {args.results}/<scenario>_ctrl<N>.csv and .json")
-    ok = all(r.metrics.corridor_pass and not r.result.error for runs in records.values() for r in runs.values())
+    ok = all(r.metrics.corridor_pass and not r.result.error
+             for recs in (records, default) for runs in recs.values() for r in runs.values())
     return EXIT_OK if ok else EXIT_CHECK_FAILED

@@ -52,18 +52,14 @@ pub fn dare(phi: &M5, gamma: &V5, q: &M5, r: f64) -> Result<M5, String> {
     if res.amax() > 1e-8 * p.amax().max(q.amax()) {
         return Err(format!("DARE residual {:.3e} too large", res.amax()));
     }
-    let min_eig = p.symmetric_eigenvalues().min();
+    let min_eig = crate::eigen::symmetric_min(&p);
     if min_eig < -1e-9 * p.amax() {
         return Err(format!(
             "P is not positive semidefinite (smallest eigenvalue {min_eig:.3e})"
         ));
     }
     let acl = phi - gamma * k;
-    let rho = acl
-        .complex_eigenvalues()
-        .iter()
-        .map(|e| e.norm())
-        .fold(0.0, f64::max);
+    let rho = crate::eigen::spectral_radius(&acl);
     if rho >= 1.0 {
         return Err(format!("closed loop not stable (spectral radius {rho:.6})"));
     }

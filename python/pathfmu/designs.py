@@ -1,0 +1,28 @@
+"""The lateral designs a run selects besides the controller number.
+
+PathController's default (``lateral_design = 2``, ``lqr_actuator = true``) is the
+actuator-aware design of docs/controller.md §7; the paper's design (the robust LMI state
+feedback of Sect. 3 as corrected by the errata, and the plain LQR baseline) stays selectable by
+two parameters. Every place that reproduces the paper names it through :data:`PAPER`, so the
+paper's rows do not change when the default does.
+"""
+
+from __future__ import annotations
+
+from pathfmu.run import apply_sets
+from pathfmu.scenario import Scenario
+
+PAPER: tuple[str, ...] = ("controller.lateral_design=1", "controller.lqr_actuator=false")
+"""``--set`` overrides that select the paper's design (controllers 1 and 2) and the plain LQR (3)."""
+
+DESIGNS: dict[str, tuple[str, ...]] = {"default": (), "paper": PAPER}
+"""Design name → ``--set`` overrides."""
+
+
+def with_design(scenario: Scenario, design: str) -> Scenario:
+    """``scenario`` with ``design``'s overrides applied (``default``: unchanged)."""
+    try:
+        sets = DESIGNS[design]
+    except KeyError:
+        raise ValueError(f"unknown design {design!r} (one of {', '.join(DESIGNS)})") from None
+    return apply_sets(scenario, sets)
