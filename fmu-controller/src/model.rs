@@ -87,10 +87,20 @@ pub fn ignored(setup: &ControllerSetup) -> Vec<String> {
                     .into_iter()
                     .map(|k| k.index().to_string())
                     .collect();
-                let hint = match users.len() {
-                    0 => "no controller of this version reads it".to_string(),
-                    1 => format!("only controller {} reads it", users[0]),
-                    _ => format!("only controllers {} read it", users.join(", ")),
+                let hint = if users.contains(&kind.index().to_string()) {
+                    format!(
+                        "controller {} reads it only with another lateral design \
+                         (lateral_design = {} now; lqr_actuator = {})",
+                        kind.index(),
+                        setup.params.lateral_design,
+                        setup.params.lqr_actuator
+                    )
+                } else {
+                    match users.len() {
+                        0 => "no controller of this version reads it".to_string(),
+                        1 => format!("only controller {} reads it", users[0]),
+                        _ => format!("only controllers {} read it", users.join(", ")),
+                    }
                 };
                 format!(
                     "parameter `{}` = {} has no effect with controller = {}: {hint}",

@@ -260,3 +260,25 @@ fn an_absent_resources_folder_is_not_a_warning() {
         "{logs:?}"
     );
 }
+
+/// `formulation` belongs to the paper's design: with the default (actuator-aware) design it has
+/// no effect, and the FMU says so instead of accepting it silently.
+#[test]
+fn the_papers_formulation_with_the_default_design_is_reported_as_without_effect() {
+    let c = Ctrl::with("ctrl", true, None);
+    assert_eq!(c.set_integer("formulation", 2), 0);
+    feed(&c, 0.0, 0.0);
+    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+    let logs = c.logs();
+    assert!(
+        has(
+            &logs,
+            Level::Warn,
+            &[
+                "`formulation` = 2 has no effect with controller = 1",
+                "reads it only with another lateral design (lateral_design = 2 now"
+            ]
+        ),
+        "{logs:?}"
+    );
+}

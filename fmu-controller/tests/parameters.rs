@@ -318,7 +318,15 @@ fn every_declared_bound_initialises_with_the_controllers_that_read_it() {
                     Level::Warn,
                     &[&format!("`{}` = ", var.name), "has no effect"],
                 );
-                let reads = users.iter().any(|k| k.index() == kind);
+                // Whether this selection (the controller and any selection parameter the step
+                // moved) reads the parameter.
+                let mut changes: Vec<(u32, Value)> = step
+                    .iter()
+                    .map(|(n, x)| (model_info().by_name(n).unwrap().value_reference, x.clone()))
+                    .collect();
+                changes.push((CtrlVar::Controller.vr(), Value::Integer(kind)));
+                let selected = setup_from(&with_values(&changes)).unwrap().params;
+                let reads = design::uses(&selected, &var.name);
                 let moved = !is_start(&var, &bound);
                 assert_eq!(reported, moved && !reads, "{what}: {logs:?}");
                 abi += 1;

@@ -56,6 +56,7 @@ controllers = [1]
 [fixed]
 "scenario.duration" = 0.5
 "controller.formulation" = 2   # the paper's eq. 28 as printed: infeasible (errata 10)
+"controller.lateral_design" = 1   # the formulation of the paper's design
 """
 
 

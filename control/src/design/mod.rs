@@ -119,12 +119,14 @@ impl From<ParamError> for DesignError {
 
 /// Whether designing and running the controller `params` select reads the parameter `name`
 /// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
-/// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
+/// controllers 1 and 2 with the paper's design (`lateral_design = 1`), a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
 /// Only what is read is validated ([`ControllerParams::validate`]).
 pub fn uses(params: &ControllerParams, name: &str) -> bool {
     match name {
         "path" => true,
-        "formulation" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
+        "formulation" => {
+            params.kind().is_some_and(ControllerKind::needs_lmi_gains) && params.lateral_design == 1
+        }
         _ => params.reads(name),
     }
 }
@@ -138,16 +140,22 @@ pub fn parameter_names() -> Vec<&'static str> {
 }
 
 /// The controllers that read the parameter `name` ([`uses`]) with the other selection
-/// parameters at their defaults, in `controller` order.
+/// parameters at their defaults or with the paper's design (`lateral_design = 1`,
+/// `lqr_actuator = false`), in `controller` order.
 pub fn users(name: &str) -> Vec<ControllerKind> {
     ControllerKind::ALL
         .into_iter()
         .filter(|&k| {
-            let p = ControllerParams {
+            let default = ControllerParams {
                 controller: k.index(),
                 ..ControllerParams::default()
             };
-            uses(&p, name)
+            let paper = ControllerParams {
+                lateral_design: 1,
+                lqr_actuator: false,
+                ..default
+            };
+            uses(&default, name) || uses(&paper, name)
         })
         .collect()
 }

@@ -237,6 +237,16 @@ fn csv_valid_with_comments_and_extra_columns() {
     close(p.y_samples()[p.len() - 1], 2.0, 1e-12, "y end");
 }
 
+/// Issue 14 item 6: spreadsheet programs start a UTF-8 CSV with a byte-order mark.
+#[test]
+fn csv_with_a_utf8_byte_order_mark_reads_as_without() {
+    let text = "x,y\n0,0\n10,0\n20,1\n30,2\n";
+    let with_bom = from_csv_str(&format!("\u{feff}{text}")).unwrap();
+    let without = from_csv_str(text).unwrap();
+    assert_eq!(with_bom.x_samples(), without.x_samples());
+    assert_eq!(with_bom.y_samples(), without.y_samples());
+}
+
 #[test]
 fn csv_errors_are_precise() {
     assert_eq!(from_csv_str(""), Err(PathError::MissingHeader));

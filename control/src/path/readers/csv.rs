@@ -24,6 +24,8 @@ pub fn from_csv_file(file: &str) -> Result<Path, PathError> {
 
 /// Parse path CSV text (see [`CSV_FORMAT`]).
 pub fn from_csv_str(text: &str) -> Result<Path, PathError> {
+    // A UTF-8 byte-order mark (spreadsheet programs write one) is not part of the header.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
