@@ -10,6 +10,7 @@ fn printed_theorem1_reports_infeasible() {
     // The FMU's `formulation = 2` on its default design of controller 1.
     let opts = DesignOptions {
         formulation: Formulation::PaperTheorem1,
+        ..DesignOptions::default()
     };
     match design::synthesis(&ControllerParams::default(), &opts) {
         Err(

@@ -162,6 +162,8 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Real "mpc_dt" => params.mpc_dt, "s", [0.005, 0.5], "MPC prediction step (exact zero-order-hold discretisation per speed)"),
             param!(Real "mpc_max_iter" => params.mpc_max_iter, "1", [1.0, 1000.0], "MPC interior-point iteration budget per sample (a whole number); a QP not solved within it gives the fallback command"),
             param!(Real "mpc_time_limit" => params.mpc_time_limit, "s", [0.0, 10.0], "MPC wall-clock budget per QP, 0 = none (a simulation's result then does not depend on the machine's load)"),
+            // Reuse of verified syntheses inside the process (control::design::reuse).
+            param!(Boolean "reuse_synthesis" => design.reuse_synthesis, "Reuse a verified synthesis of an earlier instance in this process whose design inputs are bit-identical (same gains, no new solve; calculated parameter synthesis_reused); false: always solve"),
         ],
     ),
 ];

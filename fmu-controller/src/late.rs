@@ -15,6 +15,7 @@ model_description::variables! {
         AwareBackoff, AwareQMinEig, AwareSampledMaxRadius,
         AwareCertTauMin, AwareCertTauMax, AwareCertDelayMin, AwareCertDelayMax, AwareCoverageRadius,
         AwareIntEy, CfHat, CrHat, CfHatYaw, CrHatYaw, KUsHat, StiffnessOutsideBox, SampleTimeMismatch,
+        SynthesisReused,
     }
 }
 
@@ -29,7 +30,7 @@ pub fn late_vr(v: LateVar) -> u32 {
 /// Value reference of the actuator-aware gain of `vertex` (0–2, speed-triangle order) on state
 /// `state` (index into [`AWARE_STATES`]).
 pub fn aware_gain_vr(vertex: usize, state: usize) -> u32 {
-    late_vr(LateVar::SampleTimeMismatch) + 1 + (AWARE_STATES.len() * vertex + state) as u32
+    late_vr(LateVar::SynthesisReused) + 1 + (AWARE_STATES.len() * vertex + state) as u32
 }
 
 const ONLY_AWARE: &str = "lateral_design = 2, controllers 1 and 2";
@@ -123,6 +124,11 @@ fn declare(v: LateVar) -> Variable {
         StiffnessOutsideBox => Variable::output_boolean(
             "stiffness_outside_box",
             "The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)",
+        ),
+        SynthesisReused => Variable::calculated(
+            "synthesis_reused",
+            "1",
+            "1 when the gains come from an earlier verified synthesis of this process with bit-identical design inputs (reuse_synthesis; synthesis_time is then that synthesis' time), 0 when they were solved here",
         ),
         SampleTimeMismatch => Variable::output_boolean(
             "sample_time_mismatch",

@@ -323,6 +323,17 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
     let path = load_path(&setup.path, ctx).map_err(ModelError::error)?;
     let opts = setup.design;
     let d = design::build_with(p, path, &opts).map_err(|e| ModelError::error(e.to_string()))?;
+    values.set_real(
+        late_vr(LateVar::SynthesisReused),
+        f64::from(u8::from(d.reused)),
+    );
+    if d.reused {
+        ctx.logger.log(
+            Status::Ok,
+            "logSynthesis",
+            "reused the verified synthesis of an earlier instance of this process with bit-identical design inputs (reuse_synthesis = true): the same gains, not solved again",
+        );
+    }
     if let Some(r) = &d.synthesis {
         ctx.logger.log(
             Status::Ok,

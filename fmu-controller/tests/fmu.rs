@@ -282,3 +282,67 @@ fn the_papers_formulation_with_the_default_design_is_reported_as_without_effect(
         "{logs:?}"
     );
 }
+
+fn synthesised(design: i32, c_unc: f64, reuse: bool) -> Ctrl {
+    let c = ctrl();
+    assert_eq!(c.set_integer("lateral_design", design), 0);
+    assert_eq!(c.set_real("C_unc", c_unc), 0);
+    let vr = c.vr("reuse_synthesis");
+    assert_eq!(c.set_booleans(&[vr], &[i32::from(reuse)]), 0);
+    feed(&c, 0.0, 0.0);
+    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+    c
+}
+
+/// Issue 12 item 2: a second instance with bit-identical design inputs reuses the verified
+/// synthesis (the same gains bit for bit, `synthesis_reused` = 1); a changed design input or
+/// `reuse_synthesis = false` solves again. The `C_unc` values are used by no other test, so
+/// tests running in parallel cannot have stored them first.
+#[test]
+fn identical_designs_reuse_the_verified_synthesis() {
+    for (design, c_unc, gain) in [(1, 0.2871, "K1_ey"), (2, 0.2873, "aware_K1_ey")] {
+        let a = synthesised(design, c_unc, true);
+        assert_eq!(
+            a.real("synthesis_reused"),
+            0.0,
+            "design {design}: first of its kind"
+        );
+        let b = synthesised(design, c_unc, true);
+        assert_eq!(b.real("synthesis_reused"), 1.0, "design {design}");
+        for n in [gain, "gamma", "gamma_star", "lmi_max_eig"] {
+            assert_eq!(
+                a.real(n).to_bits(),
+                b.real(n).to_bits(),
+                "design {design}: {n}"
+            );
+        }
+        let off = synthesised(design, c_unc, false);
+        assert_eq!(
+            off.real("synthesis_reused"),
+            0.0,
+            "design {design}: reuse off"
+        );
+        assert_eq!(
+            off.real(gain).to_bits(),
+            a.real(gain).to_bits(),
+            "deterministic"
+        );
+        let other = synthesised(design, c_unc + 1e-12, true);
+        assert_eq!(
+            other.real("synthesis_reused"),
+            0.0,
+            "design {design}: changed C_unc"
+        );
+        // fmi2Reset and a new initialization with the same inputs: reused.
+        assert_eq!(b.reset(), 0);
+        assert_eq!(b.set_integer("lateral_design", design), 0);
+        assert_eq!(b.set_real("C_unc", c_unc), 0);
+        feed(&b, 0.0, 0.0);
+        assert_eq!(b.try_init(), fmi2Status_fmi2OK);
+        assert_eq!(
+            b.real("synthesis_reused"),
+            1.0,
+            "design {design}: after reset"
+        );
+    }
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{1e97578c-50db-ca05-32a2-bcf9a1c67ba4}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{b8bdb094-063a-80d7-8121-e8d4e98ebd35}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -562,159 +562,167 @@
       <Real unit="s" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="mpc_fallbacks" valueReference="126" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="reuse_synthesis" valueReference="126" description="Reuse a verified synthesis of an earlier instance in this process whose design inputs are bit-identical (same gains, no new solve; calculated parameter synthesis_reused); false: always solve" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="mpc_iterations" valueReference="127" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mpc_fallbacks" valueReference="127" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="aware_backoff" valueReference="128" description="Rung of the back-off ladder the verification accepted: gamma = aware_gamma_factor * aware_backoff * gamma* (1 = the first rung) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mpc_iterations" valueReference="128" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="aware_q_min_eig" valueReference="129" description="Smallest eigenvalue of the common Lyapunov matrix Q in scaled units (a posteriori check, must be &gt; 0) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_backoff" valueReference="129" description="Rung of the back-off ladder the verification accepted: gamma = aware_gamma_factor * aware_backoff * gamma* (1 = the first rung) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="aware_sampled_max_radius" valueReference="130" description="Largest spectral radius of the exact sampled closed loop with the told actuator over the frozen parameter grid (must be &lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_q_min_eig" valueReference="130" description="Smallest eigenvalue of the common Lyapunov matrix Q in scaled units (a posteriori check, must be &gt; 0) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="aware_cert_tau_min" valueReference="131" description="Smallest steering lag of the actuator box the sampled closed loop was verified for (the told steer_tau lies inside) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="aware_sampled_max_radius" valueReference="131" description="Largest spectral radius of the exact sampled closed loop with the told actuator over the frozen parameter grid (must be &lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="aware_cert_tau_max" valueReference="132" description="Largest steering lag of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_tau_min" valueReference="132" description="Smallest steering lag of the actuator box the sampled closed loop was verified for (the told steer_tau lies inside) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="aware_cert_delay_min" valueReference="133" description="Smallest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_tau_max" valueReference="133" description="Largest steering lag of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="aware_cert_delay_max" valueReference="134" description="Largest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_delay_min" valueReference="134" description="Smallest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="aware_coverage_radius" valueReference="135" description="Largest spectral radius of the sampled closed loop inside the verified actuator box (&lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="aware_cert_delay_max" valueReference="135" description="Largest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="aware_int_ey" valueReference="136" description="Integral of e_y of the actuator-aware law (frozen while the command saturates or |e_y| &gt; 2 aware_tol_ey); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m.s"/>
+    <ScalarVariable name="aware_coverage_radius" valueReference="136" description="Largest spectral radius of the sampled closed loop inside the verified actuator box (&lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="Cf_hat" valueReference="137" description="Front axle cornering stiffness the actuator-aware feedforward uses: the online estimate of C_f/m (lateral equation) times m_nom, or Cf0 with adapt_stiffness = false; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/rad"/>
+    <ScalarVariable name="aware_int_ey" valueReference="137" description="Integral of e_y of the actuator-aware law (frozen while the command saturates or |e_y| &gt; 2 aware_tol_ey); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="Cr_hat" valueReference="138" description="Rear axle cornering stiffness in use, C_r/m (lateral equation) times m_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cf_hat" valueReference="138" description="Front axle cornering stiffness the actuator-aware feedforward uses: the online estimate of C_f/m (lateral equation) times m_nom, or Cf0 with adapt_stiffness = false; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="Cf_hat_yaw" valueReference="139" description="Front axle cornering stiffness in use from the yaw equation, C_f/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cr_hat" valueReference="139" description="Rear axle cornering stiffness in use, C_r/m (lateral equation) times m_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="Cr_hat_yaw" valueReference="140" description="Rear axle cornering stiffness in use from the yaw equation, C_r/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cf_hat_yaw" valueReference="140" description="Front axle cornering stiffness in use from the yaw equation, C_f/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="K_us_hat" valueReference="141" description="Understeer gradient of the stiffness in use (errata 1); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad.s2/m"/>
+    <ScalarVariable name="Cr_hat_yaw" valueReference="141" description="Rear axle cornering stiffness in use from the yaw equation, C_r/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="stiffness_outside_box" valueReference="142" description="The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="K_us_hat" valueReference="142" description="Understeer gradient of the stiffness in use (errata 1); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad.s2/m"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="sample_time_mismatch" valueReference="143" description="The communication step differs from sample_time, the step the actuator-aware design is certified for (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="stiffness_outside_box" valueReference="143" description="The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="aware_K1_int_ey" valueReference="144" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="sample_time_mismatch" valueReference="144" description="The communication step differs from sample_time, the step the actuator-aware design is certified for (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="aware_K1_ey" valueReference="145" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="synthesis_reused" valueReference="145" description="1 when the gains come from an earlier verified synthesis of this process with bit-identical design inputs (reuse_synthesis; synthesis_time is then that synthesis&apos; time), 0 when they were solved here" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="aware_K1_epsi" valueReference="146" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_int_ey" valueReference="146" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="aware_K1_vy" valueReference="147" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_ey" valueReference="147" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="aware_K1_r" valueReference="148" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_epsi" valueReference="148" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="aware_K1_p" valueReference="149" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_vy" valueReference="149" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="aware_K1_delta" valueReference="150" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_r" valueReference="150" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="aware_K2_int_ey" valueReference="151" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_p" valueReference="151" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="aware_K2_ey" valueReference="152" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_delta" valueReference="152" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="aware_K2_epsi" valueReference="153" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_int_ey" valueReference="153" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="aware_K2_vy" valueReference="154" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_ey" valueReference="154" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="aware_K2_r" valueReference="155" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_epsi" valueReference="155" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="aware_K2_p" valueReference="156" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_vy" valueReference="156" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="aware_K2_delta" valueReference="157" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_r" valueReference="157" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="aware_K3_int_ey" valueReference="158" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_p" valueReference="158" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="aware_K3_ey" valueReference="159" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_delta" valueReference="159" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="aware_K3_epsi" valueReference="160" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_int_ey" valueReference="160" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="aware_K3_vy" valueReference="161" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_ey" valueReference="161" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="aware_K3_r" valueReference="162" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_epsi" valueReference="162" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="aware_K3_p" valueReference="163" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_vy" valueReference="163" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="aware_K3_delta" valueReference="164" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_r" valueReference="164" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="aware_K3_p" valueReference="165" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="aware_K3_delta" valueReference="166" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -738,9 +746,8 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
-      <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="137"/>
+      <Unknown index="129"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
@@ -748,6 +755,7 @@
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
+      <Unknown index="145"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -790,7 +798,6 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
-      <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
@@ -829,6 +836,8 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

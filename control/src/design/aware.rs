@@ -95,6 +95,25 @@ pub fn aware_synthesis(
     })
 }
 
+/// [`aware_synthesis`], or an earlier verified one of this process with bit-identical inputs
+/// (the design model, the told actuator, the sample time, the options and the back-off ladder)
+/// when `reuse` is set; `true` when it was reused ([`super::reuse`]).
+pub fn aware_synthesis_reused(
+    params: &ControllerParams,
+    kind: ControllerKind,
+    reuse: bool,
+) -> Result<(AwareReport, bool), DesignError> {
+    let key = format!(
+        "{:?}|{:?}|{:?}|{:?}|{:?}",
+        aware_model(params, kind),
+        told_actuator(params),
+        params.sample_time,
+        aware_options(params),
+        BACKOFF
+    );
+    super::reuse::AWARE.get_or_compute(key, reuse, || aware_synthesis(params, kind))
+}
+
 /// The nominal model ratios [C_f0/m_nom, C_r0/m_nom, C_f0/Iz_nom, C_r0/Iz_nom] and the
 /// certified box of `model` in the same ratios (lower and upper corners).
 pub fn stiffness_box(

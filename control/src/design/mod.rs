@@ -41,10 +41,23 @@ use crate::params::{ControllerKind, ControllerParams, ParamError};
 use crate::path::Path;
 
 /// Design choices that are not controller parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DesignOptions {
     /// The LMI formulation of controllers 1 and 2 (the FMU's `formulation`).
     pub formulation: Formulation,
+    /// Reuse a verified synthesis of this process with bit-identical design inputs
+    /// ([`reuse`]; the FMU's `reuse_synthesis`). Default true: the result is the same, only
+    /// faster.
+    pub reuse_synthesis: bool,
+}
+
+impl Default for DesignOptions {
+    fn default() -> Self {
+        DesignOptions {
+            formulation: Formulation::default(),
+            reuse_synthesis: true,
+        }
+    }
 }
 
 /// A designed controller.
@@ -57,6 +70,9 @@ pub struct Design {
     pub synthesis: Option<SynthesisResult>,
     /// The verified actuator-aware synthesis (controllers 1 and 2 with `lateral_design = 2`).
     pub aware: Option<AwareReport>,
+    /// The synthesis was not solved again: an earlier one of this process with bit-identical
+    /// design inputs was reused ([`reuse`]).
+    pub reused: bool,
 }
 
 /// Why no controller could be designed.
@@ -119,11 +135,13 @@ impl From<ParamError> for DesignError {
 
 /// Whether designing and running the controller `params` select reads the parameter `name`
 /// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
-/// controllers 1 and 2 with the paper's design (`lateral_design = 1`), a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
+/// controllers 1 and 2 with the paper's design (`lateral_design = 1`), `reuse_synthesis` for
+/// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
 /// Only what is read is validated ([`ControllerParams::validate`]).
 pub fn uses(params: &ControllerParams, name: &str) -> bool {
     match name {
         "path" => true,
+        "reuse_synthesis" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
         "formulation" => {
             params.kind().is_some_and(ControllerKind::needs_lmi_gains) && params.lateral_design == 1
         }
@@ -131,10 +149,10 @@ pub fn uses(params: &ControllerParams, name: &str) -> bool {
     }
 }
 
-/// Every parameter of the design step: `path`, `formulation` and the fields of
+/// Every parameter of the design step: `path`, `formulation`, `reuse_synthesis` and the fields of
 /// [`ControllerParams`] ([`ControllerParams::parameter_names`]).
 pub fn parameter_names() -> Vec<&'static str> {
-    let mut names = vec!["path", "formulation"];
+    let mut names = vec!["path", "formulation", "reuse_synthesis"];
     names.extend(ControllerParams::parameter_names());
     names
 }
@@ -273,6 +291,7 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
     params.validate()?;
     let kind = params.kind().expect("validated");
     let mut aware = None;
+    let mut reused = false;
     let (lateral, synthesis) = match kind {
         ControllerKind::Integrated | ControllerKind::Comparison if params.lateral_design == 2 => {
             let g = match gains {
@@ -285,8 +304,9 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
                         what: "the paper design's gains given for lateral_design = 2".into(),
                     });
                 }
-                Gains::Synthesize(_) => {
-                    let r = aware_synthesis(&params, kind)?;
+                Gains::Synthesize(opts) => {
+                    let (r, hit) = aware_synthesis_reused(&params, kind, opts.reuse_synthesis)?;
+                    reused = hit;
                     let g = r.solution.gains;
                     aware = Some(r);
                     g
@@ -299,7 +319,14 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
         }
         ControllerKind::Integrated | ControllerKind::Comparison => match gains {
             Gains::Synthesize(opts) => {
-                let r = synthesize(&params, kind, opts)?;
+                let model = design_model(&params, kind);
+                let options = synthesis_options(&params, opts);
+                let (r, hit) = reuse::PAPER.get_or_compute(
+                    format!("{model:?}|{options:?}"),
+                    opts.reuse_synthesis,
+                    || synthesize(&params, kind, opts),
+                )?;
+                reused = hit;
                 (LateralLaw::LmiScheduled(r.gains), Some(r))
             }
             Gains::Given(g) => {
@@ -355,6 +382,7 @@ fn assemble(params: ControllerParams, path: Path, gains: Gains<'_>) -> Result<De
         controller,
         synthesis,
         aware,
+        reused,
     })
 }
 
@@ -412,6 +440,7 @@ fn check_gains(g: &ScheduledGains, p: &ControllerParams) -> Result<(), DesignErr
 }
 
 mod aware;
+pub mod reuse;
 pub use aware::*;
 
 #[cfg(test)]

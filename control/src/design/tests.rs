@@ -46,6 +46,7 @@ fn design_models_per_controller() {
         },
         &DesignOptions {
             formulation: Formulation::PaperTheorem1,
+            ..DesignOptions::default()
         },
     );
     assert_eq!(
