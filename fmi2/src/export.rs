@@ -36,7 +36,7 @@ macro_rules! export_fmi2 {
             static FMI2_UNLOAD: extern "C" fn() = fmi2_unload;
             #[cfg(target_os = "linux")]
             extern "C" fn fmi2_unload() {
-                abi::unload(&INTERFACE)
+                abi::unload::<M>(&INTERFACE)
             }
 
             #[unsafe(no_mangle)]

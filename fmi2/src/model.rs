@@ -94,6 +94,11 @@ pub trait CoSimModel: Sized + Send + 'static {
         StepLimit::Unlimited
     }
 
+    /// Run when the library is unloaded (after the interface is released): frees what the
+    /// model keeps process-wide, e.g. caches in statics, so that load/unload cycles leave no
+    /// memory behind. Must not assume any instance exists. Default: nothing.
+    fn unload() {}
+
     /// Creates the model at `fmi2Instantiate` and `fmi2Reset`; values are at their start values.
     fn instantiate(values: &Values, ctx: &Context<'_>) -> Result<Self, String>;
 

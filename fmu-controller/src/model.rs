@@ -387,6 +387,11 @@ impl CoSimModel for ControllerModel {
         model_info()
     }
 
+    /// The stored syntheses (`control::design::reuse`) go with the library.
+    fn unload() {
+        control::design::reuse::clear();
+    }
+
     fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {
         Ok(ControllerModel {
             ctrl: None,

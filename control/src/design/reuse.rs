@@ -27,12 +27,25 @@ pub(super) struct Store<T> {
     entries: Mutex<Vec<(String, T)>>,
 }
 
+/// Forget every stored synthesis (an FMU library calls this when it is unloaded, so that its
+/// heap memory does not outlive the library).
+pub fn clear() {
+    PAPER.clear();
+    AWARE.clear();
+}
+
 impl<T: Clone> Store<T> {
     /// An empty store.
     pub(super) const fn new() -> Self {
         Store {
             entries: Mutex::new(Vec::new()),
         }
+    }
+
+    /// Drop every entry and the list's own allocation.
+    fn clear(&self) {
+        let mut entries = self.entries.lock().unwrap_or_else(|e| e.into_inner());
+        *entries = Vec::new();
     }
 
     /// The result for `key`: the stored one (and `true`) or `compute()`'s, stored when it
