@@ -38,12 +38,19 @@ model_description::variables! {
 pub struct ControllerSetup {
     /// The controller parameters (defaults and reasons on the fields of `ControllerParams`).
     pub params: ControllerParams,
-    /// `path`: the reference path, `dlc`, `ramp` or a CSV file
-    /// (`crate::model::load_path`). Default `dlc`, the paper's first case (Sect. 4.1).
+    /// `path`: the reference path, a built-in name (`dlc`, `ramp`, `iso3888_2`, `slalom`), a
+    /// CSV file or an OpenDRIVE file (`crate::model::load_path`). Default `dlc`, the paper's first case (Sect. 4.1).
     pub path: String,
     /// `formulation`: the LMI formulation of controllers 1 and 2. Default 1, the exact vertex
     /// LMIs (errata 11); 2 is the paper's Theorem 1 as printed, infeasible (errata 10).
     pub design: DesignOptions,
+    /// `road_id`: the road of an OpenDRIVE `path` to follow. Default "": the reader's default
+    /// (the first road outside junctions).
+    pub road_id: String,
+    /// `lane_id`: the lane of that road whose centre line is the path (< 0 right of the
+    /// reference line, > 0 left). Default 0: the reader's default (the outermost driving lane
+    /// on the traffic side).
+    pub lane_id: i32,
 }
 
 impl Default for ControllerSetup {
@@ -52,6 +59,8 @@ impl Default for ControllerSetup {
             params: ControllerParams::default(),
             path: "dlc".into(),
             design: DesignOptions::default(),
+            road_id: String::new(),
+            lane_id: 0,
         }
     }
 }
@@ -76,7 +85,7 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
         CtrlVar::Controller.vr(),
         &[
             param!(Integer "controller" => params.controller, [1, 4], "1 = the paper's integrated controller (robust LMI + RBF-SMC), 2 = the paper's controller 2 (LMI with Cf/Cr uncertainty only + exponential-reaching SMC, eq. 58), 3 = LQR + feedforward, 4 = Stanley + feedforward"),
-            param!(String "path" => path, "Reference path: 'dlc' (double lane change), 'ramp' (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU's resources, then the working directory)"),
+            param!(String "path" => path, "Reference path: 'dlc' (double lane change), 'ramp' (highway exit), 'iso3888_2' (ISO 3888-2 obstacle-avoidance lane change), 'slalom' (18 m slalom), a CSV file (columns x,y with header) or an OpenDRIVE file (*.xodr, lane chosen by road_id and lane_id); relative file names are looked up in the FMU's resources, then the working directory"),
             param!(Integer "formulation" => design.formulation, [1, 2], "LMI formulation: 1 = exact vertex LMIs (errata 11), 2 = the paper's Theorem 1 as printed (eq. 28; infeasible for the paper's uncertainty set, errata 10)"),
             param!(Boolean "smc2_literal" => params.smc2_literal, "Controller 2 uses eq. 58 literally (eta, k_s in N) instead of the fair reading scaled by m_nom (errata 21)"),
         ],
@@ -153,6 +162,9 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Boolean "ff_inverse" => params.ff_inverse, "The actuator-aware feedforward inverts the single-track model along the path (false: steady state of the previewed curvature)"),
             param!(Boolean "lqr_actuator" => params.lqr_actuator, "Controller 3 is the LQR on the actuator-augmented error model with steady-state-compensated errors (false: the plain LQR)"),
             param!(Real "sample_time" => params.sample_time, "s", [1.0e-4, 1.0], "Sample time the actuator-aware design is certified for (the communication step)"),
+            // OpenDRIVE paths: which lane of which road `path` = "*.xodr" follows (read by every controller).
+            param!(String "road_id" => road_id, "Road of an OpenDRIVE path (path = '*.xodr') to follow: the id attribute of a <road>; '' = the first road outside junctions"),
+            param!(Integer "lane_id" => lane_id, [-100, 100], "Lane of that road whose centre line is the path (< 0 right of the reference line, > 0 left); 0 = the outermost driving lane on the traffic side"),
         ],
     ),
 ];

@@ -22,6 +22,7 @@ use control::design;
 use control::lateral::scheduling::{ScheduledGains, SpeedPolytope};
 use control::lmi::SynthesisResult;
 use control::params::ControllerParams;
+use control::path::{BUILTIN_PATHS, LaneChoice};
 use control::{Command, Measurement, Path, PathController};
 use fmi2::fmu_state::f64s;
 use fmi2::model_description::{ModelInfo, Start};
@@ -87,17 +88,18 @@ pub fn ignored(setup: &ControllerSetup) -> Vec<String> {
         .collect()
 }
 
-/// Resolves the `path` parameter: built-in names, then a file in the resources, then as given.
-pub fn load_path(spec: &str, ctx: &Context<'_>) -> Result<Path, String> {
+/// Resolves the `path` parameter: built-in names, then a file in the resources, then as given;
+/// an OpenDRIVE file (`*.xodr`) follows the lane `lane` chooses (`road_id`, `lane_id`).
+pub fn load_path(spec: &str, lane: &LaneChoice, ctx: &Context<'_>) -> Result<Path, String> {
     let trimmed = spec.trim();
     let resolved = match (trimmed, ctx.resource_dir) {
-        ("dlc" | "ramp" | "", _) => trimmed.to_string(),
+        (b, _) if b.is_empty() || BUILTIN_PATHS.contains(&b) => trimmed.to_string(),
         (f, Some(dir)) if std::path::Path::new(f).is_relative() && dir.join(f).is_file() => {
             dir.join(f).to_string_lossy().into_owned()
         }
         (f, _) => f.to_string(),
     };
-    Path::from_spec(&resolved).map_err(|e| format!("path '{spec}': {e}"))
+    Path::from_spec_in(&resolved, lane).map_err(|e| format!("path '{spec}': {e}"))
 }
 
 fn measurement(v: &Values) -> Measurement {
@@ -177,7 +179,17 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
     for message in ignored(&setup) {
         ctx.logger.warning(&format!("PathController: {message}"));
     }
-    let path = load_path(&setup.path, ctx).map_err(ModelError::error)?;
+    let lane = LaneChoice {
+        road_id: setup.road_id.clone(),
+        lane_id: setup.lane_id,
+    };
+    if !lane.is_default() && !control::path::readers::is_xodr(&setup.path) {
+        ctx.logger.warning(&format!(
+            "PathController: road_id '{}' / lane_id {} have no effect: path '{}' is not an OpenDRIVE file",
+            lane.road_id, lane.lane_id, setup.path
+        ));
+    }
+    let path = load_path(&setup.path, &lane, ctx).map_err(ModelError::error)?;
     let opts = setup.design;
     let d = design::build_with(p, path, &opts).map_err(|e| ModelError::error(e.to_string()))?;
     if let Some(r) = &d.synthesis {
@@ -280,7 +292,11 @@ impl CoSimModel for ControllerModel {
         let setup = setup_from(values)?;
         let p = setup.params;
         p.kind().ok_or("invalid controller in the state")?;
-        let path = load_path(&setup.path, ctx)?;
+        let lane = LaneChoice {
+            road_id: setup.road_id.clone(),
+            lane_id: setup.lane_id,
+        };
+        let path = load_path(&setup.path, &lane, ctx)?;
         let mut ctrl =
             design::from_gains(p, path, gains_from(values, &p)).map_err(|e| e.to_string())?;
         ctrl.restore(&xs).map_err(|e| e.to_string())?;

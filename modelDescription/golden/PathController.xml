@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{31564a30-5f3f-4e55-48d2-5916df287883}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{0e09add8-be9d-351f-ea5c-6ce34eb02171}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -152,7 +152,7 @@
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="path" valueReference="25" description="Reference path: &apos;dlc&apos; (double lane change), &apos;ramp&apos; (highway exit), or a CSV file (columns x,y with header; relative names are looked up in the FMU&apos;s resources, then the working directory)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="path" valueReference="25" description="Reference path: &apos;dlc&apos; (double lane change), &apos;ramp&apos; (highway exit), &apos;iso3888_2&apos; (ISO 3888-2 obstacle-avoidance lane change), &apos;slalom&apos; (18 m slalom), a CSV file (columns x,y with header) or an OpenDRIVE file (*.xodr, lane chosen by road_id and lane_id); relative file names are looked up in the FMU&apos;s resources, then the working directory" causality="parameter" variability="fixed" initial="exact">
       <String start="dlc"/>
     </ScalarVariable>
     <!-- index 27 -->
@@ -522,6 +522,14 @@
     <!-- index 118 -->
     <ScalarVariable name="sample_time" valueReference="117" description="Sample time the actuator-aware design is certified for (the communication step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="1" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="road_id" valueReference="118" description="Road of an OpenDRIVE path (path = &apos;*.xodr&apos;) to follow: the id attribute of a &lt;road&gt;; &apos;&apos; = the first road outside junctions" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="lane_id" valueReference="119" description="Lane of that road whose centre line is the path (&lt; 0 right of the reference line, &gt; 0 left); 0 = the outermost driving lane on the traffic side" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="-100" max="100" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -47,6 +47,10 @@ pub enum Part {
     LateralDesign,
     /// The choice of LQR (controller 3): `lqr_actuator`.
     LqrChoice,
+    /// The lane followed when `path` is an OpenDRIVE file (every controller): `road_id`,
+    /// `lane_id`. Their values are the FMU's (beside `path`, not fields of
+    /// [`ControllerParams`]); the reader checks them against the file.
+    Path,
     /// The actuator-aware design ([`crate::aware`], [`crate::lateral::aware`]; controllers 1 and
     /// 2 with `lateral_design = 2`, and its tolerances, speed range and sample time for
     /// controller 3 with `lqr_actuator`): `aware_*`, `adapt_*`, `ff_inverse`, `sample_time`.
@@ -55,7 +59,7 @@ pub enum Part {
 
 impl Part {
     /// Every part.
-    pub const ALL: [Part; 13] = [
+    pub const ALL: [Part; 14] = [
         Part::Common,
         Part::SpeedRange,
         Part::LmiSynthesis,
@@ -69,6 +73,7 @@ impl Part {
         Part::LateralDesign,
         Part::LqrChoice,
         Part::ActuatorAware,
+        Part::Path,
     ];
 }
 
@@ -92,6 +97,7 @@ impl ControllerKind {
         match self {
             ControllerKind::Integrated => &[
                 Common,
+                Path,
                 SpeedRange,
                 LmiSynthesis,
                 RobustBox,
@@ -100,14 +106,23 @@ impl ControllerKind {
             ],
             ControllerKind::Comparison => &[
                 Common,
+                Path,
                 SpeedRange,
                 LmiSynthesis,
                 NominalInertia,
                 ExpReaching,
                 LateralDesign,
             ],
-            ControllerKind::Lqr => &[Common, SpeedRange, NominalInertia, Lqr, RbfSmc, LqrChoice],
-            ControllerKind::Stanley => &[Common, Stanley, RbfSmc],
+            ControllerKind::Lqr => &[
+                Common,
+                Path,
+                SpeedRange,
+                NominalInertia,
+                Lqr,
+                RbfSmc,
+                LqrChoice,
+            ],
+            ControllerKind::Stanley => &[Common, Path, Stanley, RbfSmc],
         }
     }
 }
@@ -175,8 +190,18 @@ mod tests {
 
     #[test]
     fn every_field_is_read_by_some_part() {
-        // `{:#?}` lists one field per line: each must have a rule under its FMU name.
-        let names = ControllerParams::parameter_names();
+        // `{:#?}` lists one field per line: each must have a rule under its FMU name. The path
+        // part's parameters are not fields (they sit beside `path` in the FMU's setup).
+        let beside: Vec<&str> = ControllerParams::default()
+            .rules(Part::Path)
+            .iter()
+            .map(|r| r.name)
+            .collect();
+        assert_eq!(beside, ["road_id", "lane_id"]);
+        let names: Vec<&str> = ControllerParams::parameter_names()
+            .into_iter()
+            .filter(|n| !beside.contains(n))
+            .collect();
         let fields: Vec<String> = format!("{:#?}", ControllerParams::default())
             .lines()
             .filter_map(|l| l.trim().split_once(": ").map(|(f, _)| f.to_string()))
@@ -212,6 +237,8 @@ mod tests {
         assert_eq!(users("lqr_r"), [3]);
         assert_eq!(users("k_soft"), [4]);
         assert_eq!(users("steer_tau"), Vec::<i32>::new());
+        assert_eq!(users("road_id"), [1, 2, 3, 4]);
+        assert_eq!(users("lane_id"), [1, 2, 3, 4]);
         assert!(!Integrated.uses("no_such_parameter"));
         for k in ControllerKind::ALL {
             assert_eq!(ControllerKind::from_index(k.index()), Some(k));

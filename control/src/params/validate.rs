@@ -264,6 +264,22 @@ impl ControllerParams {
                 matches!(p.lateral_design, 1 | 2),
                 "must be 1 (the paper's LMI design) or 2 (actuator-aware)",
             )],
+            // The lane choice is not a field of `ControllerParams` (a String beside `path` in the
+            // FMU's setup); the OpenDRIVE reader checks it against the file (`path::xodr`).
+            Part::Path => vec![
+                rule(
+                    "road_id",
+                    0.0,
+                    true,
+                    "a road of the OpenDRIVE file ('' = the first road outside junctions)",
+                ),
+                rule(
+                    "lane_id",
+                    0.0,
+                    true,
+                    "a lane of that road (0 = the outermost driving lane on the traffic side)",
+                ),
+            ],
             Part::LqrChoice => vec![rule(
                 "lqr_actuator",
                 f64::from(u8::from(p.lqr_actuator)),

@@ -76,6 +76,14 @@ pub enum PathError {
         /// What is wrong.
         what: String,
     },
+    /// An OpenDRIVE file could not be read as a path (the reader's message names the road, the
+    /// line and column in the file and the element).
+    OpenDrive {
+        /// File name as given.
+        file: String,
+        /// The `opendrive` crate's one-line message.
+        message: String,
+    },
 }
 
 impl fmt::Display for PathError {
@@ -83,7 +91,7 @@ impl fmt::Display for PathError {
         match self {
             PathError::EmptySpec => write!(
                 f,
-                "path: empty path specification (use \"dlc\", \"ramp\" or a CSV file name)"
+                "path: empty path specification (use \"dlc\", \"ramp\", \"iso3888_2\", \"slalom\", a CSV or an OpenDRIVE .xodr file name)"
             ),
             PathError::Io { file, message } => {
                 write!(f, "path: cannot read CSV file '{file}': {message}")
@@ -128,6 +136,9 @@ impl fmt::Display for PathError {
             }
             PathError::InvalidSample { index, what } => write!(f, "path: sample {index}: {what}"),
             PathError::InvalidPiece { what } => write!(f, "path piece: {what}"),
+            PathError::OpenDrive { file, message } => {
+                write!(f, "path: OpenDRIVE file '{file}': {message}")
+            }
         }
     }
 }

@@ -14,7 +14,7 @@
 //! Layout: the [`Path`] type and its samples here; [`PathError`] in `error.rs`; evaluation between
 //! samples (position, heading, curvature, mean curvature) in `interpolation.rs`; the closest-point
 //! projection in `projection.rs`; the ways to make a path in `readers/` (built-in paths and
-//! analytic pieces, CSV files, smoothing of (x, y) points; [`Path::from_spec`] picks one).
+//! analytic pieces, test-track manoeuvres, CSV files, OpenDRIVE roads, smoothing of (x, y) points; [`Path::from_spec`] picks one).
 //!
 //! Beyond either end the path continues as the straight line tangent at that end; a projection
 //! there is clamped to the end and flagged (`before_start`, `beyond_end`).
@@ -27,8 +27,8 @@ pub mod readers;
 pub use error::PathError;
 pub use projection::Projection;
 pub use readers::{
-    CSV_FORMAT, DLC_X_END, DLC_X_START, PathBuilder, RAMP_RADIUS, dlc, from_csv_file, from_csv_str,
-    ramp,
+    BUILTIN_PATHS, CSV_FORMAT, DLC_X_END, DLC_X_START, LaneChoice, PathBuilder, RAMP_RADIUS, dlc,
+    from_csv_file, from_csv_str, from_xodr_file, from_xodr_str, iso3888_2, ramp, slalom,
 };
 
 use std::f64::consts::PI;
