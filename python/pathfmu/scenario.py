@@ -20,7 +20,7 @@ A scenario file has four parts (see ``docs/scenarios.md`` for the full reference
     m = 1410.0
 
     [controller]               # PathController parameter start values (any parameter name)
-    path = "dlc"               # built-in name or CSV file (relative to the scenario file)
+    path = "dlc"               # built-in name, CSV or .xodr file (relative to the scenario file, else the FMU's resources)
 
 Named scenarios are the files in ``scripts/scenarios/<name>.toml`` (:data:`SCENARIO_DIR`).
 """
@@ -43,8 +43,8 @@ checkout, or the installed copy: :func:`pathfmu.paths.scenario_dir`)."""
 COUPLINGS = ("gauss-seidel", "jacobi")
 """Supported coupling schemes (see :mod:`pathfmu.cosim`)."""
 
-BUILTIN_PATHS = ("dlc", "ramp")
-"""Path names that PathController generates itself (anything else is a CSV file path)."""
+BUILTIN_PATHS = ("dlc", "ramp", "iso3888_2", "slalom")
+"""Path names that PathController generates itself (anything else is a CSV or OpenDRIVE file)."""
 
 Schedule = tuple[tuple[float, float], ...]
 """Piecewise-constant signal: ((t0, v0), (t1, v1), ...), value v_i held from t_i on."""
@@ -169,12 +169,18 @@ _ALLOWED_SCENARIO_KEYS = {"name", "description", "duration", "step", "controller
 
 
 def _resolve_path_value(value: Any, base: Path) -> Any:
-    """A CSV path value relative to the scenario file becomes absolute; built-ins stay."""
+    """A file path value relative to the scenario file becomes absolute when that file exists;
+    built-ins stay, and so does a relative name with no such file next to the scenario
+    (PathController looks it up in its resources/, e.g. ``mixed_road.xodr``, then in the
+    working directory)."""
     if not isinstance(value, str) or value in BUILTIN_PATHS:
         return value
     p = Path(value)
     if not p.is_absolute():
-        p = (base / p).resolve()
+        candidate = (base / p).resolve()
+        if not candidate.exists():
+            return value
+        p = candidate
     return str(p)
 
 
