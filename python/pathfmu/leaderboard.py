@@ -21,7 +21,7 @@ from typing import Any, Callable, Sequence
 
 from pathfmu import fmu as pf
 from pathfmu import paths
-from pathfmu.errors import PathfmuError
+from pathfmu.errors import PathfmuError, UsageError
 from pathfmu.run import apply_sets, run_scenario
 from pathfmu.scenario import resolve_scenario
 
@@ -122,7 +122,7 @@ def variants_by_name(names: Sequence[str] | None) -> list[Variant]:
     known = {v.name: v for v in VARIANTS}
     bad = [n for n in names if n not in known]
     if bad:
-        raise PathfmuError(f"unknown variant(s) {bad}; known: {list(known)}")
+        raise UsageError(f"unknown variant(s) {bad}; known: {list(known)}")
     return [known[n] for n in names]
 
 

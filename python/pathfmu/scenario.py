@@ -169,16 +169,16 @@ _ALLOWED_SCENARIO_KEYS = {"name", "description", "duration", "step", "controller
 
 
 def _resolve_path_value(value: Any, base: Path) -> Any:
-    """A file path value relative to the scenario file becomes absolute when that file exists;
-    built-ins stay, and so does a relative name with no such file next to the scenario
-    (PathController looks it up in its resources/, e.g. ``mixed_road.xodr``, then in the
-    working directory)."""
+    """A file path value relative to the scenario file becomes absolute; built-ins stay, and so
+    does a relative OpenDRIVE name (``*.xodr``) with no such file beside the scenario file:
+    PathController looks that up in its resources/ (e.g. ``mixed_road.xodr``), then in the
+    working directory."""
     if not isinstance(value, str) or value in BUILTIN_PATHS:
         return value
     p = Path(value)
     if not p.is_absolute():
         candidate = (base / p).resolve()
-        if not candidate.exists():
+        if value.lower().endswith(".xodr") and not candidate.exists():
             return value
         p = candidate
     return str(p)

@@ -122,3 +122,109 @@ def test_cli_help_states_coupling(capsys: pytest.CaptureFixture[str]) -> None:
 
 def test_scenario_n_steps() -> None:
     assert Scenario(name="a", duration=8.0, step=0.01).n_steps == 800
+
+
+# --- The scenario suite (issue 10): the new files, their values and runs through both masters ---
+
+SUITE = ("dlc_mu1", "dlc_mu05", "iso3888_2", "slalom", "mixed_road")
+
+
+@pytest.mark.parametrize("name", SUITE)
+def test_suite_files_state_their_sources(name: str) -> None:
+    sc = resolve_scenario(name)
+    text = Path(sc.source).read_text()
+    header = text.split("[scenario]")[0]
+    assert "Where the numbers come from" in header and f"pathfmu run {name}" in header
+    assert sc.name == name and sc.stop_at_path_end and sc.step == 0.01
+    # The model mismatch of dlc.toml on every scenario of the suite.
+    assert sc.plant["m"] == 1410.0 and sc.plant["tyre_lky"] == 0.8
+    assert sc.controller_params["m_nom"] == 1200.0 and sc.controller_params["Iz_nom"] == 1081.0
+    assert sc.controller_params["mu_est"] == schedule_value(sc.mu, 0.0)
+
+
+def test_suite_values() -> None:
+    mu1, mu05 = resolve_scenario("dlc_mu1"), resolve_scenario("dlc_mu05")
+    assert (schedule_value(mu1.mu, 0.0), mu1.plant["vx0"], mu1.controller_params["v_cruise"]) == (1.0, 25.0, 25.0)
+    assert (schedule_value(mu05.mu, 0.0), mu05.plant["vx0"], mu05.controller_params["v_cruise"]) == (0.5, 20.0, 20.0)
+    assert mu1.controller_params["path"] == mu05.controller_params["path"] == "dlc"
+    iso = resolve_scenario("iso3888_2")
+    assert iso.controller_params["path"] == "iso3888_2"
+    assert abs(iso.plant["vx0"] - 70.0 / 3.6) < 1e-3
+    assert resolve_scenario("slalom").controller_params["path"] == "slalom"
+    road = resolve_scenario("mixed_road")
+    # Not beside the scenario file: left relative, for the FMU's resources.
+    assert road.controller_params["path"] == "mixed_road.xodr"
+    assert (road.controller_params["road_id"], road.controller_params["lane_id"]) == ("", 0)
+    assert road.plant["Y0"] == -5.25  # centre of lane -2 (two 3.5 m lanes right of the reference line)
+
+
+def test_path_files_relative_to_the_scenario_or_the_resources(tmp_path: Path) -> None:
+    (tmp_path / "p.csv").write_text("x,y\n0,0\n10,0\n20,0\n")
+    data = {"scenario": {"duration": 1.0}, "controller": {"path": "p.csv"}}
+    assert scenario_from_dict(data, base=tmp_path).controller_params["path"] == str(tmp_path / "p.csv")
+    data["controller"]["path"] = "missing.csv"
+    assert scenario_from_dict(data, base=tmp_path).controller_params["path"] == str(tmp_path / "missing.csv")
+    data["controller"]["path"] = "elsewhere.xodr"
+    assert scenario_from_dict(data, base=tmp_path).controller_params["path"] == "elsewhere.xodr"
+    (tmp_path / "here.xodr").write_text("")
+    data["controller"]["path"] = "here.xodr"
+    assert scenario_from_dict(data, base=tmp_path).controller_params["path"] == str(tmp_path / "here.xodr")
+
+
+def _run(name: str, controller: int, fmu_dir: Path, sets: list[str]):
+    sc = pathfmu_run.apply_sets(resolve_scenario(name), sets).with_overrides(controller=controller)
+    return pathfmu_run.run_scenario(sc, fmu_dir=fmu_dir, echo_fmu_errors=False)
+
+
+@pytest.mark.parametrize("name", SUITE)
+def test_suite_runs_to_the_path_end(name: str, plant_fmu: Path, controller_fmu: Path) -> None:
+    rec = _run(name, 3, plant_fmu.parent, ["controller.lqr_actuator=true"])
+    assert rec.result.error is None and rec.result.stopped, "reached PathController's path_end"
+    assert rec.metrics.finite
+    assert rec.controller_parameters["path"] == resolve_scenario(name).controller_params["path"]
+
+
+def test_mixed_road_profile_brakes_and_accelerates(plant_fmu: Path, controller_fmu: Path) -> None:
+    rec = _run("mixed_road", 3, plant_fmu.parent, ["controller.lqr_actuator=true"])
+    d = rec.result.data
+    assert d["s"][-1] >= 2000.0, "at least 2 km of road"
+    vref, ax = d["vx_ref"], d["ax_ref"]
+    assert vref.max() == 25.0, "straights at v_cruise"
+    # Braking for the R 60 m and R 30 m bends (lane -2: R 54.75 / 35.25 m), accelerating after.
+    assert vref.min() < 0.95 * (9.81 * 35.25) ** 0.5 + 0.1
+    assert ax.min() < -2.5 and ax.max() > 2.5
+    first_brake = int((ax < -2.5).argmax())
+    assert (ax[first_brake:] > 2.5).any(), "accelerates again after braking"
+    assert (vref[first_brake:] == 25.0).any(), "back at v_cruise after the first bend"
+
+
+def _master_binary() -> Path:
+    import os
+    repo = Path(__file__).resolve().parents[2]
+    target = Path(os.environ.get("CARGO_TARGET_DIR", repo / "target"))
+    for profile in ("debug", "release"):
+        exe = target / profile / "pathfmu-master"
+        if exe.is_file():
+            return exe
+    pytest.fail(f"pathfmu-master not built under {target} (scripts/test.sh builds it with `cargo build -p master`)")
+
+
+@pytest.mark.parametrize("name,controller", [("mixed_road", 3), ("iso3888_2", 1)])
+def test_rust_master_runs_the_new_scenarios_as_fmpy_does(tmp_path: Path, plant_fmu: Path, controller_fmu: Path,
+                                                         name: str, controller: int) -> None:
+    import csv
+    import subprocess
+
+    import numpy as np
+
+    toml = Path(resolve_scenario(name).source)
+    out = tmp_path / "rust.csv"
+    subprocess.run([str(_master_binary()), str(toml), "--fmu-dir", str(plant_fmu.parent), "--controller",
+                    str(controller), "--out", str(out)], check=True, capture_output=True, text=True)
+    with out.open() as f:
+        rows = list(csv.DictReader(f))
+    rust = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    py = _run(name, controller, plant_fmu.parent, []).result.data
+    assert len(rust["time"]) == len(py["time"]) > 1000
+    for col in ["X", "Y", "psi", "vx", "delta_cmd", "Fx_cmd", "e_y", "vx_ref"]:
+        assert np.array_equal(rust[col], py[col]), f"{name} {col}"
