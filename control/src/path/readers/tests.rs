@@ -95,7 +95,7 @@ fn iso3888_2_curvature_is_continuous_and_as_the_closed_form() {
     assert!(err < 2e-5, "mean curvature vs curvature: {err}");
     // Straight lead-in and lead-out.
     for (i, &x) in p.x_samples().iter().enumerate() {
-        if x < ISO_X_SECTION1 + 7.0 || x > ISO_X_SECTION1 + 54.0 {
+        if !(ISO_X_SECTION1 + 7.0..=ISO_X_SECTION1 + 54.0).contains(&x) {
             assert_eq!(p.kappa_samples()[i], 0.0, "X {x}");
             assert_eq!(p.y_samples()[i], 0.0, "X {x}");
         }
@@ -153,7 +153,7 @@ fn slalom_passes_each_cone_at_the_amplitude() {
         }
     }
     for (i, &x) in p.x_samples().iter().enumerate() {
-        if x < first || x > last {
+        if !(first..=last).contains(&x) {
             assert_eq!(p.kappa_samples()[i], 0.0, "X {x}");
         }
     }
