@@ -149,6 +149,12 @@ fn apply(p: &mut ControllerParams, kv: &str) {
         "steer_tau" => p.steer_tau = x,
         "steer_delay" => p.steer_delay = x,
         "gamma_factor" => p.gamma_factor = x,
+        "mpc_q_ey" => p.mpc_q_ey = x,
+        "mpc_q_epsi" => p.mpc_q_epsi = x,
+        "mpc_r" => p.mpc_r = x,
+        "mpc_r_rate" => p.mpc_r_rate = x,
+        "mpc_horizon" => p.mpc_horizon = x,
+        "mpc_dt" => p.mpc_dt = x,
         _ => panic!("unknown parameter {k} (see apply() for those this study varies)"),
     }
 }

@@ -8,7 +8,7 @@ use control::design;
 use control::lateral::LateralLaw;
 use control::lateral::mpc::horizon::Horizon;
 use control::lateral::mpc::model::V5;
-use control::lateral::mpc::{Fallback, MpcLaw, QpFailure, QpForm, WARN_EVERY};
+use control::lateral::mpc::{Fallback, MpcConfig, MpcLaw, QpFailure, QpForm, WARN_EVERY};
 use control::path::dlc;
 use control::{Command, ControllerParams, DesignError, Measurement, PathController};
 use nalgebra::{SMatrix, SVector};
@@ -24,6 +24,17 @@ fn params() -> ControllerParams {
 
 fn controller(p: ControllerParams, form: QpForm) -> PathController {
     let law = MpcLaw::design(&p, form).unwrap();
+    PathController::new(p, dlc(), LateralLaw::Mpc(Box::new(law))).unwrap()
+}
+
+/// As [`controller`] without the disturbance estimate (T_w = 0): the synthetic measurements of
+/// the QP tests do not follow any vehicle's dynamics, so an estimate would only chase them.
+fn controller_without_estimate(p: ControllerParams, form: QpForm) -> PathController {
+    let cfg = MpcConfig {
+        t_dist: 0.0,
+        ..MpcConfig::from_params(&p, form)
+    };
+    let law = MpcLaw::new(cfg).unwrap();
     PathController::new(p, dlc(), LateralLaw::Mpc(Box::new(law))).unwrap()
 }
 
@@ -93,7 +104,7 @@ fn lq_by_dynamic_programming(
         let mut a = M6::zeros();
         a.fixed_view_mut::<5, 5>(0, 0).copy_from(&st.phi);
         let b = lift(&st.gamma, 1.0);
-        let c = lift(&(st.e * hz.rho[k]), 0.0);
+        let c = lift(&hz.affine(k), 0.0);
         // Stage cost.
         let wk = if k == 0 { M6::zeros() } else { w };
         let xr = lift(&hz.x_ref[k], 0.0);
@@ -123,7 +134,7 @@ fn lq_by_dynamic_programming(
         let uk = -kk.dot(&z) - f;
         let st = &hz.steps[k];
         let x = V5::new(z[0], z[1], z[2], z[3], z[4]);
-        let xn = st.phi * x + st.gamma * uk + st.e * hz.rho[k];
+        let xn = st.phi * x + st.gamma * uk + hz.affine(k);
         z = lift(&xn, uk);
         u.push(uk);
     }
@@ -139,7 +150,7 @@ fn unconstrained_mpc_equals_the_finite_horizon_lq_solution() {
         ..params()
     };
     for form in [QpForm::Condensed, QpForm::Sparse] {
-        let mut c = controller(p, form);
+        let mut c = controller_without_estimate(p, form);
         // Small errors along the DLC at 15 m/s (at 25 m/s the rollover bound of eq. 38 comes
         // close to the steering the curvature needs): no constraint is active (checked).
         let (mut worst_first, mut worst_plan, mut worst_cost): (f64, f64, f64) = (0.0, 0.0, 0.0);
@@ -202,8 +213,15 @@ fn unconstrained_mpc_equals_the_finite_horizon_lq_solution() {
 
 #[test]
 fn condensed_and_sparse_agree_with_active_constraints() {
-    let mut a = controller(params(), QpForm::Condensed);
-    let mut b = controller(params(), QpForm::Sparse);
+    // At a 0.5° heading tolerance (mpc_q_epsi 13131). With the default 0.125° (16 times the
+    // weight) the two forms' δ_cmd differ by up to 8.8e-6 rad: the same optimum within the
+    // solver's tolerance on a worse-conditioned cost, above this test's 1e-6 rad.
+    let p = ControllerParams {
+        mpc_q_epsi: control::params::bryson(0.5f64.to_radians()),
+        ..params()
+    };
+    let mut a = controller_without_estimate(p, QpForm::Condensed);
+    let mut b = controller_without_estimate(p, QpForm::Sparse);
     let mut active = 0;
     let (mut worst, mut worst_first, mut worst_cost): (f64, f64, f64) = (0.0, 0.0, 0.0);
     // 1.5 m off the path: the rate bound is active at the start of every plan.
@@ -362,7 +380,10 @@ fn restore_rejects_an_invalid_mpc_state() {
         (5, 1e9),
         (8, 0.0),
         (8, 1e6),
-        (9, -0.01),
+        (9, f64::INFINITY),
+        (13, 0.5),
+        (14, 2.0),
+        (15, -0.01),
     ] {
         let mut bad = saved.clone();
         bad[base + offset] = value;

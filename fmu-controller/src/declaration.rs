@@ -155,7 +155,7 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Real "sample_time" => params.sample_time, "s", [1.0e-4, 1.0], "Sample time the actuator-aware design is certified for (the communication step)"),
             // The MPC (controller 5); ranges = control::params::MPC_RANGES.
             param!(Real "mpc_q_ey" => params.mpc_q_ey, "1", [1.0e-6, 1.0e9], "MPC (controller 5) weight on e_y^2 per prediction step, 1/m2; default 1/(0.05 m)^2 (Bryson's rule)"),
-            param!(Real "mpc_q_epsi" => params.mpc_q_epsi, "1", [0.0, 1.0e9], "MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2"),
+            param!(Real "mpc_q_epsi" => params.mpc_q_epsi, "1", [0.0, 1.0e9], "MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.125 deg)^2"),
             param!(Real "mpc_r" => params.mpc_r, "1", [1.0e-6, 1.0e9], "MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2"),
             param!(Real "mpc_r_rate" => params.mpc_r_rate, "1", [0.0, 1.0e9], "MPC weight on the planned steering rate ((u_k - u_k-1)/mpc_dt)^2 per step, s2/rad2; default 1/(30 deg/s)^2"),
             param!(Real "mpc_horizon" => params.mpc_horizon, "1", [1.0, 200.0], "MPC prediction horizon N in steps of mpc_dt (a whole number)"),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{dd3e7b9c-517c-879f-dd97-7a491bf85a0f}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{7304a091-7bcd-ff99-c1aa-37035d89b4e1}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -528,8 +528,8 @@
       <Real unit="1" min="1e-6" max="1000000000" start="399.99999999999994"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="mpc_q_epsi" valueReference="119" description="MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.5 deg)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="1000000000" start="13131.225400046977"/>
+    <ScalarVariable name="mpc_q_epsi" valueReference="119" description="MPC weight on (e_psi - e_psi_ref)^2 per step, e_psi_ref = -beta_ss, 1/rad2; default 1/(0.125 deg)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000" start="210099.60640075163"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="mpc_r" valueReference="120" description="MPC weight on (u - delta_ref)^2 per step, delta_ref = (L + K_us vx^2) rho, 1/rad2; default 1/(0.05 rad)^2" causality="parameter" variability="fixed" initial="exact">

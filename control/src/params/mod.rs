@@ -280,8 +280,9 @@ pub struct ControllerParams {
     /// `mpc_q_ey`: MPC weight on e_y² per prediction step \[1/m²\]. Default 400 = 1/(0.05 m)²
     /// (Bryson's rule, tolerance 0.05 m; see [`crate::lateral::mpc`]).
     pub mpc_q_ey: f64,
-    /// `mpc_q_epsi`: MPC weight on (Δψ − Δψ_ref)² per step \[1/rad²\]. Default 1/(0.5°)² ≈ 13131
-    /// (Bryson, tolerance 0.5°).
+    /// `mpc_q_epsi`: MPC weight on (Δψ − Δψ_ref)² per step \[1/rad²\]. Default 1/(0.125°)² ≈
+    /// 210100 (Bryson, tolerance 0.125°: chosen once on the DLC, the ramp and the 150-draw Monte
+    /// Carlo, see [`crate::lateral::mpc`]; 0.5° lets the heading lag behind under model mismatch).
     pub mpc_q_epsi: f64,
     /// `mpc_r`: MPC weight on (u − u_ref)² per step \[1/rad²\]. Default 400 = 1/(0.05 rad)²
     /// (Bryson, tolerance 0.05 rad).
@@ -378,7 +379,7 @@ impl Default for ControllerParams {
             lqr_actuator: false,
             sample_time: 0.01,
             mpc_q_ey: bryson(0.05),
-            mpc_q_epsi: bryson(0.5f64.to_radians()),
+            mpc_q_epsi: bryson(0.125f64.to_radians()),
             mpc_r: bryson(0.05),
             mpc_r_rate: bryson(30f64.to_radians()),
             mpc_horizon: 40.0,

@@ -1,6 +1,6 @@
 //! The condensed QP: the states are eliminated, the decision variables are u_0 … u_{N−1}.
 //!
-//! With the free response x̄ (x̄_0 = x_0, x̄_{k+1} = Φ_k x̄_k + E_k ρ_k), d_k = x̄_k − x_ref,k, the
+//! With the free response x̄ (x̄_0 = x_0, x̄_{k+1} = Φ_k x̄_k + E_k ρ_k + G_k ŵ), d_k = x̄_k − x_ref,k, the
 //! input responses G_{k,j} = Φ_{k−1}⋯Φ_{j+1}Γ_j and W_k = W (k < N), W_N = P_f, the cost is
 //! uᵀ M u + 2 cᵀ u + const, passed to clarabel as P = M (upper triangle, dense), q = c:
 //!
@@ -76,7 +76,7 @@ pub fn fill(
     sc.xbar[0] = hz.x0;
     for k in 0..n {
         let st = &hz.steps[k];
-        sc.xbar[k + 1] = st.phi * sc.xbar[k] + st.e * hz.rho[k];
+        sc.xbar[k + 1] = st.phi * sc.xbar[k] + hz.affine(k);
     }
     // Linear term: adjoint recursion λ.
     let mut lam = hz.terminal * (sc.xbar[n] - hz.x_ref[n]);

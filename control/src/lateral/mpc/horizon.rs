@@ -8,11 +8,11 @@
 //! ```text
 //! min  Σ_{k=1}^{N−1} q_ey e_y,k² + q_ψ (Δψ_k − Δψ_ref,k)²  +  (x_N − x_ref,N)ᵀ P_f (x_N − x_ref,N)
 //!    + Σ_{k=0}^{N−1} r_u (u_k − u_ref,k)² + r_Δ (u_k − u_{k−1})²
-//! s.t. x_{k+1} = Φ_k x_k + Γ_k u_k + E_k ρ_k,   |u_k| ≤ U,
+//! s.t. x_{k+1} = Φ_k x_k + Γ_k u_k + E_k ρ_k + G_k ŵ,   |u_k| ≤ U,
 //!      |u_0 − u_{−1}| ≤ rate_max·h,   |u_k − u_{k−1}| ≤ rate_max·dt_p (k ≥ 1)
 //! ```
 //!
-//! with u_{−1} the command applied at the previous sample, h the sample time, r_Δ = r_rate/dt_p²
+//! with ŵ the estimated disturbance (held over the horizon), u_{−1} the command applied at the previous sample, h the sample time, r_Δ = r_rate/dt_p²
 //! (the weight on the planned steering rate) and U = S_δ·min(δ_max, δ_frp(vx)) (eq. 38–39 at the
 //! current speed).
 
@@ -45,8 +45,10 @@ pub struct Horizon {
     pub n: usize,
     /// Initial state x_0 (predicted over the dead time).
     pub x0: V5,
-    /// Steps k = 0 … N−1: x_{k+1} = Φ_k x_k + Γ_k u_k + E_k ρ_k.
+    /// Steps k = 0 … N−1: x_{k+1} = Φ_k x_k + Γ_k u_k + E_k ρ_k + G_k ŵ.
     pub steps: Vec<Discrete>,
+    /// The disturbance's part of each step, G_k ŵ, k = 0 … N−1.
+    pub dist: Vec<V5>,
     /// Mean path curvature over each step, k = 0 … N (the last one for the terminal reference)
     /// \[1/m\].
     pub rho: Vec<f64>,
@@ -73,15 +75,11 @@ pub struct Horizon {
 impl Horizon {
     /// Storage for horizon `n`, all zero.
     pub fn new(n: usize) -> Self {
-        let zero = Discrete {
-            phi: M5::zeros(),
-            gamma: V5::zeros(),
-            e: V5::zeros(),
-        };
         Horizon {
             n,
             x0: V5::zeros(),
-            steps: vec![zero; n],
+            steps: vec![Discrete::zero(); n],
+            dist: vec![V5::zeros(); n],
             rho: vec![0.0; n + 1],
             speed: vec![0.0; n + 1],
             s: vec![0.0; n + 2],
@@ -95,6 +93,11 @@ impl Horizon {
         }
     }
 
+    /// The affine part of step k: E_k ρ_k + G_k ŵ.
+    pub fn affine(&self, k: usize) -> V5 {
+        self.steps[k].e * self.rho[k] + self.dist[k]
+    }
+
     /// Lower and upper bound of the rate constraint of move k on u_k − u_{k−1}.
     pub fn rate_bound(&self, k: usize) -> f64 {
         if k == 0 { self.rate_first } else { self.rate }
@@ -105,7 +108,7 @@ impl Horizon {
         out.clear();
         let mut x = self.x0;
         for (k, st) in self.steps.iter().enumerate() {
-            x = st.phi * x + st.gamma * u[k] + st.e * self.rho[k];
+            x = st.phi * x + st.gamma * u[k] + self.affine(k);
             out.push(x);
         }
     }

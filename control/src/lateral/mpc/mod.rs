@@ -46,7 +46,7 @@ use std::fmt;
 
 use delay::{CommandHistory, lag_step};
 use horizon::{Horizon, Weights};
-use model::{AugmentedModel, Discrete, M5, SpeedTable, TableEntry, V5};
+use model::{AugmentedModel, Discrete, SpeedTable, TableEntry, V2, V5};
 use qp::Qp;
 pub use qp::{Budget, QpFailure, QpForm};
 pub use report::{Fallback, MpcStats, MpcWarning};
@@ -85,7 +85,16 @@ pub struct MpcConfig {
     pub speed_range: (f64, f64),
     /// How the QP is posed.
     pub form: QpForm,
+    /// Time constant T_w of the disturbance estimate \[s\]: [`DISTURBANCE_TIME_FACTOR`] ×
+    /// (`steer_delay` + `steer_tau`); 0 switches the estimate off.
+    pub t_dist: f64,
 }
+
+/// T_w = this factor × (d + τ): the disturbance estimate is a first-order filter of the
+/// prediction error whose time constant is half the told actuator chain's mean delay d + τ.
+/// Chosen once with the heading weight on the DLC, the ramp and the 150-draw Monte Carlo
+/// (docs/controller.md §2.10, where the measurements are listed).
+pub const DISTURBANCE_TIME_FACTOR: f64 = 0.5;
 
 impl MpcConfig {
     /// The configuration of `params` (validated by the caller) with the QP posed in `form`.
@@ -115,6 +124,7 @@ impl MpcConfig {
             },
             speed_range: (p.vx_min, p.vx_max.max(TABLE_TOP_FACTOR * p.v_cruise)),
             form,
+            t_dist: DISTURBANCE_TIME_FACTOR * (p.steer_delay + p.steer_tau),
         }
     }
 }
@@ -153,6 +163,13 @@ struct MpcState {
     fallbacks: u64,
     since_warning: u64,
     suppressed: u64,
+    /// Disturbance estimate ŵ \[m/s², rad/s²\].
+    w_hat: V2,
+    /// [v_y, r] predicted for the next sample by the model with ŵ (valid after a first sample).
+    pred: V2,
+    pred_valid: bool,
+    /// The last applied command was at its magnitude or rate bound (the estimate is then held).
+    constrained: bool,
 }
 
 impl MpcState {
@@ -168,12 +185,28 @@ impl MpcState {
             fallbacks: 0,
             since_warning: WARN_EVERY,
             suppressed: 0,
+            w_hat: V2::zeros(),
+            pred: V2::zeros(),
+            pred_valid: false,
+            constrained: false,
         }
     }
 }
 
 /// Last computed ZOH over a delay piece, keyed by (speed, duration).
 type ZohCache = [(f64, f64, Discrete); 2];
+
+/// The lag input that gives the rate-limited lag's response over a piece ([`lag_step`]) through
+/// the linear lag of the model: u_eff = (δ⁺ − δ e^{−Δt/τ})/(1 − e^{−Δt/τ}), so that the
+/// prediction carries the actuator's rate limit (equal to `u` while the limit is not reached).
+fn rate_limited_input(delta: f64, u: f64, dt: f64, tau: f64, rate_max: f64) -> f64 {
+    let a = (-dt / tau).exp();
+    if 1.0 - a < 1e-12 {
+        return u;
+    }
+    let next = lag_step(delta, u, dt, tau, rate_max);
+    (next - delta * a) / (1.0 - a)
+}
 
 /// The designed MPC law with its solver and state.
 #[derive(Debug, Clone)]
@@ -229,11 +262,7 @@ impl MpcLaw {
         hz.rate = cfg.rate_max * cfg.dt;
         let qp = Qp::new(cfg.form, &hz, &w, cfg.budget);
         let capacity = delay::history_capacity(cfg.delay) + 1;
-        let zero = Discrete {
-            phi: M5::zeros(),
-            gamma: V5::zeros(),
-            e: V5::zeros(),
-        };
+        let zero = Discrete::zero();
         Ok(MpcLaw {
             state: MpcState::new(&cfg),
             cfg,
@@ -266,6 +295,11 @@ impl MpcLaw {
     /// The current optimal sequence u_0 … u_{N−1} (the last successful QP's).
     pub fn plan(&self) -> &[f64] {
         &self.state.plan
+    }
+
+    /// The disturbance estimate ŵ = \[w_vy \[m/s²\], w_r \[rad/s²\]\].
+    pub fn disturbance(&self) -> V2 {
+        self.state.w_hat
     }
 
     /// The estimated road-wheel angle δ̂ \[rad\].
@@ -311,8 +345,29 @@ impl MpcLaw {
         let bound = self.cfg.limits.bound(ctx.meas.vx);
         let u_prev = self.state.u_prev.clamp(-bound, bound);
 
-        // 1. Over the dead time, with the commands already applied.
+        // 0. Disturbance estimate from the error of last sample's prediction of [v_y, r]:
+        //    ε ≈ G_h (w − ŵ), so ŵ += (h/T_w) G_h⁻¹ ε (a first-order filter of time constant T_w).
         let vm = self.table.clamp(v);
+        //    Held after a command at its bounds (conditional integration: the error the
+        //    constraint causes is not model mismatch to learn).
+        if self.state.pred_valid && !self.state.constrained && self.cfg.t_dist > 0.0 && h > 0.0 {
+            let eps = V2::new(ctx.meas.vy, ctx.meas.r) - self.state.pred;
+            let g = self
+                .zoh_piece(vm, h)
+                .g
+                .fixed_view::<2, 2>(2, 0)
+                .into_owned();
+            if let Some(inv) = g.try_inverse() {
+                let gain = (h / self.cfg.t_dist).min(1.0);
+                let w = self.state.w_hat + inv * eps * gain;
+                if w.iter().all(|x| x.is_finite()) {
+                    self.state.w_hat = w;
+                }
+            }
+        }
+        let w_hat = self.state.w_hat;
+
+        // 1. Over the dead time, with the commands already applied.
         let mut x = V5::new(
             ctx.e_y,
             ctx.e_psi,
@@ -323,11 +378,13 @@ impl MpcLaw {
         let mut s = ctx.s;
         let d = self.cfg.delay;
         self.state.history.window(d, d, &mut self.pieces);
+        let (tau, rate) = (self.cfg.model.tau, self.cfg.rate_max);
         for i in 0..self.pieces.len() {
             let (dur, u) = self.pieces[i];
             let z = self.zoh_piece(vm, dur);
             let s1 = s + v * dur;
-            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1);
+            let u = rate_limited_input(x[4], u, dur, tau, rate);
+            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1) + z.g * w_hat;
             s = s1;
         }
 
@@ -342,11 +399,12 @@ impl MpcLaw {
             hz.speed[k] = self.table.clamp(vk);
             hz.s[k + 1] = hz.s[k] + vk * dt_p;
             hz.rho[k] = ctx.path.mean_kappa(hz.s[k], hz.s[k + 1]);
-            let (x_ref, u_ref) = model.steady_state(hz.speed[k], hz.rho[k]);
+            let (x_ref, u_ref) = model.steady_state_with(hz.speed[k], hz.rho[k], &w_hat);
             hz.x_ref[k] = x_ref;
             if k < n {
                 hz.u_ref[k] = u_ref;
                 hz.steps[k] = self.table.at(hz.speed[k]).step;
+                hz.dist[k] = hz.steps[k].g * w_hat;
             }
         }
         hz.terminal = self.table.at(hz.speed[n]).terminal;
@@ -395,8 +453,11 @@ impl MpcLaw {
                 target
             }
         };
+        // The rate window is around the command actually applied last (not its value clamped to
+        // today's bound): the step exceeds rate_max·h only where a shrinking bound forces it.
+        let applied_prev = self.state.u_prev;
         let u = target
-            .clamp(u_prev - hz.rate_first, u_prev + hz.rate_first)
+            .clamp(applied_prev - hz.rate_first, applied_prev + hz.rate_first)
             .clamp(-bound, bound);
         u - ctx.feedforward.delta_ffw
     }
@@ -405,14 +466,41 @@ impl MpcLaw {
     pub fn applied(&mut self, ctx: &LateralContext<'_>, delta_cmd: f64) {
         let h = ctx.dt;
         let (tau, rate) = (self.cfg.model.tau, self.cfg.rate_max);
-        let st = &mut self.state;
-        st.history.push(h, delta_cmd);
+        self.state.history.push(h, delta_cmd);
         // The lag's input over [t, t + h) is the command of [t − d, t + h − d).
-        st.history.window(self.cfg.delay + h, h, &mut self.pieces);
+        self.state
+            .history
+            .window(self.cfg.delay + h, h, &mut self.pieces);
+        // The model's prediction of [v_y, r] at t + h (for the disturbance estimate).
+        let v = ctx.meas.vx.max(0.0);
+        let vm = self.table.clamp(v);
+        let w_hat = self.state.w_hat;
+        let mut x = V5::new(
+            ctx.e_y,
+            ctx.e_psi,
+            ctx.meas.vy,
+            ctx.meas.r,
+            self.state.delta_hat,
+        );
+        let mut s = ctx.s;
+        for i in 0..self.pieces.len() {
+            let (dur, u) = self.pieces[i];
+            let z = self.zoh_piece(vm, dur);
+            let s1 = s + v * dur;
+            let u = rate_limited_input(x[4], u, dur, tau, rate);
+            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1) + z.g * w_hat;
+            s = s1;
+        }
+        let st = &mut self.state;
+        st.pred = V2::new(x[2], x[3]);
+        st.pred_valid = x.iter().all(|v| v.is_finite());
         for &(dur, u) in &self.pieces {
             st.delta_hat = lag_step(st.delta_hat, u, dur, tau, rate);
         }
         st.history.trim();
+        let bound = self.cfg.limits.bound(ctx.meas.vx);
+        st.constrained = (delta_cmd - st.u_prev).abs() >= rate * h * (1.0 - 1e-9)
+            || delta_cmd.abs() >= bound * (1.0 - 1e-9);
         st.u_prev = delta_cmd;
         st.plan_age += h;
         st.since_warning = (st.since_warning + 1).min(WARN_EVERY);

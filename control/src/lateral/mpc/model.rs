@@ -12,9 +12,13 @@
 //! ```
 //!
 //! with A, B1 of eq. (13) (δ enters exactly like δ_fb, errata 7) and the ρ column of B2
-//! (errata 4). Over a step dt with u and ρ held (zero-order hold), x⁺ = Φ x + Γ u + E ρ, where
-//! \[Φ Γ E\] is the top block row of exp(\[A5 B5 E5; 0 0 0\]·dt) ([`expm`]: scaling and squaring
-//! with a degree-12 Taylor polynomial, checked against nalgebra's Padé exponential in the tests).
+//! (errata 4). For offset-free tracking the model carries a constant disturbance
+//! w = \[w_vy, w_r\] added to v̇_y and ṙ (the columns of B2 for the lateral force and yaw moment
+//! per mass and inertia): what the nominal model misses of the plant (stiffness, mass, tyre
+//! non-linearity), estimated from the prediction error (see [`super`]). Over a step dt with u, ρ
+//! and w held (zero-order hold), x⁺ = Φ x + Γ u + E ρ + G w, where \[Φ Γ E G\] is the top block
+//! row of exp(\[A5 B5 E5 G5; 0 0 0 0\]·dt) ([`expm`]: scaling and squaring with a degree-12
+//! Taylor polynomial, checked against nalgebra's Padé exponential in the tests).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -27,12 +31,16 @@ pub const NS: usize = 5;
 pub type M5 = SMatrix<f64, NS, NS>;
 /// 5-vector.
 pub type V5 = SVector<f64, NS>;
-type M7 = SMatrix<f64, 7, 7>;
+/// 2-vector (the disturbance w).
+pub type V2 = SVector<f64, 2>;
+/// The disturbance columns G (5×2).
+pub type M52 = SMatrix<f64, NS, 2>;
+type M9 = SMatrix<f64, 9, 9>;
 
 /// Relative spacing of the speed grid of [`SpeedTable`]: v_{i+1} = v_i (1 + ε).
 pub const TABLE_SPACING: f64 = 0.01;
 
-/// One discretised step: x⁺ = Φ x + Γ u + E ρ.
+/// One discretised step: x⁺ = Φ x + Γ u + E ρ + G w.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Discrete {
     /// State transition Φ.
@@ -41,6 +49,20 @@ pub struct Discrete {
     pub gamma: V5,
     /// Curvature column E.
     pub e: V5,
+    /// Disturbance columns G (w_vy on v̇_y, w_r on ṙ).
+    pub g: M52,
+}
+
+impl Discrete {
+    /// All zero.
+    pub fn zero() -> Self {
+        Discrete {
+            phi: M5::zeros(),
+            gamma: V5::zeros(),
+            e: V5::zeros(),
+            g: M52::zeros(),
+        }
+    }
 }
 
 /// The error model at the nominal point with the actuator lag τ.
@@ -56,8 +78,8 @@ pub struct AugmentedModel {
 
 /// exp(M) by scaling and squaring: M/2^s with ‖M/2^s‖₁ ≤ 1/2, a degree-12 Taylor polynomial
 /// (truncation error below 1e-15 relative), then s squarings.
-pub fn expm(m: &M7) -> M7 {
-    let norm = (0..7)
+pub fn expm<const D: usize>(m: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
+    let norm = (0..D)
         .map(|j| m.column(j).iter().map(|v| v.abs()).sum::<f64>())
         .fold(0.0, f64::max);
     let s = if norm > 0.5 {
@@ -67,9 +89,9 @@ pub fn expm(m: &M7) -> M7 {
     };
     let a = m * 0.5f64.powi(s);
     // Horner: I + a(I + a/2(I + a/3(… (I + a/12))))
-    let mut e = M7::identity();
+    let mut e = SMatrix::<f64, D, D>::identity();
     for k in (1..=12).rev() {
-        e = M7::identity() + a * e / k as f64;
+        e = SMatrix::<f64, D, D>::identity() + a * e / k as f64;
     }
     for _ in 0..s {
         e = e * e;
@@ -95,16 +117,39 @@ impl AugmentedModel {
     /// Exact zero-order-hold discretisation over `dt` at speed `vx`.
     pub fn zoh(&self, vx: f64, dt: f64) -> Discrete {
         let (a, b, e) = self.continuous(vx);
-        let mut m = M7::zeros();
+        let mut m = M9::zeros();
         m.fixed_view_mut::<5, 5>(0, 0).copy_from(&a);
         m.fixed_view_mut::<5, 1>(0, 5).copy_from(&b);
         m.fixed_view_mut::<5, 1>(0, 6).copy_from(&e);
+        m[(2, 7)] = 1.0;
+        m[(3, 8)] = 1.0;
         let x = expm(&(m * dt));
         Discrete {
             phi: x.fixed_view::<5, 5>(0, 0).into_owned(),
             gamma: x.fixed_view::<5, 1>(0, 5).into_owned(),
             e: x.fixed_view::<5, 1>(0, 6).into_owned(),
+            g: x.fixed_view::<5, 2>(0, 7).into_owned(),
         }
+    }
+
+    /// The steady state of a constant curvature ρ and disturbance w at speed `vx`:
+    /// [`AugmentedModel::steady_state`] plus the steady response to w alone (e_y = 0, r = 0:
+    /// ė_y = 0 gives Δψ = −v_y/vx, and rows v̇_y, ṙ = 0 give v_y and δ = u from the 2×2 system
+    /// \[a33 b1; a43 b2\]\[v_y; δ\] = −w; left out if that system is singular).
+    pub fn steady_state_with(&self, vx: f64, rho: f64, w: &V2) -> (V5, f64) {
+        let (x, u) = self.steady_state(vx, rho);
+        if w[0] == 0.0 && w[1] == 0.0 {
+            return (x, u);
+        }
+        let (a, _, _) = self.continuous(vx);
+        let m = nalgebra::Matrix2::new(a[(2, 2)], a[(2, 4)], a[(3, 2)], a[(3, 4)]);
+        let Some(inv) = m.try_inverse() else {
+            return (x, u);
+        };
+        let sol = -(inv * w);
+        let (vy, delta) = (sol[0], sol[1]);
+        let dx = V5::new(0.0, -vy / vx, vy, 0.0, delta);
+        (x + dx, u + delta)
     }
 
     /// The steady state of a constant curvature ρ at speed `vx`: (x_ss, u_ss) with
@@ -211,6 +256,7 @@ impl SpeedTable {
                 phi: a.step.phi + (b.step.phi - a.step.phi) * w,
                 gamma: a.step.gamma + (b.step.gamma - a.step.gamma) * w,
                 e: a.step.e + (b.step.e - a.step.e) * w,
+                g: a.step.g + (b.step.g - a.step.g) * w,
             },
             terminal: a.terminal + (b.terminal - a.terminal) * w,
         }
@@ -242,10 +288,12 @@ mod tests {
         ] {
             let m = AugmentedModel { tau, ..MODEL };
             let (a, b, e) = m.continuous(v);
-            let mut big = M7::zeros();
+            let mut big = M9::zeros();
             big.fixed_view_mut::<5, 5>(0, 0).copy_from(&a);
             big.fixed_view_mut::<5, 1>(0, 5).copy_from(&b);
             big.fixed_view_mut::<5, 1>(0, 6).copy_from(&e);
+            big[(2, 7)] = 1.0;
+            big[(3, 8)] = 1.0;
             let mine = expm(&(big * dt));
             let theirs = (big * dt).exp();
             let err = (mine - theirs).amax() / theirs.amax();
@@ -273,6 +321,24 @@ mod tests {
         let (x, u) = MODEL.steady_state(v, rho);
         let next = d.phi * x + d.gamma * u + d.e * rho;
         assert!((next - x).amax() < 1e-12, "{next} vs {x}");
+    }
+
+    #[test]
+    fn steady_state_with_a_disturbance_solves_the_model() {
+        for (v, rho) in [(5.0, 0.05), (25.0, -0.004)] {
+            let w = V2::new(0.3, -0.2);
+            let (a, b, e) = MODEL.continuous(v);
+            let (x, u) = MODEL.steady_state_with(v, rho, &w);
+            let mut dx = a * x + b * u + e * rho;
+            dx[2] += w[0];
+            dx[3] += w[1];
+            assert!(dx.amax() < 1e-9 * x.amax(), "v {v}: ẋ = {dx}");
+            assert_eq!(x[0], 0.0);
+            // And the discrete model holds it too.
+            let d = MODEL.zoh(v, 0.05);
+            let next = d.phi * x + d.gamma * u + d.e * rho + d.g * w;
+            assert!((next - x).amax() < 1e-12, "{next} vs {x}");
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! The sparse QP: decision variables z = \[u_0 … u_{N−1}, x_1 … x_N\] (6N), the dynamics as
-//! equality rows x_{k+1} − Φ_k x_k − Γ_k u_k = E_k ρ_k (+ Φ_0 x_0 for k = 0) in a zero cone, the
+//! equality rows x_{k+1} − Φ_k x_k − Γ_k u_k = E_k ρ_k + G_k ŵ (+ Φ_0 x_0 for k = 0) in a zero cone, the
 //! same 4N input rows as the condensed form. P is block diagonal (W per state, P_f on x_N) plus
 //! the tridiagonal input block; q = −W x_ref on the states and −r_u u_ref (− r_Δ u_{−1}) on the
 //! inputs. The patterns are fixed (structural zeros of Φ kept); the values of P (P_f), A (Φ_k,
@@ -114,7 +114,7 @@ pub fn fill(hz: &Horizon, w: &Weights, p: &mut [f64], q: &mut [f64], a: &mut [f6
     }
     let first = hz.steps[0].phi * hz.x0;
     for k in 0..n {
-        let e = hz.steps[k].e * hz.rho[k];
+        let e = hz.affine(k);
         for r in 0..NS {
             b[NS * k + r] = e[r] + if k == 0 { first[r] } else { 0.0 };
         }

@@ -2,19 +2,20 @@
 //! saved state has a fixed length too).
 //!
 //! Layout: \[δ̂, u_{−1}, plan valid (0/1), plan age \[s\], QPs, fallbacks, samples since the
-//! last warning, suppressed fallbacks, history length L, then the history's capacity C pairs
-//! (duration, command) of which the first L are used (the rest 0), then the N plan values\].
+//! last warning, suppressed fallbacks, history length L, disturbance estimate ŵ (2), predicted
+//! \[v_y, r\] (2), prediction valid (0/1), last command constrained (0/1), then the history's capacity C pairs (duration,
+//! command) of which the first L are used (the rest 0), then the N plan values\].
 
 use super::{MpcLaw, WARN_EVERY};
 
-const HEAD: usize = 9;
+const HEAD: usize = 15;
 
 fn whole(v: f64) -> bool {
     v >= 0.0 && v.fract() == 0.0 && v < 2f64.powi(53)
 }
 
 impl MpcLaw {
-    /// Number of values [`MpcLaw::save_state`] writes: 9 + 2·C + N.
+    /// Number of values [`MpcLaw::save_state`] writes: 15 + 2·C + N.
     pub fn state_len(&self) -> usize {
         HEAD + 2 * self.state.history.capacity() + self.cfg.horizon
     }
@@ -33,6 +34,12 @@ impl MpcLaw {
             st.since_warning as f64,
             st.suppressed as f64,
             h.segments().count() as f64,
+            st.w_hat[0],
+            st.w_hat[1],
+            st.pred[0],
+            st.pred[1],
+            if st.pred_valid { 1.0 } else { 0.0 },
+            if st.constrained { 1.0 } else { 0.0 },
         ]);
         let mut written = 0;
         for (d, u) in h.segments() {
@@ -64,6 +71,12 @@ impl MpcLaw {
             (6, whole(data[6]) && data[6] <= WARN_EVERY as f64),
             (7, whole(data[7]) && data[7] <= data[5]),
             (8, whole(data[8]) && data[8] >= 1.0 && data[8] <= cap as f64),
+            (9, data[9].is_finite()),
+            (10, data[10].is_finite()),
+            (11, data[11].is_finite()),
+            (12, data[12].is_finite()),
+            (13, data[13] == 0.0 || data[13] == 1.0),
+            (14, data[14] == 0.0 || data[14] == 1.0),
         ];
         if let Some(&(i, _)) = checks.iter().find(|c| !c.1) {
             return Err(i);
@@ -95,6 +108,10 @@ impl MpcLaw {
         st.fallbacks = data[5] as u64;
         st.since_warning = data[6] as u64;
         st.suppressed = data[7] as u64;
+        st.w_hat = super::V2::new(data[9], data[10]);
+        st.pred = super::V2::new(data[11], data[12]);
+        st.pred_valid = data[13] == 1.0;
+        st.constrained = data[14] == 1.0;
         self.warning = None;
         Ok(())
     }
