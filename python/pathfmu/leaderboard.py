@@ -52,6 +52,7 @@ VARIANTS: tuple[Variant, ...] = (
     Variant("lqr", 3, (("lqr_actuator", False),), "controller 3, the plain LQR + feedforward"),
     Variant("lqr-fair", 3, (("lqr_actuator", True),), "controller 3, LQR on the actuator-augmented model"),
     Variant("stanley", 4, (), "controller 4, Stanley + feedforward"),
+    Variant("mpc", 5, (), "controller 5, linear time-varying MPC of the steering (offset-free)"),
 )
 """The controller variants, in table order. A new controller is one more entry here."""
 

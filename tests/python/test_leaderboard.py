@@ -24,6 +24,7 @@ def test_variants_are_the_documented_designs() -> None:
         "lqr": (3, {"lqr_actuator": False}),
         "lqr-fair": (3, {"lqr_actuator": True}),
         "stanley": (4, {}),
+        "mpc": (5, {}),
     }
     assert lb.variants_by_name(["lqr-fair"])[0].sets() == ["controller.lqr_actuator=true"]
     assert set(lb.SCENARIOS) == {"dlc", "ramp", "dlc_mu1", "dlc_mu05", "iso3888_2", "slalom", "mixed_road"}
