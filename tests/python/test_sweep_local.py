@@ -59,6 +59,21 @@ controllers = [1]
 "controller.lateral_design" = 1   # the formulation of the paper's design
 """
 
+REUSE = """
+[sweep]
+name = "reuse"
+scenarios = ["dlc"]
+controllers = [1]
+draws = 4
+seed = 5
+
+[fixed]
+"scenario.duration" = 0.5
+
+[random]
+"plant.m" = { dist = "uniform", low = 1250, high = 1650 }
+"""
+
 
 def _plan(text: str, plant_fmu: Path, controller_fmu: Path):
     return build_plan(spec_from_dict(tomllib.loads(text), text=text), pf.load_info(plant_fmu),
@@ -155,6 +170,25 @@ def test_infeasible_synthesis_is_a_recorded_result(client, plant_fmu: Path, cont
     assert row["max_ey"] is None and row["completed_steps"] is None
     assert row["t_synthesis"] > 0 and row["t_stepping"] is None
     assert row["controller.formulation"] == 2 and row["attempts"] == 1
+
+
+def test_synthesis_reuse_is_recorded_per_worker(client, plant_fmu: Path, controller_fmu: Path,
+                                                tmp_path: Path) -> None:
+    # only the plant varies: every run of a worker process after its first reuses that synthesis
+    plan = _plan(REUSE, plant_fmu, controller_fmu)
+    outcome = run_sweep(plan, tmp_path, plant_fmu, controller_fmu, client=client, progress="off",
+                        echo=lambda _: None)
+    assert dict(outcome.status) == {"ok": 4}
+    rows = read_results(tmp_path).to_pylist()
+    by_pid: dict[int, list[dict]] = {}
+    for r in rows:
+        by_pid.setdefault(r["pid"], []).append(r)
+    for pid_rows in by_pid.values():
+        # a worker that already synthesised these inputs (e.g. in an earlier test) reuses from its first run on
+        reused = [r["synth_reused"] for r in sorted(pid_rows, key=lambda r: r["worker_run_index"])]
+        assert set(reused) <= {0.0, 1.0} and all(reused[1:])
+    assert len({(r["synth_gamma"], r["synth_gamma_star"], r["synth_backoff"]) for r in rows}) == 1
+    assert all(r["synth_backoff"] >= 1 and 0 < r["synth_sampled_max_radius"] < 1 for r in rows)
 
 
 def test_rerun_skips_every_recorded_run(swept, client, plant_fmu: Path, controller_fmu: Path) -> None:

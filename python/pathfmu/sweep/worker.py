@@ -58,6 +58,9 @@ SYNTHESIS_OUTPUTS = {
     "synth_iterations": "synthesis_iterations",
     "synth_lmi_max_eig": "lmi_max_eig",
     "synth_closed_loop_max_re": "closed_loop_max_re",
+    "synth_reused": "synthesis_reused",
+    "synth_backoff": "aware_backoff",
+    "synth_sampled_max_radius": "aware_sampled_max_radius",
 }
 """Result column → PathController calculated parameter recorded after initialization."""
 
