@@ -11,4 +11,7 @@ fn main() {
         "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
         map.display()
     );
+    // The map hides `xerbla_`, which only the controller's LAPACK defines; rustc passes
+    // --no-undefined-version, so allow map entries without a definition here.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,--undefined-version");
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what pathfmu's build and tests need on a fresh Debian machine:
-#   apt: libclang-dev (bindgen for fmi-sys), libopenblas-serial-dev + libgfortran-12-dev (static
-#        single-threaded BLAS/LAPACK linked into the controller FMU: no thread pool inside an
-#        importer's process), libxml2-utils (xmllint), binutils (nm), valgrind (memcheck test);
+#   apt: libclang-dev (bindgen for fmi-sys), libblas-dev + liblapack-dev + libgfortran-12-dev
+#        (the static reference BLAS/LAPACK linked into the controller FMU: small, no thread pool
+#        inside an importer's process), libopenblas-serial-dev (the alternative provider,
+#        PATHFMU_BLAS=openblas), libxml2-utils (xmllint), binutils (nm), valgrind (memcheck test);
 #   .venv: the pinned Python tools of requirements.txt (fmpy, pytest, numpy, scipy, matplotlib, cvxpy,
 #          setuptools), then the pathfmu package itself (python/pathfmu, pyproject.toml) installed
 #          editable (`pip install -e .`, offline: no index, the build backend from requirements.txt),
@@ -12,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need=()
-for pkg in libclang-dev libopenblas-serial-dev libgfortran-12-dev libxml2-utils binutils valgrind; do
+for pkg in libclang-dev libblas-dev liblapack-dev libopenblas-serial-dev libgfortran-12-dev libxml2-utils binutils valgrind; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

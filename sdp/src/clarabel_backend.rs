@@ -10,7 +10,7 @@
 //! Settings: the tolerances, iteration limit, step fraction and equilibration of [`Settings`]
 //! (the same names and defaults as clarabel's); chordal decomposition off (measured slower on the
 //! pathfmu LMIs, see `control/src/lmi/solve.rs`), one thread, no printing. Every solve holds
-//! [`blas_lock`]: the serial OpenBLAS that `build.rs` links is not safe for concurrent callers.
+//! [`blas_lock`]: the serial OpenBLAS that `build.rs` may link (`PATHFMU_BLAS=openblas`) is not safe for concurrent callers.
 
 use std::sync::{Mutex, MutexGuard, PoisonError};
 

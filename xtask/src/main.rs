@@ -1,7 +1,9 @@
 //! `cargo xtask fmu`: builds the FMU crates in release mode and packages
 //! `target/fmu/<modelIdentifier>.fmu` (modelDescription.xml, binaries/linux64/<id>.so,
 //! documentation/index.html, resources/), then checks each binary: only `fmi2*` symbols exported
-//! (`nm -D --defined-only`) and only the C runtime as dynamic dependencies (`ldd`).
+//! (`nm -D --defined-only`), only the C runtime as dynamic dependencies (`ldd`), and the size
+//! budget of the binary and of the `.fmu` ([`Budget`]; `PATHFMU_SIZE_BUDGET=off` packages an
+//! over-budget build anyway, e.g. one linked with `PATHFMU_BLAS=openblas`).
 //!
 //! `cargo xtask golden`: rewrites the reviewed golden copies `modelDescription/golden/<id>.xml`
 //! from the current declarations (the tests compare against them).
@@ -17,6 +19,44 @@ struct Fmu {
     xml_bin: &'static str,
     doc: &'static str,
     resources: &'static str,
+    budget: Budget,
+}
+
+/// Largest accepted sizes in bytes (decimal megabytes: 1 MB = 10⁶ bytes).
+#[derive(Debug, Clone, Copy)]
+struct Budget {
+    binary: u64,
+    fmu: u64,
+}
+
+impl Budget {
+    /// `Err` naming what exceeds the budget, for a binary of `binary` and an archive of `fmu`
+    /// bytes.
+    fn check(&self, id: &str, binary: u64, fmu: u64) -> Result<(), String> {
+        let mb = |b: u64| b as f64 / 1e6;
+        let mut over = Vec::new();
+        if binary > self.binary {
+            over.push(format!(
+                "binary {:.3} MB > {:.3} MB",
+                mb(binary),
+                mb(self.binary)
+            ));
+        }
+        if fmu > self.fmu {
+            over.push(format!(
+                "archive {:.3} MB > {:.3} MB",
+                mb(fmu),
+                mb(self.fmu)
+            ));
+        }
+        if over.is_empty() {
+            return Ok(());
+        }
+        Err(format!(
+            "{id} exceeds its size budget: {} (PATHFMU_SIZE_BUDGET=off packages it anyway)",
+            over.join(", ")
+        ))
+    }
 }
 
 const FMUS: &[Fmu] = &[
@@ -26,6 +66,11 @@ const FMUS: &[Fmu] = &[
         xml_bin: "fmu-plant-xml",
         doc: "docs/plant.md",
         resources: "fmu-plant/resources",
+        // 0.75 / 0.34 MB when the budget was set
+        budget: Budget {
+            binary: 1_000_000,
+            fmu: 500_000,
+        },
     },
     Fmu {
         package: "fmu-controller",
@@ -33,6 +78,11 @@ const FMUS: &[Fmu] = &[
         xml_bin: "fmu-controller-xml",
         doc: "docs/controller.md",
         resources: "fmu-controller/resources",
+        // issue 12: a light controller binary (3.15 / 1.47 MB with the reference BLAS/LAPACK)
+        budget: Budget {
+            binary: 4_000_000,
+            fmu: 1_500_000,
+        },
     },
 ];
 
@@ -298,13 +348,22 @@ fn fmu() -> Result<(), String> {
         }
         let path = out_dir.join(format!("{}.fmu", f.id));
         pack_fmu(&path, &entries).map_err(|e| format!("writing {}: {e}", path.display()))?;
+        let archive = std::fs::metadata(&path).map_or(0, |m| m.len());
+        if std::env::var("PATHFMU_SIZE_BUDGET").is_ok_and(|v| v == "off") {
+            println!(
+                "{}: size budget not checked (PATHFMU_SIZE_BUDGET=off)",
+                f.id
+            );
+        } else if let Err(e) = f.budget.check(f.id, so.len() as u64, archive) {
+            std::fs::remove_file(&path).ok();
+            return Err(e);
+        }
         println!(
-            "{} -> {} ({} KiB; {n} fmi2 symbols; ldd: {})",
+            "{} -> {} ({:.3} MB, binary {:.3} MB; {n} fmi2 symbols; ldd: {})",
             f.id,
             path.display(),
-            std::fs::metadata(&path)
-                .map(|m| m.len() / 1024)
-                .unwrap_or(0),
+            archive as f64 / 1e6,
+            so.len() as f64 / 1e6,
             libs.join(" ")
         );
     }
@@ -345,6 +404,37 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("xtask {cmd}: {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Budget;
+
+    #[test]
+    fn the_budget_refuses_what_exceeds_it_and_names_it() {
+        let b = Budget {
+            binary: 4_000_000,
+            fmu: 1_500_000,
+        };
+        assert!(b.check("X", 4_000_000, 1_500_000).is_ok());
+        let e = b.check("X", 28_000_000, 1_400_000).unwrap_err();
+        assert!(
+            e.contains("binary 28.000 MB > 4.000 MB") && !e.contains("archive"),
+            "{e}"
+        );
+        let e = b.check("X", 3_000_000, 7_500_000).unwrap_err();
+        assert!(
+            e.contains("archive 7.500 MB > 1.500 MB") && !e.contains("binary"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn every_fmu_has_a_budget_above_zero() {
+        for f in super::FMUS {
+            assert!(f.budget.binary > 0 && f.budget.fmu > 0 && f.budget.fmu <= f.budget.binary);
         }
     }
 }

@@ -16,7 +16,7 @@
 //! Files: `design_model.rs` (the uncertainty box, eq. 14–17), `vertex.rs` (the vertex LMIs),
 //! `verify.rs` (the a-posteriori checks), `theorem1.rs` (eq. 28 as printed), `options.rs` and
 //! `outcome.rs` (options, result, errors), `solve.rs` and `svec.rs` (the SDP layer over
-//! clarabel), `blas.rs` (OpenBLAS: one thread, one caller). Designs on other models (e.g. the
+//! clarabel), `blas.rs` (BLAS/LAPACK: one caller at a time, LAPACK's error handler). Designs on other models (e.g. the
 //! error model augmented with the steering actuator) belong here as further formulations.
 //!
 //! ## Weighting choice (errata 12), defaults of [`SynthesisOptions`]
@@ -44,7 +44,7 @@
 //!   13×13 matrices of eq. (25) in physical units.
 //! * Only the input is scaled (ũ = δ·max|B1|); a state scaling was measured to be harmful here.
 //! * Clarabel settings: tolerance 1e-7, chordal decomposition off (it slowed the solve), one
-//!   thread, OpenBLAS pinned to one thread and one caller at a time (`blas.rs`).
+//!   thread, one BLAS/LAPACK caller at a time (`blas.rs`; OpenBLAS, if linked, pinned to one thread).
 //! * Cost (measured on the shared 2-core development machine): the default design takes two
 //!   solves of ~34 iterations, 64 PSD cones of size 8, ≈ 0.3 s CPU per synthesis (≈ 0.3 s wall
 //!   at load 4, up to ≈ 1 s wall at load 12); cvxpy + Clarabel on the same LMIs took 2.5–4 s
