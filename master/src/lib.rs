@@ -8,6 +8,8 @@
 //! Both masters make the same calls in the same order on the same binaries, so their
 //! trajectories agree to the last bit (checked by `tests/python/test_masters.py`).
 
+pub mod batch;
+
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::traits::FmiImport;
@@ -80,7 +82,20 @@ fn number(t: &toml::Table, key: &str, default: Option<f64>, section: &str) -> Re
 impl Scenario {
     /// Parses a scenario file (TOML, the format of `scripts/scenarios/*.toml`).
     pub fn from_toml(text: &str) -> Result<Scenario, String> {
-        let doc: toml::Table = text.parse().map_err(|e| format!("scenario file: {e}"))?;
+        Self::from_toml_with(text, &[])
+    }
+
+    /// Parses a scenario file and applies `section.key=value` overrides first (see [`apply_set`]).
+    pub fn from_toml_with(text: &str, sets: &[(String, toml::Value)]) -> Result<Scenario, String> {
+        let mut doc: toml::Table = text.parse().map_err(|e| format!("scenario file: {e}"))?;
+        for (key, value) in sets {
+            apply_set(&mut doc, key, value.clone())?;
+        }
+        Self::from_table(&doc)
+    }
+
+    /// The scenario of a parsed scenario document.
+    pub fn from_table(doc: &toml::Table) -> Result<Scenario, String> {
         let section = |name: &str| -> toml::Table {
             doc.get(name)
                 .and_then(|v| v.as_table())
@@ -132,6 +147,51 @@ impl Scenario {
     }
 }
 
+/// Sections a `section.key=value` override may name (those of the scenario files).
+pub const SECTIONS: [&str; 4] = ["scenario", "road", "plant", "controller"];
+
+/// Splits `section.key=value` (the Python runner's `--set` syntax) into the dotted key and a
+/// TOML value: an integer, a float, `true`/`false`, or else the text as a string.
+pub fn parse_set(item: &str) -> Result<(String, toml::Value), String> {
+    let Some((lhs, rhs)) = item.split_once('=') else {
+        return Err(format!("--set expects section.key=value, got '{item}'"));
+    };
+    let (lhs, rhs) = (lhs.trim(), rhs.trim());
+    if !lhs.contains('.') {
+        return Err(format!("--set expects section.key=value, got '{item}'"));
+    }
+    let value = if let Ok(i) = rhs.parse::<i64>() {
+        toml::Value::Integer(i)
+    } else if let Ok(x) = rhs.parse::<f64>() {
+        toml::Value::Float(x)
+    } else if rhs == "true" || rhs == "false" {
+        toml::Value::Boolean(rhs == "true")
+    } else {
+        toml::Value::String(rhs.trim_matches('"').to_string())
+    };
+    Ok((lhs.to_string(), value))
+}
+
+/// Sets `section.key` (a section of [`SECTIONS`]) in a scenario document.
+pub fn apply_set(doc: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
+    let Some((section, name)) = key.split_once('.') else {
+        return Err(format!("override '{key}': expected section.key"));
+    };
+    if !SECTIONS.contains(&section) {
+        return Err(format!(
+            "override '{key}': section must be one of {SECTIONS:?}, got '{section}'"
+        ));
+    }
+    let table = doc
+        .entry(section.to_string())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let toml::Value::Table(table) = table else {
+        return Err(format!("override '{key}': [{section}] is not a table"));
+    };
+    table.insert(name.to_string(), value);
+    Ok(())
+}
+
 /// One loaded FMU instance with name → value-reference lookup.
 pub struct Slave {
     import: Fmi2Import,
@@ -151,6 +211,28 @@ impl Slave {
             .instantiate_cs(name, false, false)
             .map_err(err("fmi2Instantiate"))?;
         Ok(Slave { import, instance })
+    }
+
+    /// Makes the instance ready for a new run: `fmi2Terminate` (if it was running) and
+    /// `fmi2Reset`; if the instance is unusable (e.g. after an error), a new one is instantiated
+    /// from the same extracted FMU.
+    pub fn reset(&mut self, name: &str) -> Result<(), String> {
+        let _ = self.instance.terminate();
+        if self.instance.reset().is_err() {
+            self.instance = self
+                .import
+                .instantiate_cs(name, false, false)
+                .map_err(err("fmi2Instantiate"))?;
+        }
+        Ok(())
+    }
+
+    /// Reads one Real value by name.
+    pub fn get_real(&mut self, name: &str) -> Result<f64, String> {
+        let vr = self.vr(name)?;
+        let mut x = [0.0];
+        self.get_reals(&[vr], &mut x)?;
+        Ok(x[0])
     }
 
     fn vr(&self, name: &str) -> Result<u32, String> {
@@ -201,7 +283,11 @@ impl Slave {
             let c = CString::new(s.as_str()).map_err(err("string"))?;
             self.instance.set_string(&[vr], &[c]).map(|_| ())
         };
-        r.map_err(err(&format!("setting {name}")))
+        let function = kind
+            .split(|c: char| !c.is_alphanumeric())
+            .next()
+            .unwrap_or("");
+        r.map_err(err(&format!("fmi2Set{function} of {name} = {v:?} refused")))
     }
 
     /// Value references of `names`.
@@ -303,8 +389,57 @@ pub fn run(
     plant_out: &[&str],
     ctrl_out: &[&str],
 ) -> Result<Trajectory, String> {
-    let mut plant = Slave::load(&fmu_dir.join("VehiclePlant.fmu"), "plant")?;
-    let mut ctrl = Slave::load(&fmu_dir.join("PathController.fmu"), "controller")?;
+    Session::load(fmu_dir)?.run(sc, plant_out, ctrl_out)
+}
+
+/// The two FMUs extracted, loaded and instantiated once, for any number of runs: every run
+/// after the first resets both instances (`fmi2Terminate` + `fmi2Reset`) instead of extracting
+/// and loading the libraries again, so the controller's synthesis reuse (`reuse_synthesis`)
+/// applies across runs with the same design parameters.
+pub struct Session {
+    plant: Slave,
+    ctrl: Slave,
+    used: bool,
+}
+
+impl Session {
+    /// Loads `VehiclePlant.fmu` and `PathController.fmu` from `fmu_dir`.
+    pub fn load(fmu_dir: &Path) -> Result<Session, String> {
+        Ok(Session {
+            plant: Slave::load(&fmu_dir.join("VehiclePlant.fmu"), "plant")?,
+            ctrl: Slave::load(&fmu_dir.join("PathController.fmu"), "controller")?,
+            used: false,
+        })
+    }
+
+    /// The controller instance (e.g. to read its calculated parameters after a run).
+    pub fn controller(&mut self) -> &mut Slave {
+        &mut self.ctrl
+    }
+
+    /// Runs one scenario, recording the given outputs.
+    pub fn run(
+        &mut self,
+        sc: &Scenario,
+        plant_out: &[&str],
+        ctrl_out: &[&str],
+    ) -> Result<Trajectory, String> {
+        if self.used {
+            self.plant.reset("plant")?;
+            self.ctrl.reset("controller")?;
+        }
+        self.used = true;
+        simulate(&mut self.plant, &mut self.ctrl, sc, plant_out, ctrl_out)
+    }
+}
+
+fn simulate(
+    plant: &mut Slave,
+    ctrl: &mut Slave,
+    sc: &Scenario,
+    plant_out: &[&str],
+    ctrl_out: &[&str],
+) -> Result<Trajectory, String> {
     let h = sc.step;
     let n = (sc.duration / h).round() as usize;
     let t0 = 0.0;
