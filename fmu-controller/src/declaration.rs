@@ -176,6 +176,8 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
             param!(Integer "lane_id" => lane_id, [-100, 100], "Lane of that road whose centre line is the path (< 0 right of the reference line, > 0 left); 0 = the outermost driving lane on the traffic side"),
             // Reuse of verified syntheses inside the process (control::design::reuse).
             param!(Boolean "reuse_synthesis" => design.reuse_synthesis, "Reuse a verified synthesis of an earlier instance in this process whose design inputs are bit-identical (same gains, no new solve; calculated parameter synthesis_reused); false: always solve"),
+            // The SDP solver of the paper's design (control::lmi::LmiSolver).
+            param!(Integer "lmi_solver" => design.lmi_solver, [1, 2], "SDP solver of the paper's LMI design (lateral_design = 1, controllers 1 and 2): 1 = clarabel, 2 = the native dense interior-point solver of the actuator-aware design (the same LMIs and verification, several times faster; gamma* and gains agree with clarabel's to the solver tolerance)"),
         ],
     ),
 ];

@@ -351,8 +351,9 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
             Status::Ok,
             "logSynthesis",
             &format!(
-                "LMI synthesis ({:?}, controller {}): {} in {} iterations, {:.1} ms; gamma* = {:.6}, gamma = {:.6}; max LMI eigenvalue {:.3e}, closed-loop max Re {:.4} 1/s over {} frozen points; K = {:?}",
+                "LMI synthesis ({:?}, {:?}, controller {}): {} in {} iterations, {:.1} ms; gamma* = {:.6}, gamma = {:.6}; max LMI eigenvalue {:.3e}, closed-loop max Re {:.4} 1/s over {} frozen points; K = {:?}",
                 opts.formulation,
+                opts.lmi_solver,
                 p.controller,
                 r.status,
                 r.iterations,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{79647bd0-9435-bfc2-eada-e8a212483b41}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{5dd88a51-1597-4cef-c9de-1fbbb7867d46}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -574,163 +574,167 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="mpc_fallbacks" valueReference="129" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="lmi_solver" valueReference="129" description="SDP solver of the paper&apos;s LMI design (lateral_design = 1, controllers 1 and 2): 1 = clarabel, 2 = the native dense interior-point solver of the actuator-aware design (the same LMIs and verification, several times faster; gamma* and gains agree with clarabel&apos;s to the solver tolerance)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="mpc_iterations" valueReference="130" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mpc_fallbacks" valueReference="130" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="aware_backoff" valueReference="131" description="Rung of the back-off ladder the verification accepted: gamma = aware_gamma_factor * aware_backoff * gamma* (1 = the first rung) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mpc_iterations" valueReference="131" description="MPC (controller 5): interior-point iterations of this sample&apos;s QP; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="aware_q_min_eig" valueReference="132" description="Smallest eigenvalue of the common Lyapunov matrix Q in scaled units (a posteriori check, must be &gt; 0) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_backoff" valueReference="132" description="Rung of the back-off ladder the verification accepted: gamma = aware_gamma_factor * aware_backoff * gamma* (1 = the first rung) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="aware_sampled_max_radius" valueReference="133" description="Largest spectral radius of the exact sampled closed loop with the told actuator over the frozen parameter grid (must be &lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_q_min_eig" valueReference="133" description="Smallest eigenvalue of the common Lyapunov matrix Q in scaled units (a posteriori check, must be &gt; 0) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="aware_cert_tau_min" valueReference="134" description="Smallest steering lag of the actuator box the sampled closed loop was verified for (the told steer_tau lies inside) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="aware_sampled_max_radius" valueReference="134" description="Largest spectral radius of the exact sampled closed loop with the told actuator over the frozen parameter grid (must be &lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="aware_cert_tau_max" valueReference="135" description="Largest steering lag of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_tau_min" valueReference="135" description="Smallest steering lag of the actuator box the sampled closed loop was verified for (the told steer_tau lies inside) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="aware_cert_delay_min" valueReference="136" description="Smallest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_tau_max" valueReference="136" description="Largest steering lag of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="aware_cert_delay_max" valueReference="137" description="Largest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_cert_delay_min" valueReference="137" description="Smallest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="aware_coverage_radius" valueReference="138" description="Largest spectral radius of the sampled closed loop inside the verified actuator box (&lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="aware_cert_delay_max" valueReference="138" description="Largest steering dead time of the verified actuator box (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="aware_int_ey" valueReference="139" description="Integral of e_y of the actuator-aware law (frozen while the command saturates or |e_y| &gt; 2 aware_tol_ey); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m.s"/>
+    <ScalarVariable name="aware_coverage_radius" valueReference="139" description="Largest spectral radius of the sampled closed loop inside the verified actuator box (&lt; 1) (lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="Cf_hat" valueReference="140" description="Front axle cornering stiffness the actuator-aware feedforward uses: the online estimate of C_f/m (lateral equation) times m_nom, or Cf0 with adapt_stiffness = false; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/rad"/>
+    <ScalarVariable name="aware_int_ey" valueReference="140" description="Integral of e_y of the actuator-aware law (frozen while the command saturates or |e_y| &gt; 2 aware_tol_ey); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="Cr_hat" valueReference="141" description="Rear axle cornering stiffness in use, C_r/m (lateral equation) times m_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cf_hat" valueReference="141" description="Front axle cornering stiffness the actuator-aware feedforward uses: the online estimate of C_f/m (lateral equation) times m_nom, or Cf0 with adapt_stiffness = false; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="Cf_hat_yaw" valueReference="142" description="Front axle cornering stiffness in use from the yaw equation, C_f/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cr_hat" valueReference="142" description="Rear axle cornering stiffness in use, C_r/m (lateral equation) times m_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="Cr_hat_yaw" valueReference="143" description="Rear axle cornering stiffness in use from the yaw equation, C_r/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Cf_hat_yaw" valueReference="143" description="Front axle cornering stiffness in use from the yaw equation, C_f/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="K_us_hat" valueReference="144" description="Understeer gradient of the stiffness in use (errata 1); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad.s2/m"/>
+    <ScalarVariable name="Cr_hat_yaw" valueReference="144" description="Rear axle cornering stiffness in use from the yaw equation, C_r/Iz times Iz_nom; 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/rad"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="stiffness_outside_box" valueReference="145" description="The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="K_us_hat" valueReference="145" description="Understeer gradient of the stiffness in use (errata 1); 0 for the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad.s2/m"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="sample_time_mismatch" valueReference="146" description="The communication step differs from sample_time, the step the actuator-aware design is certified for (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="stiffness_outside_box" valueReference="146" description="The stiffness estimate lies outside the box the feedback is certified for: the plant looks outside the certificate (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="synthesis_reused" valueReference="147" description="1 when the gains come from an earlier verified synthesis of this process with bit-identical design inputs (reuse_synthesis; synthesis_time is then that synthesis&apos; time), 0 when they were solved here" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="sample_time_mismatch" valueReference="147" description="The communication step differs from sample_time, the step the actuator-aware design is certified for (a warning is logged the first time)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="aware_K1_int_ey" valueReference="148" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="synthesis_reused" valueReference="148" description="1 when the gains come from an earlier verified synthesis of this process with bit-identical design inputs (reuse_synthesis; synthesis_time is then that synthesis&apos; time), 0 when they were solved here" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="aware_K1_ey" valueReference="149" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_int_ey" valueReference="149" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="aware_K1_epsi" valueReference="150" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_ey" valueReference="150" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="aware_K1_vy" valueReference="151" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_epsi" valueReference="151" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="aware_K1_r" valueReference="152" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_vy" valueReference="152" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="aware_K1_p" valueReference="153" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_r" valueReference="153" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="aware_K1_delta" valueReference="154" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_p" valueReference="154" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="aware_K2_int_ey" valueReference="155" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K1_delta" valueReference="155" description="Actuator-aware vertex gain K1 (speed-triangle vertex 1) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="aware_K2_ey" valueReference="156" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_int_ey" valueReference="156" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="aware_K2_epsi" valueReference="157" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_ey" valueReference="157" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="aware_K2_vy" valueReference="158" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_epsi" valueReference="158" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="aware_K2_r" valueReference="159" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_vy" valueReference="159" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="aware_K2_p" valueReference="160" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_r" valueReference="160" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="aware_K2_delta" valueReference="161" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_p" valueReference="161" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="aware_K3_int_ey" valueReference="162" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K2_delta" valueReference="162" description="Actuator-aware vertex gain K2 (speed-triangle vertex 2) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="aware_K3_ey" valueReference="163" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_int_ey" valueReference="163" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on int_ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="aware_K3_epsi" valueReference="164" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_ey" valueReference="164" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on ey (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="aware_K3_vy" valueReference="165" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_epsi" valueReference="165" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on epsi (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="aware_K3_r" valueReference="166" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_vy" valueReference="166" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on vy (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="aware_K3_p" valueReference="167" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_r" valueReference="167" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on r (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="aware_K3_delta" valueReference="168" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="aware_K3_p" valueReference="168" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on p (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="aware_K3_delta" valueReference="169" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -754,9 +758,8 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
-      <Unknown index="130"/>
       <Unknown index="131"/>
-      <Unknown index="140"/>
+      <Unknown index="132"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
@@ -764,6 +767,7 @@
       <Unknown index="145"/>
       <Unknown index="146"/>
       <Unknown index="147"/>
+      <Unknown index="148"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -806,7 +810,6 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
-      <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
       <Unknown index="133"/>
@@ -846,6 +849,7 @@
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
+      <Unknown index="170"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

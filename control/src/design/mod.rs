@@ -35,7 +35,9 @@ use crate::lateral::lqr::{LqrError, LqrSchedule};
 use crate::lateral::mpc::{MpcError, MpcLaw, QpForm};
 use crate::lateral::scheduling::ScheduledGains;
 use crate::lateral::stanley::Stanley;
-use crate::lmi::{DesignModel, Formulation, SynthesisError, SynthesisOptions, SynthesisResult};
+use crate::lmi::{
+    DesignModel, Formulation, LmiSolver, SynthesisError, SynthesisOptions, SynthesisResult,
+};
 use crate::model::error_model::{ErrorModel, NominalParams};
 use crate::params::{ControllerKind, ControllerParams, ParamError};
 use crate::path::Path;
@@ -49,6 +51,8 @@ pub struct DesignOptions {
     /// ([`reuse`]; the FMU's `reuse_synthesis`). Default true: the result is the same, only
     /// faster.
     pub reuse_synthesis: bool,
+    /// The SDP solver of the paper's design (the FMU's `lmi_solver`).
+    pub lmi_solver: LmiSolver,
 }
 
 impl Default for DesignOptions {
@@ -56,6 +60,7 @@ impl Default for DesignOptions {
         DesignOptions {
             formulation: Formulation::default(),
             reuse_synthesis: true,
+            lmi_solver: LmiSolver::default(),
         }
     }
 }
@@ -134,7 +139,7 @@ impl From<ParamError> for DesignError {
 }
 
 /// Whether designing and running the controller `params` select reads the parameter `name`
-/// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) for the LMI
+/// (FMU names): `path` always, `formulation` ([`DesignOptions::formulation`]) and `lmi_solver` for the LMI
 /// controllers 1 and 2 with the paper's design (`lateral_design = 1`), `reuse_synthesis` for
 /// controllers 1 and 2, a field of [`ControllerParams`] as [`ControllerParams::reads`] says.
 /// Only what is read is validated ([`ControllerParams::validate`]).
@@ -142,17 +147,17 @@ pub fn uses(params: &ControllerParams, name: &str) -> bool {
     match name {
         "path" => true,
         "reuse_synthesis" => params.kind().is_some_and(ControllerKind::needs_lmi_gains),
-        "formulation" => {
+        "formulation" | "lmi_solver" => {
             params.kind().is_some_and(ControllerKind::needs_lmi_gains) && params.lateral_design == 1
         }
         _ => params.reads(name),
     }
 }
 
-/// Every parameter of the design step: `path`, `formulation`, `reuse_synthesis` and the fields of
+/// Every parameter of the design step: `path`, `formulation`, `reuse_synthesis`, `lmi_solver` and the fields of
 /// [`ControllerParams`] ([`ControllerParams::parameter_names`]).
 pub fn parameter_names() -> Vec<&'static str> {
-    let mut names = vec!["path", "formulation", "reuse_synthesis"];
+    let mut names = vec!["path", "formulation", "reuse_synthesis", "lmi_solver"];
     names.extend(ControllerParams::parameter_names());
     names
 }
@@ -249,6 +254,7 @@ pub fn design_model(params: &ControllerParams, kind: ControllerKind) -> DesignMo
 pub fn synthesis_options(params: &ControllerParams, opts: &DesignOptions) -> SynthesisOptions {
     SynthesisOptions {
         formulation: opts.formulation,
+        solver: opts.lmi_solver,
         gamma_factor: params.gamma_factor,
         ..SynthesisOptions::default()
     }

@@ -86,12 +86,12 @@ mod vertex;
 
 use std::time::Instant;
 
-use clarabel::solver::SolverStatus;
+use sdp::Status;
 
 pub use design_model::DesignModel;
 #[cfg(test)]
 pub(crate) use design_model::tests::FMU_DEFAULT;
-pub use options::{ActuatorModel, Formulation, SynthesisOptions};
+pub use options::{ActuatorModel, Formulation, LmiSolver, SynthesisOptions};
 pub use outcome::{SynthesisError, SynthesisResult};
 pub use svec::{smat, svec, svec_index, svec_len};
 pub use verify::{Verification, actuator_margin};
@@ -101,19 +101,16 @@ use crate::model::error_model::NX;
 use solve::Sdp;
 use vertex::{Performance, S0, Scaling, Stage};
 
-pub(crate) fn status_name(s: SolverStatus) -> String {
+pub(crate) fn status_name(s: Status) -> String {
     format!("{s:?}")
 }
 
-pub(crate) fn usable(s: SolverStatus) -> bool {
-    matches!(s, SolverStatus::Solved | SolverStatus::AlmostSolved)
+pub(crate) fn usable(s: Status) -> bool {
+    s.is_usable()
 }
 
-pub(crate) fn infeasible(s: SolverStatus) -> bool {
-    matches!(
-        s,
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
-    )
+pub(crate) fn infeasible(s: Status) -> bool {
+    matches!(s, Status::PrimalInfeasible | Status::AlmostPrimalInfeasible)
 }
 
 /// Synthesises and verifies the scheduled gains for `model` (see the module docs).

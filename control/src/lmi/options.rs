@@ -42,6 +42,42 @@ impl TryFrom<i32> for Formulation {
     }
 }
 
+/// Which SDP solver the paper's design uses (the FMU's `lmi_solver`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LmiSolver {
+    /// clarabel's interior-point method on PSD triangle cones (the design as first measured).
+    #[default]
+    Clarabel,
+    /// The `sdp` crate's dense interior-point solver (the actuator-aware design's solver): the
+    /// same LMIs, several times faster; γ* and gains agree with clarabel's to its tolerance.
+    Native,
+}
+
+/// The FMU's `lmi_solver` code: 1 = [`LmiSolver::Clarabel`], 2 = [`LmiSolver::Native`].
+impl From<LmiSolver> for i32 {
+    fn from(s: LmiSolver) -> i32 {
+        match s {
+            LmiSolver::Clarabel => 1,
+            LmiSolver::Native => 2,
+        }
+    }
+}
+
+/// From the FMU's `lmi_solver` code; the error names the codes.
+impl TryFrom<i32> for LmiSolver {
+    type Error = String;
+
+    fn try_from(code: i32) -> Result<Self, String> {
+        match code {
+            1 => Ok(LmiSolver::Clarabel),
+            2 => Ok(LmiSolver::Native),
+            _ => Err(format!(
+                "lmi_solver = {code}: must be 1 (clarabel) or 2 (the native dense SDP solver)"
+            )),
+        }
+    }
+}
+
 /// Actuator model used by the verification (errata 14): first-order steering lag and dead time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorModel {
@@ -97,6 +133,8 @@ pub struct SynthesisOptions {
     pub max_gamma_factor: f64,
     /// Print clarabel's iteration log (keep off inside an FMU).
     pub verbose: bool,
+    /// The SDP solver.
+    pub solver: LmiSolver,
 }
 
 impl Default for SynthesisOptions {
@@ -117,6 +155,7 @@ impl Default for SynthesisOptions {
             relax_for_actuator: true,
             max_gamma_factor: 20.0,
             verbose: false,
+            solver: LmiSolver::Clarabel,
         }
     }
 }
@@ -193,6 +232,7 @@ impl SynthesisOptions {
             max_iter: self.max_iter,
             tol: self.tol,
             verbose: self.verbose,
+            solver: self.solver,
         }
     }
 }

@@ -1,4 +1,5 @@
-//! A small SDP layer over clarabel: LMIs F(x) = F₀ + Σ x_k F_k ⪰ 0 in PSD triangle cones.
+//! A small SDP layer: LMIs F(x) = F₀ + Σ x_k F_k ⪰ 0, solved by clarabel (PSD triangle cones,
+//! the default) or by the native dense solver of the `sdp` crate ([`LmiSolver`]).
 //!
 //! Clarabel solves min ½xᵀPx + cᵀx s.t. A x + s = b, s ∈ K. An LMI F(x) ⪰ 0 of size n is the
 //! cone `PSDTriangleConeT(n)` with s = svec(F(x)) (see [`super::svec`]), i.e. b = svec(F₀) and
@@ -13,7 +14,9 @@ use clarabel::solver::{
 };
 use nalgebra::DMatrix;
 
+use super::options::LmiSolver;
 use super::svec::{svec, svec_len};
+use sdp::Status;
 
 /// One LMI F(x) ⪰ 0 in coefficient form.
 pub(crate) struct AffineLmi {
@@ -56,11 +59,30 @@ pub(crate) struct Sdp {
     pub lmis: Vec<AffineLmi>,
 }
 
-/// Outcome of one clarabel solve.
+/// Outcome of one solve (clarabel's statuses mapped to the `sdp` crate's, which has the same
+/// names for every status a synthesis can meet).
 pub(crate) struct SdpSolution {
     pub x: Vec<f64>,
-    pub status: SolverStatus,
+    pub status: Status,
     pub iterations: u32,
+}
+
+/// clarabel's status as an `sdp` status (`MaxTime` cannot occur: no time limit is set;
+/// `Unsolved` is a solver that did not run, `CallbackTerminated` needs a callback, none is set).
+fn status_of(s: SolverStatus) -> Status {
+    match s {
+        SolverStatus::Solved => Status::Solved,
+        SolverStatus::AlmostSolved => Status::AlmostSolved,
+        SolverStatus::PrimalInfeasible => Status::PrimalInfeasible,
+        SolverStatus::AlmostPrimalInfeasible => Status::AlmostPrimalInfeasible,
+        SolverStatus::DualInfeasible => Status::DualInfeasible,
+        SolverStatus::AlmostDualInfeasible => Status::AlmostDualInfeasible,
+        SolverStatus::MaxIterations | SolverStatus::MaxTime => Status::MaxIterations,
+        SolverStatus::InsufficientProgress => Status::InsufficientProgress,
+        SolverStatus::NumericalError
+        | SolverStatus::Unsolved
+        | SolverStatus::CallbackTerminated => Status::NumericalError,
+    }
 }
 
 /// Solver settings used by the synthesis.
@@ -69,11 +91,70 @@ pub(crate) struct SolveSettings {
     pub max_iter: u32,
     pub tol: f64,
     pub verbose: bool,
+    pub solver: LmiSolver,
 }
 
 impl Sdp {
-    /// Assembles the conic problem and solves it with clarabel.
+    /// Solves the problem with the solver `s` names.
     pub fn solve(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
+        match s.solver {
+            LmiSolver::Clarabel => self.solve_clarabel(s),
+            LmiSolver::Native => self.solve_native(s),
+        }
+    }
+
+    /// The same problem for the `sdp` crate's dense interior-point solver: svec entries back to
+    /// matrix entries (off-diagonals carry √2 in svec), the same tolerance and iteration limit.
+    fn solve_native(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
+        let mut b = sdp::ProblemBuilder::new();
+        let vars = b.vars(self.n_var);
+        for (v, c) in vars.iter().zip(&self.c) {
+            if *c != 0.0 {
+                b.minimise(*v, *c);
+            }
+        }
+        for l in &self.lmis {
+            let mut lmi = sdp::Lmi::new(l.dim);
+            let mut add = |var: Option<sdp::Var>, col: &[f64]| {
+                let mut k = 0;
+                for j in 0..l.dim {
+                    for i in 0..=j {
+                        let v = col[k];
+                        k += 1;
+                        if v != 0.0 {
+                            let entry = if i == j {
+                                v
+                            } else {
+                                v / std::f64::consts::SQRT_2
+                            };
+                            lmi.add_entry(var, i, j, entry);
+                        }
+                    }
+                }
+            };
+            add(None, &l.f0);
+            for (k, col) in &l.fk {
+                add(Some(vars[*k]), col);
+            }
+            b.lmi(lmi);
+        }
+        let problem = b.build().map_err(|e| format!("native SDP: {e}"))?;
+        let settings = sdp::Settings {
+            max_iter: s.max_iter,
+            ..sdp::Settings::with_tol(s.tol)
+        };
+        let sol = sdp::Backend::Native
+            .solve(&problem, &settings)
+            .map_err(|e| format!("native SDP: {e}"))?;
+        Ok(SdpSolution {
+            x: sol.x,
+            status: sol.status,
+            iterations: sol.iterations,
+        })
+    }
+
+    /// Assembles the conic problem and solves it with clarabel.
+    fn solve_clarabel(&self, s: &SolveSettings) -> Result<SdpSolution, String> {
         let m: usize = self.lmis.iter().map(|l| svec_len(l.dim)).sum();
         let (mut I, mut J, mut V) = (Vec::new(), Vec::new(), Vec::new());
         let mut b = Vec::with_capacity(m);
@@ -114,7 +195,7 @@ impl Sdp {
             let sol = &solver.solution;
             Ok(SdpSolution {
                 x: sol.x.clone(),
-                status: sol.status,
+                status: status_of(sol.status),
                 iterations: sol.iterations,
             })
         })
