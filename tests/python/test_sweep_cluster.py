@@ -132,7 +132,6 @@ def test_killed_workers_retry_and_lose_runs(procs: Processes, tmp_path: Path,
         os.kill(second["pid"], signal.SIGKILL)
         again = next_start(lambda m: m["run_id"] == second["run_id"])  # its one retry
         os.kill(again["pid"], signal.SIGKILL)
-        killed = {first["pid"], second["pid"], again["pid"]}
 
         sweep.wait(timeout=300)
         log = _log(sweep)
@@ -144,13 +143,17 @@ def test_killed_workers_retry_and_lose_runs(procs: Processes, tmp_path: Path,
         assert sorted(ids) == sorted(planned) and len(set(ids)) == len(ids) == 6  # every run exactly once
         rows = {r["run_id"]: r for r in raw}
         retried = rows[first["run_id"]]
-        assert retried["status"] == "ok" and retried["attempts"] == 2 and retried["pid"] not in killed
+        # recorded by the attempt that completed, not the killed one; that worker process may
+        # itself be killed later, while running another run (e.g. the lost run's retry)
+        assert retried["status"] == "ok" and retried["attempts"] == 2 and retried["pid"] != first["pid"]
         lost = rows[second["run_id"]]
         assert lost["status"] == "lost" and lost["attempts"] == 2
         assert "KilledWorker" in lost["error"] and "died while running it 2 time(s)" in lost["error"]
         assert lost["max_ey"] is None and lost["pid"] is None
         others = [r for rid, r in rows.items() if rid not in (first["run_id"], second["run_id"])]
-        assert all(r["status"] == "ok" and r["attempts"] == 1 and r["pid"] not in killed for r in others)
+        # never interrupted: one attempt each (a run on a worker at its kill would count two); the
+        # process that recorded one may have been killed afterwards, while running a later run
+        assert all(r["status"] == "ok" and r["attempts"] == 1 and r["pid"] is not None for r in others)
         assert all(r["completed_steps"] == 8000 for r in others)
         # the scheduler's allowed-failures is back to what it was (the dask default, 3)
         assert watcher.run_on_scheduler(lambda dask_scheduler: dask_scheduler.allowed_failures) == 3
