@@ -1,9 +1,11 @@
 //! Controller doStep time (target ≤ 2 µs for controllers 1–4, issue 4; ≤ 200 µs for the MPC of
 //! controller 5, issue 10): one `PathController::step` on the `dlc` path with a vehicle moving
-//! along it, for each controller kind, and controller 5 with its QP in the sparse form too.
+//! along it, for each controller kind (controller 5 with its default blocked QP), and controller 5
+//! with its QP in the sparse form too.
 //! Controllers 1 and 2 use fixed test gains (the synthesis is benchmarked in `synthesis.rs`; gains
 //! do not change the step's cost). After criterion's figures, a table of controller 5's single
-//! steps timed one by one (min, median, p99, max over 20 passes along the path): the QP's
+//! steps timed one by one (min, median, p99, max over 20 passes along the path; blocked, full
+//! condensed and sparse QP): the QP's
 //! iteration count varies from sample to sample, so its distribution matters.
 
 // criterion_group! generates an undocumented public function.
@@ -88,7 +90,7 @@ fn bench(c: &mut Criterion) {
 
 fn table(_: &mut Criterion) {
     println!("controller 5, single steps [µs]:  form       min   median    p99      max");
-    for form in [QpForm::Condensed, QpForm::Sparse] {
+    for form in [QpForm::Blocked, QpForm::Condensed, QpForm::Sparse] {
         let (mut ctrl, meas) = mpc_setup(form);
         let [lo, med, p99, hi] = single_steps(&mut ctrl, &meas);
         println!(

@@ -70,6 +70,12 @@ pub fn fill(
     q: &mut [f64],
     b: &mut [f64],
 ) {
+    fill_cost(hz, w, sc, p, q);
+    fill_rhs(hz, hz.n, b);
+}
+
+/// Fill P's values (column-major upper triangle, N(N+1)/2) and q (N) for `hz`.
+pub fn fill_cost(hz: &Horizon, w: &Weights, sc: &mut Scratch, p: &mut [f64], q: &mut [f64]) {
     let n = hz.n;
     let stage = w.stage();
     // Free response.
@@ -111,7 +117,11 @@ pub fn fill(
         *qk -= w.r * hz.u_ref[k];
     }
     q[0] -= w.r_delta * hz.u_prev;
-    // Right-hand sides: |u| ≤ U, ±(Du)_k ≤ rate_k.
+}
+
+/// Fill the right-hand sides b (4M) of the rows of [`a_matrix`]`(m)` on M moves for `hz`:
+/// |u| ≤ U, ±(Du)_k ≤ rate_k (rate_max·h for the first move, rate_max·dt_p for the others).
+pub fn fill_rhs(hz: &Horizon, n: usize, b: &mut [f64]) {
     let (mag, rest) = b.split_at_mut(2 * n);
     let (up, down) = rest.split_at_mut(n);
     mag.fill(hz.bound);

@@ -32,6 +32,7 @@
 //! into the command history and drives δ̂. Its internal state (history, δ̂, the previous command
 //! and plan, counters) is saved and restored with the controller's ([`MpcLaw::save_state`]).
 
+pub mod blocking;
 pub mod condensed;
 pub mod dare;
 pub mod delay;

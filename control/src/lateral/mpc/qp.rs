@@ -19,14 +19,18 @@ use clarabel::solver::{
     ZeroConeT,
 };
 
+use super::blocking::Blocking;
 use super::horizon::{Horizon, Weights};
 use super::{condensed, sparse};
 
 /// How the QP is posed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum QpForm {
-    /// States eliminated: N variables, dense P, constant A ([`condensed`]).
+    /// The condensed form with move blocking ([`super::blocking`]): B < N variables (11 for
+    /// N = 40), dense P, constant A. The default (the fastest; docs/controller.md §2.10).
     #[default]
+    Blocked,
+    /// States eliminated: N variables, dense P, constant A ([`condensed`]).
     Condensed,
     /// States kept: 6N variables, dynamics as equality rows ([`sparse`]).
     Sparse,
@@ -94,6 +98,7 @@ impl Template {
 pub struct Qp {
     form: QpForm,
     n: usize,
+    blocking: Blocking,
     template: Template,
     solver: DefaultSolver<f64>,
     buffers: Buffers,
@@ -107,6 +112,7 @@ impl Clone for Qp {
         Qp {
             form: self.form,
             n: self.n,
+            blocking: self.blocking.clone(),
             template: self.template.clone(),
             solver: self.template.solver(),
             buffers: self.buffers.clone(),
@@ -155,17 +161,22 @@ impl Qp {
     /// fix clarabel's equilibration.
     pub fn new(form: QpForm, hz: &Horizon, w: &Weights, budget: Budget) -> Self {
         let n = hz.n;
+        let blocking = match form {
+            QpForm::Blocked => Blocking::schedule(n),
+            QpForm::Condensed | QpForm::Sparse => Blocking::none(n),
+        };
+        let nb = blocking.blocks();
         let (nv, m) = match form {
-            QpForm::Condensed => (n, condensed::rows(n)),
+            QpForm::Blocked | QpForm::Condensed => (nb, condensed::rows(nb)),
             QpForm::Sparse => (sparse::vars(n), sparse::rows(n)),
         };
         let (p_cols, a_cols, cones) = match form {
-            QpForm::Condensed => {
-                let p = condensed::p_pattern(n)
+            QpForm::Blocked | QpForm::Condensed => {
+                let p = condensed::p_pattern(nb)
                     .into_iter()
                     .map(|c| c.into_iter().map(|r| (r, 0.0)).collect())
                     .collect();
-                (p, condensed::a_matrix(n), vec![NonnegativeConeT(m)])
+                (p, condensed::a_matrix(nb), vec![NonnegativeConeT(m)])
             }
             QpForm::Sparse => (
                 columns(nv, |f| sparse::visit_p(hz, w, f)),
@@ -193,13 +204,19 @@ impl Qp {
             ..DefaultSettings::default()
         };
         let mut scratch = condensed::Scratch::new(n);
+        let full = match form {
+            QpForm::Blocked => n * (n + 1) / 2,
+            QpForm::Condensed | QpForm::Sparse => 0,
+        };
         let mut buffers = Buffers {
             p: p.nzval.clone(),
             q: vec![0.0; nv],
             a: a.nzval.clone(),
             b: vec![0.0; m],
+            p_full: vec![0.0; full],
+            q_full: vec![0.0; if full > 0 { n } else { 0 }],
         };
-        buffers.fill(form, hz, w, &mut scratch);
+        buffers.fill(form, &blocking, hz, w, &mut scratch);
         // The representative data are the template, so that clarabel's equilibration is
         // computed on realistic magnitudes.
         let mut template = Template {
@@ -215,6 +232,7 @@ impl Qp {
         Qp {
             form,
             n,
+            blocking,
             solver: template.solver(),
             template,
             buffers,
@@ -237,7 +255,7 @@ impl Qp {
     pub fn solve(&mut self, hz: &Horizon, w: &Weights, plan: &mut [f64]) -> Result<(), QpFailure> {
         self.iterations = 0;
         let d = &mut self.buffers;
-        d.fill(self.form, hz, w, &mut self.scratch);
+        d.fill(self.form, &self.blocking, hz, w, &mut self.scratch);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !(finite(&d.p) && finite(&d.q) && finite(&d.a) && finite(&d.b)) {
             return Err(QpFailure::NonFiniteData);
@@ -247,7 +265,7 @@ impl Qp {
             .update_P(&d.p)
             .and_then(|_| s.update_q(&d.q))
             .and_then(|_| match self.form {
-                QpForm::Condensed => Ok(()),
+                QpForm::Blocked | QpForm::Condensed => Ok(()),
                 QpForm::Sparse => s.update_A(&d.a),
             })
             .and_then(|_| s.update_b(&d.b));
@@ -260,11 +278,12 @@ impl Qp {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => return Err(QpFailure::Status(other)),
         }
-        let u = &s.solution.x[..self.n];
-        if !finite(u) {
+        let nb = self.blocking.blocks();
+        let v = &s.solution.x[..nb];
+        if !finite(v) {
             return Err(QpFailure::NonFiniteSolution);
         }
-        plan.copy_from_slice(u);
+        self.blocking.expand(v, plan);
         Ok(())
     }
 }
@@ -276,11 +295,26 @@ struct Buffers {
     q: Vec<f64>,
     a: Vec<f64>,
     b: Vec<f64>,
+    /// The full condensed P and q before blocking ([`QpForm::Blocked`] only, else empty).
+    p_full: Vec<f64>,
+    q_full: Vec<f64>,
 }
 
 impl Buffers {
-    fn fill(&mut self, form: QpForm, hz: &Horizon, w: &Weights, sc: &mut condensed::Scratch) {
+    fn fill(
+        &mut self,
+        form: QpForm,
+        blocking: &Blocking,
+        hz: &Horizon,
+        w: &Weights,
+        sc: &mut condensed::Scratch,
+    ) {
         match form {
+            QpForm::Blocked => {
+                condensed::fill_cost(hz, w, sc, &mut self.p_full, &mut self.q_full);
+                blocking.compress(&self.p_full, &self.q_full, &mut self.p, &mut self.q);
+                condensed::fill_rhs(hz, blocking.blocks(), &mut self.b);
+            }
             QpForm::Condensed => condensed::fill(hz, w, sc, &mut self.p, &mut self.q, &mut self.b),
             QpForm::Sparse => {
                 sparse::fill(hz, w, &mut self.p, &mut self.q, &mut self.a, &mut self.b)
