@@ -8,7 +8,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use control::Measurement;
+use control::{Measurement, PathController};
 
 mod support;
 
@@ -57,6 +57,21 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// A save into `saved` (cleared, capacity reserved by the caller), a restore, and a step refused
+/// for a non-finite measurement: the paths besides the step that must not allocate either.
+fn save_restore_and_refuse(c: &mut PathController, saved: &mut Vec<f64>, meas: &Measurement) {
+    saved.clear();
+    c.save(saved);
+    c.restore(saved).unwrap();
+    let _ = c.step(
+        &Measurement {
+            x: f64::NAN,
+            ..*meas
+        },
+        0.01,
+    );
+}
+
 #[test]
 fn step_save_restore_do_not_allocate() {
     // The counter works.
@@ -78,16 +93,7 @@ fn step_save_restore_do_not_allocate() {
         for m in &meas {
             std::hint::black_box(c.step(m, 0.01).unwrap());
         }
-        saved.clear();
-        c.save(&mut saved);
-        c.restore(&saved).unwrap();
-        let _ = c.step(
-            &Measurement {
-                x: f64::NAN,
-                ..meas[0]
-            },
-            0.01,
-        );
+        save_restore_and_refuse(&mut c, &mut saved, &meas[0]);
         let after = allocs();
         assert_eq!(
             after - before,
@@ -102,7 +108,7 @@ fn step_save_restore_do_not_allocate() {
 fn mpc_step_allocates_only_clarabels_one_block_per_qp() {
     use control::lateral::LateralLaw;
     let (mut c, meas) = support::dlc_setup(5, 400);
-    let solves = |c: &control::PathController| match c.lateral() {
+    let solves = |c: &PathController| match c.lateral() {
         LateralLaw::Mpc(m) => m.stats().solves as usize,
         _ => unreachable!(),
     };
@@ -113,16 +119,7 @@ fn mpc_step_allocates_only_clarabels_one_block_per_qp() {
     for m in &meas[1..] {
         std::hint::black_box(c.step(m, 0.01).unwrap());
     }
-    saved.clear();
-    c.save(&mut saved);
-    c.restore(&saved).unwrap();
-    let _ = c.step(
-        &Measurement {
-            x: f64::NAN,
-            ..meas[0]
-        },
-        0.01,
-    );
+    save_restore_and_refuse(&mut c, &mut saved, &meas[0]);
     let (n, qps) = (allocs() - before, solves(&c) - solves_before);
     assert_eq!(qps, meas.len() - 1);
     assert_eq!(n, qps, "{n} allocations in {qps} MPC steps");

@@ -3,29 +3,15 @@
 //! golden XML, and bit-exact FMU state restore into another instance.
 
 use fmi2::sys::*;
-use fmi2::testing::{Fmu, Level, has};
+use fmi2::testing::{Level, has};
 use fmu_controller::*;
 
-/// PathController driven through its exported C functions.
-type Ctrl = Fmu<ControllerModel>;
+mod common;
+use common::{Ctrl, feed};
 
 /// An instance with logging off (errors are logged regardless).
 fn ctrl() -> Ctrl {
     Ctrl::with("ctrl", false, None)
-}
-
-/// Feeds a vehicle driving straight along y = offset at 25 m/s.
-fn feed(c: &Ctrl, t: f64, offset: f64) {
-    for (n, x) in [
-        ("X", 25.0 * t),
-        ("Y", offset),
-        ("psi", 0.0),
-        ("vx", 25.0),
-        ("vy", 0.0),
-        ("r", 0.0),
-    ] {
-        assert_eq!(c.set_real(n, x), 0);
-    }
 }
 
 #[test]

@@ -5,24 +5,10 @@
 //! another instance.
 
 use fmi2::sys::*;
-use fmi2::testing::{Fmu, Level};
-use fmu_controller::*;
+use fmi2::testing::Level;
 
-type Ctrl = Fmu<ControllerModel>;
-
-/// Feeds a vehicle on the DLC's straight lead-in at 25 m/s, `offset` left of it.
-fn feed(c: &Ctrl, t: f64, offset: f64) {
-    for (n, x) in [
-        ("X", 25.0 * t),
-        ("Y", offset),
-        ("psi", 0.0),
-        ("vx", 25.0),
-        ("vy", 0.0),
-        ("r", 0.0),
-    ] {
-        assert_eq!(c.set_real(n, x), 0);
-    }
-}
+mod common;
+use common::{Ctrl, feed};
 
 /// An instance running controller 5, with logging on or off.
 fn mpc(logging: bool) -> Ctrl {

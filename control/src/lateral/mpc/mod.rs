@@ -337,6 +337,31 @@ impl MpcLaw {
         d
     }
 
+    /// The measured state with δ̂ predicted over the held pieces in `self.pieces` (exact ZOH per
+    /// piece at speed `v` \[m/s\], the actuator's rate limit, the curvature of the path
+    /// travelled meanwhile, ŵ): the state at their end and its arc length.
+    fn predict_over_pieces(&mut self, ctx: &LateralContext<'_>, v: f64) -> (V5, f64) {
+        let vm = self.table.clamp(v);
+        let (tau, rate, w_hat) = (self.cfg.model.tau, self.cfg.rate_max, self.state.w_hat);
+        let mut x = V5::new(
+            ctx.e_y,
+            ctx.e_psi,
+            ctx.meas.vy,
+            ctx.meas.r,
+            self.state.delta_hat,
+        );
+        let mut s = ctx.s;
+        for i in 0..self.pieces.len() {
+            let (dur, u) = self.pieces[i];
+            let z = self.zoh_piece(vm, dur);
+            let s1 = s + v * dur;
+            let u = rate_limited_input(x[4], u, dur, tau, rate);
+            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1) + z.g * w_hat;
+            s = s1;
+        }
+        (x, s)
+    }
+
     /// The MPC's command for this sample, returned as δ_fb = u_0 − δ_ffw \[rad\].
     pub fn feedback(&mut self, ctx: &LateralContext<'_>, profile: &SpeedProfile) -> f64 {
         self.warning = None;
@@ -369,25 +394,9 @@ impl MpcLaw {
         let w_hat = self.state.w_hat;
 
         // 1. Over the dead time, with the commands already applied.
-        let mut x = V5::new(
-            ctx.e_y,
-            ctx.e_psi,
-            ctx.meas.vy,
-            ctx.meas.r,
-            self.state.delta_hat,
-        );
-        let mut s = ctx.s;
         let d = self.cfg.delay;
         self.state.history.window(d, d, &mut self.pieces);
-        let (tau, rate) = (self.cfg.model.tau, self.cfg.rate_max);
-        for i in 0..self.pieces.len() {
-            let (dur, u) = self.pieces[i];
-            let z = self.zoh_piece(vm, dur);
-            let s1 = s + v * dur;
-            let u = rate_limited_input(x[4], u, dur, tau, rate);
-            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1) + z.g * w_hat;
-            s = s1;
-        }
+        let (x, s) = self.predict_over_pieces(ctx, v);
 
         // 2. Horizon: speeds, curvature preview, discretisations, references.
         let model = self.cfg.model;
@@ -473,25 +482,7 @@ impl MpcLaw {
             .history
             .window(self.cfg.delay + h, h, &mut self.pieces);
         // The model's prediction of [v_y, r] at t + h (for the disturbance estimate).
-        let v = ctx.meas.vx.max(0.0);
-        let vm = self.table.clamp(v);
-        let w_hat = self.state.w_hat;
-        let mut x = V5::new(
-            ctx.e_y,
-            ctx.e_psi,
-            ctx.meas.vy,
-            ctx.meas.r,
-            self.state.delta_hat,
-        );
-        let mut s = ctx.s;
-        for i in 0..self.pieces.len() {
-            let (dur, u) = self.pieces[i];
-            let z = self.zoh_piece(vm, dur);
-            let s1 = s + v * dur;
-            let u = rate_limited_input(x[4], u, dur, tau, rate);
-            x = z.phi * x + z.gamma * u + z.e * ctx.path.mean_kappa(s, s1) + z.g * w_hat;
-            s = s1;
-        }
+        let (x, _) = self.predict_over_pieces(ctx, ctx.meas.vx.max(0.0));
         let st = &mut self.state;
         st.pred = V2::new(x[2], x[3]);
         st.pred_valid = x.iter().all(|v| v.is_finite());
