@@ -316,12 +316,9 @@ fn constraints_hold_when_active() {
     assert_eq!(m.fallbacks, 0);
 }
 
-/// The run of [`constraints_hold_when_active`] settles. Measured: |e_y| ≤ 0.017 m over the last
-/// 2 s but a steering peak-to-peak of 0.025 rad there (the limit is 0.01 rad): with a rate limit
-/// well below what the DLC needs the loop with the disturbance estimate is still swinging when
-/// the path ends (it settled without the estimate).
+/// The run of [`constraints_hold_when_active`] settles (with the full condensed QP it did not:
+/// steering peak-to-peak 0.025 rad over the last 2 s; the blocked QP, the default, settles).
 #[test]
-#[ignore = "measured steering peak-to-peak 0.025 rad over the last 2 s (limit 0.01 rad)"]
 fn constraints_active_run_settles() {
     let case = Case {
         steer_rate_max: 0.12,
