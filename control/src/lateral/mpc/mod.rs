@@ -14,9 +14,10 @@
 //!    x_ref = \[0, −β_ss, v_y,ss, r_ss, δ_ref\], and the terminal cost P_f is the DARE solution at
 //!    v_N ([`dare`]). All from the nominal design model (m_nom, Iz_nom, Cf0, Cr0, lf, lr,
 //!    steer_tau).
-//! 3. **QP** ([`qp`]): cost and constraints of [`horizon`], condensed ([`condensed`], the default:
-//!    faster here, see docs/controller.md) or sparse ([`sparse`]), solved by clarabel on a solver
-//!    built once. u_0 is applied (projected once more onto the magnitude and first-move rate
+//! 3. **QP** ([`qp`]): cost and constraints of [`horizon`], condensed with move blocking
+//!    ([`blocking`], the default: 11 decision variables for N = 40, the fastest here, see
+//!    docs/controller.md §2.10), fully condensed ([`condensed`]) or sparse ([`sparse`]), solved
+//!    by clarabel on a solver built once. u_0 is applied (projected once more onto the magnitude and first-move rate
 //!    bounds, which the interior-point solution satisfies anyway).
 //! 4. **Fallback**: if the QP fails ([`QpFailure`]: any status but Solved/AlmostSolved, an
 //!    exhausted iteration or time budget, non-finite data or solution), the command is the

@@ -10,8 +10,11 @@
 //! Allocation: the update functions and the solve work in the solver's own storage. Measured with
 //! the counting allocator of `tests/alloc_free.rs`: each `solve` of clarabel 0.11.1 makes exactly
 //! one heap allocation (about 400 bytes), which the next solve frees: clarabel's internal timers
-//! keep a map per timed section, and the per-solve reset drops the nested one. Nothing in
-//! clarabel's API avoids it; the test pins that count (one per QP, no growth).
+//! keep a map per timed section, and the per-solve reset (`timers.reset_timer("solve")`) drops
+//! the nested map of "IP iteration", re-created at the first timed section of the next loop.
+//! No setting or cargo feature disables the timers, and the solver's `timers` field cannot be
+//! emptied (`solve` unwraps it): nothing in clarabel 0.11.1's API avoids it; the test pins that
+//! count (one per QP, no growth).
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
