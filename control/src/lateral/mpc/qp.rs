@@ -10,8 +10,11 @@
 //! Allocation: the update functions and the solve work in the solver's own storage. Measured with
 //! the counting allocator of `tests/alloc_free.rs`: each `solve` of clarabel 0.11.1 makes exactly
 //! one heap allocation (about 400 bytes), which the next solve frees: clarabel's internal timers
-//! keep a map per timed section, and the per-solve reset drops the nested one. Nothing in
-//! clarabel's API avoids it; the test pins that count (one per QP, no growth).
+//! keep a map per timed section, and the per-solve reset (`timers.reset_timer("solve")`) drops
+//! the nested map of "IP iteration", re-created at the first timed section of the next loop.
+//! No setting or cargo feature disables the timers, and the solver's `timers` field cannot be
+//! emptied (`solve` unwraps it): nothing in clarabel 0.11.1's API avoids it; the test pins that
+//! count (one per QP, no growth).
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -19,14 +22,18 @@ use clarabel::solver::{
     ZeroConeT,
 };
 
+use super::blocking::Blocking;
 use super::horizon::{Horizon, Weights};
 use super::{condensed, sparse};
 
 /// How the QP is posed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum QpForm {
-    /// States eliminated: N variables, dense P, constant A ([`condensed`]).
+    /// The condensed form with move blocking ([`super::blocking`]): B < N variables (11 for
+    /// N = 40), dense P, constant A. The default (the fastest; docs/controller.md §2.10).
     #[default]
+    Blocked,
+    /// States eliminated: N variables, dense P, constant A ([`condensed`]).
     Condensed,
     /// States kept: 6N variables, dynamics as equality rows ([`sparse`]).
     Sparse,
@@ -94,6 +101,7 @@ impl Template {
 pub struct Qp {
     form: QpForm,
     n: usize,
+    blocking: Blocking,
     template: Template,
     solver: DefaultSolver<f64>,
     buffers: Buffers,
@@ -107,6 +115,7 @@ impl Clone for Qp {
         Qp {
             form: self.form,
             n: self.n,
+            blocking: self.blocking.clone(),
             template: self.template.clone(),
             solver: self.template.solver(),
             buffers: self.buffers.clone(),
@@ -155,17 +164,22 @@ impl Qp {
     /// fix clarabel's equilibration.
     pub fn new(form: QpForm, hz: &Horizon, w: &Weights, budget: Budget) -> Self {
         let n = hz.n;
+        let blocking = match form {
+            QpForm::Blocked => Blocking::schedule(n),
+            QpForm::Condensed | QpForm::Sparse => Blocking::none(n),
+        };
+        let nb = blocking.blocks();
         let (nv, m) = match form {
-            QpForm::Condensed => (n, condensed::rows(n)),
+            QpForm::Blocked | QpForm::Condensed => (nb, condensed::rows(nb)),
             QpForm::Sparse => (sparse::vars(n), sparse::rows(n)),
         };
         let (p_cols, a_cols, cones) = match form {
-            QpForm::Condensed => {
-                let p = condensed::p_pattern(n)
+            QpForm::Blocked | QpForm::Condensed => {
+                let p = condensed::p_pattern(nb)
                     .into_iter()
                     .map(|c| c.into_iter().map(|r| (r, 0.0)).collect())
                     .collect();
-                (p, condensed::a_matrix(n), vec![NonnegativeConeT(m)])
+                (p, condensed::a_matrix(nb), vec![NonnegativeConeT(m)])
             }
             QpForm::Sparse => (
                 columns(nv, |f| sparse::visit_p(hz, w, f)),
@@ -193,13 +207,19 @@ impl Qp {
             ..DefaultSettings::default()
         };
         let mut scratch = condensed::Scratch::new(n);
+        let full = match form {
+            QpForm::Blocked => n * (n + 1) / 2,
+            QpForm::Condensed | QpForm::Sparse => 0,
+        };
         let mut buffers = Buffers {
             p: p.nzval.clone(),
             q: vec![0.0; nv],
             a: a.nzval.clone(),
             b: vec![0.0; m],
+            p_full: vec![0.0; full],
+            q_full: vec![0.0; if full > 0 { n } else { 0 }],
         };
-        buffers.fill(form, hz, w, &mut scratch);
+        buffers.fill(form, &blocking, hz, w, &mut scratch);
         // The representative data are the template, so that clarabel's equilibration is
         // computed on realistic magnitudes.
         let mut template = Template {
@@ -215,6 +235,7 @@ impl Qp {
         Qp {
             form,
             n,
+            blocking,
             solver: template.solver(),
             template,
             buffers,
@@ -237,7 +258,7 @@ impl Qp {
     pub fn solve(&mut self, hz: &Horizon, w: &Weights, plan: &mut [f64]) -> Result<(), QpFailure> {
         self.iterations = 0;
         let d = &mut self.buffers;
-        d.fill(self.form, hz, w, &mut self.scratch);
+        d.fill(self.form, &self.blocking, hz, w, &mut self.scratch);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !(finite(&d.p) && finite(&d.q) && finite(&d.a) && finite(&d.b)) {
             return Err(QpFailure::NonFiniteData);
@@ -247,7 +268,7 @@ impl Qp {
             .update_P(&d.p)
             .and_then(|_| s.update_q(&d.q))
             .and_then(|_| match self.form {
-                QpForm::Condensed => Ok(()),
+                QpForm::Blocked | QpForm::Condensed => Ok(()),
                 QpForm::Sparse => s.update_A(&d.a),
             })
             .and_then(|_| s.update_b(&d.b));
@@ -260,11 +281,12 @@ impl Qp {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => return Err(QpFailure::Status(other)),
         }
-        let u = &s.solution.x[..self.n];
-        if !finite(u) {
+        let nb = self.blocking.blocks();
+        let v = &s.solution.x[..nb];
+        if !finite(v) {
             return Err(QpFailure::NonFiniteSolution);
         }
-        plan.copy_from_slice(u);
+        self.blocking.expand(v, plan);
         Ok(())
     }
 }
@@ -276,11 +298,26 @@ struct Buffers {
     q: Vec<f64>,
     a: Vec<f64>,
     b: Vec<f64>,
+    /// The full condensed P and q before blocking ([`QpForm::Blocked`] only, else empty).
+    p_full: Vec<f64>,
+    q_full: Vec<f64>,
 }
 
 impl Buffers {
-    fn fill(&mut self, form: QpForm, hz: &Horizon, w: &Weights, sc: &mut condensed::Scratch) {
+    fn fill(
+        &mut self,
+        form: QpForm,
+        blocking: &Blocking,
+        hz: &Horizon,
+        w: &Weights,
+        sc: &mut condensed::Scratch,
+    ) {
         match form {
+            QpForm::Blocked => {
+                condensed::fill_cost(hz, w, sc, &mut self.p_full, &mut self.q_full);
+                blocking.compress(&self.p_full, &self.q_full, &mut self.p, &mut self.q);
+                condensed::fill_rhs(hz, blocking.blocks(), &mut self.b);
+            }
             QpForm::Condensed => condensed::fill(hz, w, sc, &mut self.p, &mut self.q, &mut self.b),
             QpForm::Sparse => {
                 sparse::fill(hz, w, &mut self.p, &mut self.q, &mut self.a, &mut self.b)
