@@ -149,6 +149,7 @@ fn apply(p: &mut ControllerParams, kv: &str) {
         "steer_tau" => p.steer_tau = x,
         "steer_delay" => p.steer_delay = x,
         "gamma_factor" => p.gamma_factor = x,
+        "track" => p.track = x,
         "mpc_q_ey" => p.mpc_q_ey = x,
         "mpc_q_epsi" => p.mpc_q_epsi = x,
         "mpc_r" => p.mpc_r = x,
@@ -196,25 +197,59 @@ fn main() {
     match mode {
         "suite" => {
             let mut p = base();
-            for kv in &args[1..] {
+            for kv in args[1..].iter().filter(|a| *a != "all") {
                 apply(&mut p, kv);
             }
-            for (name, path, mu, v0, t) in [
-                ("dlc", dlc(), 0.75, 25.0, 12.0),
-                ("ramp", ramp(), 0.35, 15.0, 40.0),
-            ] {
+            let all = args[1..].iter().any(|a| a == "all");
+            let xodr = concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../fmu-controller/resources/mixed_road.xodr"
+            );
+            let mut cases = vec![
+                ("dlc", dlc(), 0.75, 25.0, 12.0, 0.0),
+                ("ramp", ramp(), 0.35, 15.0, 40.0, 0.0),
+            ];
+            if all {
+                // The other scenarios of scripts/scenarios/ (speeds, μ, durations, start).
+                let road = control::path::readers::from_xodr_file(xodr, &Default::default())
+                    .expect("mixed_road.xodr");
+                cases.extend([
+                    ("dlc_mu1", dlc(), 1.0, 25.0, 12.0, 0.0),
+                    ("dlc_mu05", dlc(), 0.5, 20.0, 16.0, 0.0),
+                    (
+                        "iso3888_2",
+                        control::path::readers::iso3888_2(),
+                        1.0,
+                        19.444,
+                        20.0,
+                        0.0,
+                    ),
+                    (
+                        "slalom",
+                        control::path::readers::slalom(),
+                        1.0,
+                        12.5,
+                        30.0,
+                        0.0,
+                    ),
+                    ("mixed_road", road, 1.0, 25.0, 160.0, -5.25),
+                ]);
+            }
+            for (name, path, mu, v0, t, y0) in cases {
                 let mut q = p;
                 q.v_cruise = v0;
                 q.mu_est = mu;
+                let mut plant = nominal_plant(v0);
+                plant.y0 = y0;
                 let case = Case {
                     path,
                     mu,
                     t_max: t,
-                    plant: nominal_plant(v0),
+                    plant,
                 };
                 match run(&q, &case) {
                     Ok(m) => println!(
-                        "{name:5} max|e_y| {:.4} m  RMS e_y {:.4} m  RMS e_psi {:.5} rad ({:.3} deg)  util {:.3}  settled {}",
+                        "{name:10} max|e_y| {:.4} m  RMS e_y {:.4} m  RMS e_psi {:.5} rad ({:.3} deg)  util {:.3}  settled {}",
                         m.max_ey,
                         m.rms_ey,
                         m.rms_epsi,

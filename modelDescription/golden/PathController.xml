@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{79647bd0-9435-bfc2-eada-e8a212483b41}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{3d1c62c3-0f42-fbb2-9a11-9acbbb7ecafe}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -511,7 +511,7 @@
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="adapt_t_forget" valueReference="113" description="Forgetting time constant of the stiffness estimate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.1" max="1000" start="5"/>
+      <Real unit="s" min="0.1" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="adapt_alpha_min" valueReference="114" description="Smallest filtered slip angle that updates the stiffness estimate (excitation gate)" causality="parameter" variability="fixed" initial="exact">

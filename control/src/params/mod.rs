@@ -259,7 +259,9 @@ pub struct ControllerParams {
     /// `adapt_max`: upper bound of the stiffness estimate as a factor of the nominal ratios
     /// \[-\]. Default 1.5.
     pub adapt_max: f64,
-    /// `adapt_t_forget`: forgetting time constant of the stiffness estimate \[s\]. Default 5.
+    /// `adapt_t_forget`: forgetting time constant of the stiffness estimate \[s\]. Default 1: the
+    /// estimate then follows the tyres' effective (secant) stiffness as the operating point
+    /// moves through a manoeuvre (docs/controller.md §7.1 has the scan it was chosen from).
     pub adapt_t_forget: f64,
     /// `adapt_alpha_min`: smallest filtered slip angle that updates the estimate \[rad\].
     /// Default 0.004.
@@ -373,7 +375,7 @@ impl Default for ControllerParams {
             adapt_stiffness: true,
             adapt_min: 0.15,
             adapt_max: 1.5,
-            adapt_t_forget: 5.0,
+            adapt_t_forget: 1.0,
             adapt_alpha_min: 0.004,
             ff_inverse: true,
             lqr_actuator: true,
