@@ -6,9 +6,11 @@
 //! both FMUs (`pathfmu`).
 //!
 //! ```text
-//! cargo run --release -p control --example study -- suite [key=value ...]
+//! cargo run --release -p control --example study -- suite [all] [key=value ...]
 //! cargo run --release -p control --example study -- mc N SEED told|nominal [key=value ...]
 //! ```
+//! `all`: besides the DLC and the ramp, the other five scenarios of `scripts/scenarios/`
+//! (dlc_mu1, dlc_mu05, iso3888_2, slalom, mixed_road; same μ, speeds, plant and start).
 //! `key=value` override design parameters (`controller=3`, `aware_gamma_factor=2`, …; see
 //! `apply`); the base is the actuator-aware design (`lateral_design=2`, `lqr_actuator=true`).
 
