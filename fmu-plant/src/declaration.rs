@@ -6,8 +6,10 @@
 //! parameters are one table, [`PARAMETERS`], over the fields of `vehicle::PlantParams`: each
 //! entry gives the FMU name, unit, declared range and description, the start value is the
 //! field's `PlantParams::default()` (see `docs/plant.md` for each default's source), and the
-//! values reach the struct through the same entry (`crate::model::params_from`). Variable names,
-//! units and value references are a contract.
+//! values reach the struct through the same entry (`crate::model::params_from`). After the table
+//! comes `h_max` ([`H_MAX_VR`]), the largest communication step per `fmi2DoStep`, which is the
+//! FMU's and not the vehicle's (it bounds the work of one call). Variable names, units and value
+//! references are a contract.
 
 use model_description::param_table::ParamTable;
 use model_description::{DefaultExperiment, LogCategory, ModelInfo, Variable, param};
@@ -75,6 +77,35 @@ pub const PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
     ],
 );
 
+/// Value reference of `h_max`, declared after the last entry of [`PARAMETERS`] (appended after
+/// the first release, so every earlier value reference stays).
+pub const H_MAX_VR: u32 = PARAMETERS.first_vr() + PARAMETERS.params().len() as u32;
+
+/// Default of `h_max` [s]. Each `fmi2DoStep(t, h)` runs `ceil(h / dt_max)` RK4 substeps, so the
+/// work of one call grows with `h`; above `h_max` the step is refused with `fmi2Error` before any
+/// work. 1000 s is above the output interval `fmpy.simulate_fmu` picks by default (the default
+/// experiment's 0.01 s, doubled until at most 1000 intervals fill the run: at most 655.36 s for
+/// stop times up to 655,360 s) and bounds one call to 10^6 substeps with the default `dt_max`
+/// (1 ms).
+pub const H_MAX_DEFAULT: f64 = 1000.0;
+
+/// Declared range of `h_max` [s].
+pub const H_MAX_RANGE: (f64, f64) = (1.0e-3, 1.0e5);
+
+/// The declaration of `h_max` (tunable: a new value applies from the next step).
+pub fn h_max_variable() -> Variable {
+    let mut v = Variable::parameter(
+        "h_max",
+        H_MAX_DEFAULT,
+        "s",
+        "Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) RK4 substeps, so this bounds the work of one call)",
+    )
+    .range(H_MAX_RANGE.0, H_MAX_RANGE.1)
+    .tunable();
+    v.value_reference = H_MAX_VR;
+    v
+}
+
 const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
 const WHEEL_NAMES: [&str; 4] = ["front left", "front right", "rear left", "rear right"];
 
@@ -140,6 +171,7 @@ pub fn model_info() -> ModelInfo {
             var
         })
         .chain(PARAMETERS.variables(&PlantParams::default()))
+        .chain(std::iter::once(h_max_variable()))
         .collect();
     ModelInfo::new(
         "VehiclePlant",

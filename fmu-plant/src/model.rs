@@ -3,11 +3,14 @@
 //! At `fmi2ExitInitializationMode` each parameter set away from its default that the selected
 //! model does not use (`vehicle::PlantParams::ignored`, e.g. `Cf`, `Cr` with `model = 2`) is
 //! reported as a warning (category `logStatusWarning`) naming what to use instead.
+//!
+//! A communication step above the parameter `h_max` is refused by the FMI layer
+//! ([`StepLimit::Parameter`]) with `fmi2Error` before any substep runs.
 
-use crate::declaration::{PARAMETERS, PlantVar, model_info};
+use crate::declaration::{H_MAX_VR, PARAMETERS, PlantVar, model_info};
 use fmi2::fmu_state::f64s;
 use fmi2::model_description::ModelInfo;
-use fmi2::{CoSimModel, Context, ModelError, Value, Values};
+use fmi2::{CoSimModel, Context, ModelError, StepLimit, Value, Values};
 use vehicle::{Plant, PlantInputs, PlantOutputs, PlantParams};
 
 /// VehiclePlant's model state: the plant once initialised.
@@ -69,6 +72,10 @@ pub fn write_outputs(v: &mut Values, o: &PlantOutputs) {
 impl CoSimModel for PlantModel {
     fn model_info() -> ModelInfo {
         model_info()
+    }
+
+    fn step_limit() -> StepLimit {
+        StepLimit::Parameter(H_MAX_VR)
     }
 
     fn instantiate(_values: &Values, _ctx: &Context<'_>) -> Result<Self, String> {

@@ -5,7 +5,7 @@
 use fmi2::model_description::{Causality, ScalarType, Start, Variable};
 use fmi2::{CoSimModel, Context, Logger, Status, Value, Values};
 use fmu_plant::PlantModel;
-use fmu_plant::declaration::{PARAMETERS, model_info};
+use fmu_plant::declaration::{H_MAX_VR, PARAMETERS, model_info};
 use fmu_plant::model::params_from;
 use std::sync::{Arc, Mutex};
 use vehicle::PlantParams;
@@ -13,11 +13,13 @@ use vehicle::PlantParams;
 /// VehiclePlant driven through its exported C functions.
 type Plant = fmi2::testing::Fmu<PlantModel>;
 
+/// The parameters of the table (`h_max`, the FMU's step limit after it, is tested in
+/// `tests/step_limit.rs`).
 fn parameters() -> Vec<Variable> {
     model_info()
         .variables
         .into_iter()
-        .filter(|v| v.causality == Causality::Parameter)
+        .filter(|v| v.causality == Causality::Parameter && v.value_reference != H_MAX_VR)
         .collect()
 }
 

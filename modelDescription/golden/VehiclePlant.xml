@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{2115b1ca-7c9d-b514-3042-210b2d340651}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{501f3518-3a19-9366-c25f-23d54d902530}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehiclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -345,6 +345,10 @@
     <!-- index 73 -->
     <ScalarVariable name="tyre_lky" valueReference="72" description="MF 5.2 scale factor LKY of the cornering stiffness (model 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="5" start="1"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="h_max" valueReference="73" description="Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) RK4 substeps, so this bounds the work of one call)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.001" max="100000" start="1000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
