@@ -51,7 +51,19 @@ pub struct ControllerSetup {
     /// reference line, > 0 left). Default 0: the reader's default (the outermost driving lane
     /// on the traffic side).
     pub lane_id: i32,
+    /// `path_end_mode`: what the FMU does once the vehicle has passed the end of the path
+    /// (`path_end` true). Default [`PATH_END_STOP`]: keep following the end tangent and brake to a
+    /// stop, every `fmi2DoStep` returning `fmi2OK`, so that a master that steps to a fixed stop
+    /// time past the end (e.g. `fmpy.simulate_fmu`) finishes its run; [`PATH_END_DISCARD`]: the
+    /// next `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated` = true (the first release's
+    /// behaviour).
+    pub path_end_mode: i32,
 }
+
+/// `path_end_mode` = 1: past the end, follow the end tangent and brake to a stop (fmi2OK).
+pub const PATH_END_STOP: i32 = 1;
+/// `path_end_mode` = 2: past the end, `fmi2DoStep` returns `fmi2Discard`, `fmi2Terminated`.
+pub const PATH_END_DISCARD: i32 = 2;
 
 impl Default for ControllerSetup {
     fn default() -> Self {
@@ -61,6 +73,7 @@ impl Default for ControllerSetup {
             design: DesignOptions::default(),
             road_id: String::new(),
             lane_id: 0,
+            path_end_mode: PATH_END_STOP,
         }
     }
 }
@@ -180,9 +193,28 @@ pub const PARAMETERS: [ParamTable<ControllerSetup>; 2] = [
     ),
 ];
 
+/// First value reference after the late variables (`crate::late`: the fixed ones, then three
+/// vertices of actuator-aware gains).
+const AFTER_LATE: u32 = PARAMETERS[1].first_vr()
+    + PARAMETERS[1].params().len() as u32
+    + crate::late::LateVar::ALL.len() as u32
+    + 3 * crate::late::AWARE_STATES.len() as u32;
+
+/// The parameters added after the late variables (so that every earlier value reference stays):
+/// the FMU's own behaviour, read by every controller.
+pub const END_PARAMETERS: ParamTable<ControllerSetup> = ParamTable::new(
+    AFTER_LATE,
+    &[
+        param!(Integer "path_end_mode" => path_end_mode, [1, 2], "Behaviour past the end of the path (output path_end true): 1 = keep following the end tangent and brake to a stop at the speed profile's deceleration limit, fmi2DoStep returns fmi2OK (a master stepping to a fixed stop time past the end finishes); 2 = the next fmi2DoStep returns fmi2Discard with fmi2Terminated = true"),
+    ],
+);
+
 /// Every parameter with its value reference, in declaration order of the blocks.
 pub fn parameters() -> impl Iterator<Item = (u32, &'static Param<ControllerSetup>)> {
-    PARAMETERS.iter().flat_map(ParamTable::iter)
+    PARAMETERS
+        .iter()
+        .flat_map(ParamTable::iter)
+        .chain(END_PARAMETERS.iter())
 }
 
 const STATES: [&str; 4] = ["ey", "epsi", "vy", "r"];
@@ -303,7 +335,7 @@ pub fn declare(v: CtrlVar) -> Variable {
         ),
         PathEnd => Variable::output_boolean(
             "path_end",
-            "The vehicle has reached the end of the path (the next doStep returns fmi2Discard with fmi2Terminated = true)",
+            "The vehicle has reached the end of the path (then, per path_end_mode: 1 = it follows the end tangent and brakes to a stop; 2 = the next doStep returns fmi2Discard with fmi2Terminated = true)",
         ),
         Controller | PathSpec | Formulation | Smc2Literal => {
             let block = &PARAMETERS[0];
@@ -373,6 +405,7 @@ pub fn variables() -> Vec<Variable> {
         })
         .chain(PARAMETERS[1].variables(&ControllerSetup::default()))
         .chain(crate::late::variables())
+        .chain(END_PARAMETERS.variables(&ControllerSetup::default()))
         .collect()
 }
 

@@ -8,8 +8,10 @@
 //!   `fmi2Error` with the reason (e.g. which LMI failed and by how much); there is no fallback to
 //!   fixed gains. The synthesis results are exposed as calculated parameters and logged.
 //! - `fmi2DoStep(t, h)`: one control sample from the inputs at t (sample-and-hold: the outputs
-//!   are the commands for [t, t + h]). After the step that reaches the path end, the next
-//!   `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
+//!   are the commands for [t, t + h]). Once a step reports the path end (`path_end`), per
+//!   `path_end_mode`: 1 (default) from the next step on, the controller keeps following the end
+//!   tangent and brakes to a stop (`control::PathController::set_stop_past_end`), every step
+//!   `fmi2OK`; 2 the next `fmi2DoStep` returns `fmi2Discard` with `fmi2Terminated = true`.
 //! - Controller 5 (MPC): a sample whose QP fails uses the law's fallback command; the count is
 //!   the output `mpc_fallbacks` and a warning is logged at most once per 100 samples.
 //! - FMU state: the controller's internal state (∫e_x, RBF weights, τ̂, last s, …, and the MPC's
@@ -19,7 +21,8 @@
 //!   bit-identically.
 
 use crate::declaration::{
-    ControllerSetup, CtrlVar, DEFAULT_STEP_SIZE, PARAMETERS, model_info, parameters,
+    ControllerSetup, CtrlVar, DEFAULT_STEP_SIZE, END_PARAMETERS, PARAMETERS, PATH_END_DISCARD,
+    model_info, parameters,
 };
 use crate::late::{AWARE_STATES, LateVar, aware_gain_vr, late_vr};
 use control::aware::design_model::SpeedTriangle;
@@ -54,7 +57,7 @@ struct Warned {
 /// design step.
 pub fn setup_from(v: &Values) -> Result<ControllerSetup, String> {
     let mut s = ControllerSetup::default();
-    for table in &PARAMETERS {
+    for table in PARAMETERS.iter().chain(std::iter::once(&END_PARAMETERS)) {
         table
             .apply(&mut s, |vr| v.get(vr).map(Value::as_param))
             .map_err(|e| e.to_string())?;
@@ -126,6 +129,11 @@ pub fn load_path(spec: &str, lane: &LaneChoice, ctx: &Context<'_>) -> Result<Pat
         (f, _) => f.to_string(),
     };
     Path::from_spec_in(&resolved, lane).map_err(|e| format!("path '{spec}': {e}"))
+}
+
+/// The `path_end_mode` parameter.
+fn path_end_mode(v: &Values) -> i32 {
+    v.integer(END_PARAMETERS.first_vr())
 }
 
 fn measurement(v: &Values) -> Measurement {
@@ -447,12 +455,17 @@ impl CoSimModel for ControllerModel {
             .ctrl
             .as_mut()
             .ok_or_else(|| ModelError::error("controller not initialised"))?;
-        if values.boolean(CtrlVar::PathEnd) {
+        let past_end = values.boolean(CtrlVar::PathEnd);
+        if past_end && path_end_mode(values) == PATH_END_DISCARD {
             return Err(ModelError::terminate(format!(
                 "end of the path reached at s = {:.3} m",
                 values.real(CtrlVar::S)
             )));
         }
+        // The stop reference applies from the step after the one that first reported the end
+        // (the previous step's `path_end`, part of the values and of an FMU state), so that the
+        // step reporting it is the same in both modes.
+        ctrl.set_stop_past_end(past_end);
         let c = ctrl
             .step(&measurement(values), h)
             .map_err(|e| ModelError::discard(e.to_string()))?;

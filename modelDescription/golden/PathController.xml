@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{79647bd0-9435-bfc2-eada-e8a212483b41}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{6cd79d0d-1cf3-b646-6088-a350c5d3e88c}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -150,7 +150,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="path_end" valueReference="23" description="The vehicle has reached the end of the path (the next doStep returns fmi2Discard with fmi2Terminated = true)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="path_end" valueReference="23" description="The vehicle has reached the end of the path (then, per path_end_mode: 1 = it follows the end tangent and brakes to a stop; 2 = the next doStep returns fmi2Discard with fmi2Terminated = true)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 25 -->
@@ -732,6 +732,10 @@
     <!-- index 169 -->
     <ScalarVariable name="aware_K3_delta" valueReference="168" description="Actuator-aware vertex gain K3 (speed-triangle vertex 3) on delta (docs/controller.md section 7; lateral_design = 2, controllers 1 and 2; 0 otherwise)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="path_end_mode" valueReference="169" description="Behaviour past the end of the path (output path_end true): 1 = keep following the end tangent and brake to a stop at the speed profile&apos;s deceleration limit, fmi2DoStep returns fmi2OK (a master stepping to a fixed stop time past the end finishes); 2 = the next fmi2DoStep returns fmi2Discard with fmi2Terminated = true" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -109,7 +109,7 @@ def test_run_that_leaves_its_corridor_exits_1(plant_fmu: Path, controller_fmu: P
 def test_run_stopped_by_an_fmu_error_exits_1_with_the_reason(plant_fmu: Path, controller_fmu: Path,
                                                             tmp_path: Path) -> None:
     proc = _pathfmu("run", "dlc", "--controller", "3", "--set", "scenario.stop_at_path_end=false",
-                    "--duration", "10.2", "--fmu-dir", str(plant_fmu.parent), "--out", str(tmp_path))
+                    "--set", "controller.path_end_mode=2", "--duration", "10.2", "--fmu-dir", str(plant_fmu.parent), "--out", str(tmp_path))
     assert proc.returncode == 1
     assert "run stopped early: step 1003" in proc.stderr and "fmi2DoStep failed with status 2 (discard)" in proc.stderr
     summary = json.loads((tmp_path / "dlc_ctrl3.json").read_text())

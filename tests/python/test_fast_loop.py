@@ -270,9 +270,10 @@ def test_fmus_fast_loop_is_bit_identical(case: str, plant_fmu: Any, controller_f
 
 
 def test_fmus_error_ends_the_run_identically(plant_fmu: Any, controller_fmu: Any) -> None:
-    """Past the path's end the controller answers fmi2DoStep with fmi2Discard: both loops end
-    the run at the same step with the same message and rows."""
-    sc = apply_sets(resolve_scenario("dlc"), ["scenario.stop_at_path_end=false", "scenario.duration=10.2"])
+    """Past the path's end the controller with path_end_mode = 2 answers fmi2DoStep with
+    fmi2Discard: both loops end the run at the same step with the same message and rows."""
+    sc = apply_sets(resolve_scenario("dlc"), ["scenario.stop_at_path_end=false", "scenario.duration=10.2",
+                                              "controller.path_end_mode=2"])
     generic, fast = _runs(sc.with_overrides(controller=3), plant_fmu, controller_fmu)
     _assert_identical(generic.result, fast.result)
     assert fast.result.error == generic.result.error

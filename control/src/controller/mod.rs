@@ -26,7 +26,7 @@ use crate::longitudinal::speed_profile::SpeedProfile;
 use crate::longitudinal::surface::Surface;
 use crate::longitudinal::{LongitudinalInput, LongitudinalLaw};
 use crate::params::{ControllerKind, ControllerParams, ParamError};
-use crate::path::{Path, wrap_angle};
+use crate::path::{Path, Projection, wrap_angle};
 pub use crate::signals::{Command, Measurement};
 
 /// Version tag stored as the first value of [`PathController::save`].
@@ -108,6 +108,25 @@ struct State {
     rbf: RbfSmcState,
 }
 
+/// The stop reference past the end of `path` (see [`PathController::set_stop_past_end`]).
+fn stop_reference(
+    path: &Path,
+    profile: &SpeedProfile,
+    meas: &Measurement,
+    proj: &Projection,
+) -> (f64, f64) {
+    let (tx, ty) = (proj.psi_d.cos(), proj.psi_d.sin());
+    let d = ((meas.x - proj.x) * tx + (meas.y - proj.y) * ty).max(0.0);
+    let (v_end, _) = profile.reference(path.length());
+    let a = profile.params().a_limit(0.0, 0.0, 1.0);
+    let v2 = v_end * v_end - 2.0 * a * d;
+    if v2 > 0.0 {
+        (v2.sqrt(), -a)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// The path-following controller.
 #[derive(Debug, Clone)]
 pub struct PathController {
@@ -121,6 +140,8 @@ pub struct PathController {
     longitudinal: LongitudinalLaw,
     initial: State,
     state: State,
+    /// Past the path's end, brake to a stop on the end tangent ([`PathController::set_stop_past_end`]).
+    stop_past_end: bool,
 }
 
 impl PathController {
@@ -158,7 +179,19 @@ impl PathController {
             longitudinal,
             initial,
             state: initial,
+            stop_past_end: false,
         })
+    }
+
+    /// Past the end of the path (`path_end_reached`), replace the speed profile's reference by a
+    /// stop on the end tangent: vx_ref = √(max(0, v_L² − 2 a d)), ax_ref = −a while vx_ref > 0
+    /// (then 0), with v_L the profile's speed at the end, d the distance travelled past the end
+    /// along its tangent and a the profile's admissible straight-line deceleration
+    /// (`SpeedProfileParams::a_limit(0, 0, 1)`, eq. 55). The lateral law keeps following the end
+    /// tangent (the projection past the end measures e_y and e_psi against it). Off by default:
+    /// the references are then the profile's, clamped to the end.
+    pub fn set_stop_past_end(&mut self, on: bool) {
+        self.stop_past_end = on;
     }
 
     /// The parameters.
@@ -235,7 +268,12 @@ impl PathController {
         };
         st.s = proj.s;
         let e_psi = wrap_angle(meas.psi - proj.psi_d);
-        let (vx_ref, ax_ref) = self.profile.reference(proj.s);
+        let path_end_reached = proj.beyond_end || proj.s >= self.path.length() - 1e-6;
+        let (vx_ref, ax_ref) = if self.stop_past_end && path_end_reached {
+            stop_reference(&self.path, &self.profile, meas, &proj)
+        } else {
+            self.profile.reference(proj.s)
+        };
 
         let ff = self
             .feedforward
@@ -282,7 +320,7 @@ impl PathController {
             w5_hat: lo.w5_hat,
             sliding: lo.sliding,
             int_ex: st.rbf.surface.int_ex,
-            path_end_reached: proj.beyond_end || proj.s >= self.path.length() - 1e-6,
+            path_end_reached,
             aware: self.lateral.aware_diagnostics(),
         })
     }

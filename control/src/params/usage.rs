@@ -49,7 +49,7 @@ pub enum Part {
     /// The choice of LQR (controller 3): `lqr_actuator`.
     LqrChoice,
     /// The lane followed when `path` is an OpenDRIVE file (every controller): `road_id`,
-    /// `lane_id`. Their values are the FMU's (beside `path`, not fields of
+    /// `lane_id`; and what the FMU does past the path's end, `path_end_mode`. Their values are the FMU's (beside `path`, not fields of
     /// [`ControllerParams`]); the reader checks them against the file.
     Path,
     /// The actuator-aware design ([`crate::aware`], [`crate::lateral::aware`]; controllers 1 and
@@ -212,7 +212,7 @@ mod tests {
             .iter()
             .map(|r| r.name)
             .collect();
-        assert_eq!(beside, ["road_id", "lane_id"]);
+        assert_eq!(beside, ["road_id", "lane_id", "path_end_mode"]);
         let names: Vec<&str> = ControllerParams::parameter_names()
             .into_iter()
             .filter(|n| !beside.contains(n))

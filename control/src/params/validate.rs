@@ -292,6 +292,14 @@ impl ControllerParams {
                     true,
                     "a lane of that road (0 = the outermost driving lane on the traffic side)",
                 ),
+                // Also beside `path`: what the FMU does past the path's end (its table checks
+                // the range [1, 2]).
+                rule(
+                    "path_end_mode",
+                    0.0,
+                    true,
+                    "1 = brake to a stop on the end tangent, 2 = fmi2Discard",
+                ),
             ],
             Part::LqrChoice => vec![rule(
                 "lqr_actuator",
