@@ -84,6 +84,20 @@ pub enum PathError {
         /// The `opendrive` crate's one-line message.
         message: String,
     },
+    /// Resampling at [`super::DS_MAX`] would need more than [`super::MAX_SAMPLES`] samples.
+    TooManySamples {
+        /// Length of the polyline through the points \[m\] (may be infinite).
+        length: f64,
+        /// Samples it would need (may be infinite).
+        samples: f64,
+    },
+    /// The memory for the samples could not be reserved.
+    OutOfMemory {
+        /// Samples asked for.
+        samples: usize,
+        /// Bytes asked for.
+        bytes: usize,
+    },
 }
 
 impl fmt::Display for PathError {
@@ -139,6 +153,17 @@ impl fmt::Display for PathError {
             PathError::OpenDrive { file, message } => {
                 write!(f, "path: OpenDRIVE file '{file}': {message}")
             }
+            PathError::TooManySamples { length, samples } => write!(
+                f,
+                "path: {length:.6e} m long, it would need {samples:.6e} samples at {} m spacing, more than the limit of {} samples ({} km); split the path",
+                super::DS_MAX,
+                super::MAX_SAMPLES,
+                super::MAX_SAMPLES as f64 * super::DS_MAX / 1000.0
+            ),
+            PathError::OutOfMemory { samples, bytes } => write!(
+                f,
+                "path: cannot allocate {bytes} bytes for {samples} samples (the system refused the memory)"
+            ),
         }
     }
 }

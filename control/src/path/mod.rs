@@ -36,6 +36,13 @@ use std::f64::consts::PI;
 /// Maximum sample spacing used when paths are generated or resampled \[m\].
 pub const DS_MAX: f64 = 0.25;
 
+/// Largest number of samples of a path resampled from points (CSV files, [`Path::from_xy`]):
+/// 400,000 samples at [`DS_MAX`] = 100 km of path. The controller's memory grows with the
+/// samples (the path's five arrays and the speed profile's), so a longer path is refused with
+/// [`PathError::TooManySamples`] before anything is allocated; the sample arrays are reserved
+/// fallibly ([`PathError::OutOfMemory`]), so a failed allocation is an error, not an abort.
+pub const MAX_SAMPLES: usize = 400_000;
+
 /// Minimum path length accepted \[m\].
 pub const MIN_LENGTH: f64 = 1.0;
 

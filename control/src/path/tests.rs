@@ -333,3 +333,31 @@ fn csv_file_round_trip() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn resampled_paths_are_bounded_in_samples_and_memory() {
+    // A 3-point path of 1e6 m would need 4e6 samples at DS_MAX (issue 14: 663 MB in the
+    // controller): refused with the size and the limit before anything is allocated.
+    let long = [(0.0, 0.0), (5.0e5, 1.0), (1.0e6, 0.0)];
+    let e = Path::from_xy(&long).unwrap_err();
+    assert!(matches!(e, PathError::TooManySamples { .. }), "{e:?}");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("more than the limit of 400000 samples"),
+        "{msg}"
+    );
+    // Finite coordinates whose distances overflow or are astronomically long: the same.
+    for big in [1.0e150, 1.0e200, 1.0e300] {
+        let pts = [(0.0, 0.0), (big, 1.0), (2.0 * big, 0.0)];
+        let e = Path::from_xy(&pts).unwrap_err();
+        assert!(
+            matches!(e, PathError::TooManySamples { .. }),
+            "{big}: {e:?}"
+        );
+    }
+    // Just under the limit it is built, with exactly the samples counted.
+    let l = (MAX_SAMPLES - 10) as f64 * DS_MAX;
+    let ok = Path::from_xy(&[(0.0, 0.0), (0.5 * l, 0.0), (l, 1.0e-3)]).unwrap();
+    assert!(ok.len() <= MAX_SAMPLES, "{}", ok.len());
+    assert!((ok.length() - l).abs() < 1e-3 * l);
+}

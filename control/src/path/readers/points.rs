@@ -2,7 +2,7 @@
 //! tangents, a cubic Hermite curve through the points, resampled at ≤ [`DS_MAX`].
 
 use crate::path::interpolation::gauss_legendre5;
-use crate::path::{DS_MAX, MIN_LENGTH, Path, PathError, wrap_angle};
+use crate::path::{DS_MAX, MAX_SAMPLES, MIN_LENGTH, Path, PathError, wrap_angle};
 
 impl Path {
     /// Build a smooth path through (x, y) points (at least 3, no repeated consecutive points,
@@ -98,12 +98,34 @@ pub(crate) fn from_xy_lines(
         let norm = (d0 * d0 + d1 * d1).sqrt();
         tang[k] = (d0 / norm, d1 / norm);
     }
-    // Resample each chord-parameterised Hermite segment.
+    // Resample each chord-parameterised Hermite segment: first the count, bounded by
+    // MAX_SAMPLES, and the memory for it, reserved fallibly.
+    let needed = 1.0
+        + h.iter()
+            .map(|hk| (hk / DS_MAX).ceil().max(1.0))
+            .sum::<f64>();
+    if !(needed <= MAX_SAMPLES as f64) {
+        return Err(PathError::TooManySamples {
+            length: h.iter().sum(),
+            samples: needed,
+        });
+    }
+    let count = needed as usize;
+    let reserve = |first: f64| -> Result<Vec<f64>, PathError> {
+        let mut v = Vec::new();
+        v.try_reserve_exact(count)
+            .map_err(|_| PathError::OutOfMemory {
+                samples: count,
+                bytes: count * std::mem::size_of::<f64>(),
+            })?;
+        v.push(first);
+        Ok(v)
+    };
     let (mut s, mut xs, mut ys, mut ps) = (
-        vec![0.0],
-        vec![points[0].0],
-        vec![points[0].1],
-        vec![tang[0].1.atan2(tang[0].0)],
+        reserve(0.0)?,
+        reserve(points[0].0)?,
+        reserve(points[0].1)?,
+        reserve(tang[0].1.atan2(tang[0].0))?,
     );
     for k in 0..n - 1 {
         let hk = h[k];
@@ -151,7 +173,8 @@ pub(crate) fn from_xy_lines(
     for i in 1..nn {
         ps[i] = ps[i - 1] + wrap_angle(ps[i] - ps[i - 1]);
     }
-    let mut ks = vec![0.0; nn];
+    let mut ks = reserve(0.0)?;
+    ks.resize(nn, 0.0);
     for (i, k) in ks.iter_mut().enumerate() {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(nn - 1));
         *k = (ps[b] - ps[a]) / (s[b] - s[a]);
