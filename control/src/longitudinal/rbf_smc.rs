@@ -22,10 +22,20 @@
 //!   −λ(Ŵ − Ŵ0), −λ(V̂ − V̂0) (σ-modification; default λ = 0).
 //! - **Saturation**: the regressor uses the applied (saturated) F_x, and adaptation is frozen while
 //!   the force is saturated (the plant did not receive the commanded force).
+//! - **Standstill**: adaptation is frozen while |v_x| < [`V_ADAPT_MIN`]. At rest the force does
+//!   not act through eq. (40) (static friction, brakes holding, or no vehicle moving the input at
+//!   all, e.g. a controller whose inputs are left at their start values): the τ̂ law would read
+//!   the missing acceleration as a large mass and drive m̂ to the band's top (1.2 m_max), which then
+//!   scales the command up to its limit. Frozen, m̂ and ŵ5 keep their values until the vehicle
+//!   moves.
 //! - **Discrete time**: per sample of dt, (1) ∫e_x is advanced (forward Euler, anti-windup, see
 //!   [`super::surface::Surface`]), (2) S, h̄ and F_x are computed with the current weights, (3) the weights
 //!   are advanced by one forward-Euler step of the adaptation laws and projected. The new weights
 //!   act from the next sample on.
+
+/// Speed below which the adaptation laws are frozen \[m/s\] (module doc, "Standstill"): below
+/// the plant's low-speed blend (`v_low` = 1 m/s), where eq. (40) stops describing the vehicle.
+pub const V_ADAPT_MIN: f64 = 0.5;
 
 use super::surface::{Surface, SurfaceParams, sat};
 use super::{LongitudinalInput, LongitudinalOutput};
@@ -135,7 +145,7 @@ impl RbfSmcParams {
             - w5_hat;
         let fx_unsat = num / tau_hat;
         let fx = st.surface.saturate(fx_unsat, self.fx_min, self.fx_max);
-        if s.abs() > self.dead_zone && st.surface.sat_sign == 0.0 {
+        if s.abs() > self.dead_zone && st.surface.sat_sign == 0.0 && inp.vx.abs() >= V_ADAPT_MIN {
             for ((wj, vj), hj) in st.w.iter_mut().zip(st.v.iter_mut()).zip(h.iter()) {
                 let dw = -self.sigma_w * s * hj - self.leakage * *wj;
                 let dv = -self.sigma_m * s * fx * hj - self.leakage * (*vj - self.tau0);
@@ -180,6 +190,36 @@ mod tests {
             fx_min: -1.5e4,
             fx_max: 1.0e4,
         }
+    }
+
+    /// The speed loop held at vx (the vehicle does not respond) for `seconds` at 0.01 s with
+    /// vx_ref = vx + 1: returns the state.
+    fn held(vx: f64, seconds: f64) -> RbfSmcState {
+        let p = params();
+        let mut st = p.initial_state();
+        let inp = LongitudinalInput {
+            vx_ref: vx + 1.0,
+            ax_ref: 0.0,
+            vx,
+            vy: 0.0,
+            r: 0.0,
+        };
+        for _ in 0..(seconds / 0.01) as usize {
+            p.step(&mut st, &inp, 0.01);
+        }
+        st
+    }
+
+    #[test]
+    fn adaptation_is_frozen_at_standstill() {
+        let p = params();
+        let st = held(0.0, 60.0);
+        assert_eq!(st.v, p.initial_state().v, "tau weights unchanged at vx = 0");
+        assert_eq!(st.w, p.initial_state().w, "w5 weights unchanged at vx = 0");
+        // Just below the threshold too; above it the laws adapt as before.
+        assert_eq!(held(V_ADAPT_MIN.next_down(), 10.0).v, p.initial_state().v);
+        let moving = held(V_ADAPT_MIN, 10.0);
+        assert_ne!(moving.v, p.initial_state().v, "adapts once moving");
     }
 
     #[test]
