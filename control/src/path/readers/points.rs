@@ -104,7 +104,7 @@ pub(crate) fn from_xy_lines(
         + h.iter()
             .map(|hk| (hk / DS_MAX).ceil().max(1.0))
             .sum::<f64>();
-    if !(needed <= MAX_SAMPLES as f64) {
+    if needed.is_nan() || needed > MAX_SAMPLES as f64 {
         return Err(PathError::TooManySamples {
             length: h.iter().sum(),
             samples: needed,
