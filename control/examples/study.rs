@@ -152,6 +152,7 @@ fn apply(p: &mut ControllerParams, kv: &str) {
         "steer_delay" => p.steer_delay = x,
         "gamma_factor" => p.gamma_factor = x,
         "track" => p.track = x,
+        "sf_v" => p.sf_v = x,
         "mpc_q_ey" => p.mpc_q_ey = x,
         "mpc_q_epsi" => p.mpc_q_epsi = x,
         "mpc_r" => p.mpc_r = x,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{8b4c9c7c-f6e2-6438-2cb2-d7c3db3e1ceb}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{7f3cbbbb-a0da-a0f1-a68f-847e01a4c0b3}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -339,7 +339,7 @@
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="sf_v" valueReference="70" description="Speed safety factor (eq. 53)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.1" max="1" start="0.95"/>
+      <Real unit="1" min="0.1" max="1" start="0.9"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="sf_ax" valueReference="71" description="Acceleration safety factor (eq. 55)" causality="parameter" variability="fixed" initial="exact">

@@ -12,8 +12,13 @@ from __future__ import annotations
 from pathfmu.run import apply_sets
 from pathfmu.scenario import Scenario
 
-PAPER: tuple[str, ...] = ("controller.lateral_design=1", "controller.lqr_actuator=false")
-"""``--set`` overrides that select the paper's design (controllers 1 and 2) and the plain LQR (3)."""
+PAPER: tuple[str, ...] = (
+    "controller.lateral_design=1",
+    "controller.lqr_actuator=false",
+    "controller.sf_v=0.95",
+)
+"""``--set`` overrides that select the paper's design (controllers 1 and 2), the plain LQR (3)
+and the paper's speed safety factor (eq. 53: 0.95; the FMU's default is 0.9, docs/controller.md §2.2)."""
 
 DESIGNS: dict[str, tuple[str, ...]] = {"default": (), "paper": PAPER}
 """Design name → ``--set`` overrides."""

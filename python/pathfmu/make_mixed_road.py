@@ -10,7 +10,8 @@ Where the numbers come from
   lane width of such roads), no laneOffset. The controller's default lane is the rightmost
   driving lane, −2, whose centre is 5.25 m right of the reference line; lane −1 is 1.75 m right.
 - Radii: 500, 250, 120, 60 and 30 m, left and right, spanning the R 30–500 m of the issue. With
-  the controller's curvature speed limit v_max = sf_v·√(μ g R) (eq. 53, sf_v = 0.95) they give the
+  the controller's curvature speed limit v_max = sf_v·√(μ g R) (eq. 53, the paper's sf_v = 0.95; the
+  FMU's default is 0.9, which lowers every v_max below by 5 %) they give the
   speed-relevant features below (v_max printed for μ = 1.0 and 0.5, g = 9.81 m/s²); at a cruise
   speed of 25 m/s, R ≤ 60 m (μ = 1) and R ≤ 120 m (μ = 0.5) force braking before the curve and
   acceleration after it.

@@ -8,12 +8,13 @@
 //!   static load share `drive_share` (errata 23); braking uses all four wheels.
 //!
 //! **Deviation from eq. (55):** the ellipse uses μ_s = sf_v²·μ instead of μ, i.e. the same share of
-//! the friction that the curvature limit itself uses (sf_v² = 90 % lateral at v_max). With the full
+//! the friction that the curvature limit itself uses (sf_v² = 81 % lateral at v_max with the default
+//! sf_v = 0.9, 90 % with the paper's 0.95). With the full
 //! μ g of eq. (55), braking continues into the clothoid at up to ≈ 97 % of μ g combined, and in
 //! closed loop with the two-track plant (load transfer, actuator lag) the most loaded tyre
 //! saturated (utilisation 1.1–1.5 on the `ramp` at μ = 0.35). With μ_s the combined demand never
 //! exceeds sf_v² μ g, and the deceleration is done before and early in the turn-in. The curvature
-//! limit of eq. (53) is unchanged (v_max ≈ 11.8 m/s on the `ramp` arc).
+//! limit of eq. (53) is unchanged (v_max ≈ 11.8 m/s on the `ramp` arc at sf_v = 0.95).
 //!
 //! Instead of evaluating eq. (56)–(57) only at the vehicle's position, the profile is computed once
 //! along s on the path's samples (issue 4):

@@ -138,7 +138,12 @@ pub struct ControllerParams {
     pub t_preview: f64,
     /// `S_delta`: steering safety factor S_δ (eq. 39) \[-\]. Default 0.9 (paper).
     pub s_delta: f64,
-    /// `sf_v`: speed safety factor (eq. 53) \[-\]. Default 0.95 (paper).
+    /// `sf_v`: speed safety factor (eq. 53) \[-\]. Default 0.9: the profile plans at most
+    /// sf_v² = 81 % of μ g laterally. The paper's 0.95 (90 %, kept in the paper's design set,
+    /// `pathfmu.designs.PAPER`) left the plant's tyres saturated (utilisation 1.28–1.37) on the
+    /// ISO 3888-2 lane change, the mixed road's R 60 m bends and the μ ≈ 0.5 Monte Carlo draws;
+    /// 0.9 is the largest value of the grid 0.95/0.93/0.92/0.91/0.90/0.87 for which all 300
+    /// nominal-actuator draws of the study (seeds 1, 2) settle within 0.3 m (docs/controller.md §2.2).
     pub sf_v: f64,
     /// `sf_ax`: acceleration safety factor (eq. 55) \[-\]. Default 0.85 (paper).
     pub sf_ax: f64,
@@ -331,7 +336,7 @@ impl Default for ControllerParams {
             gamma_factor: 2.5,
             t_preview: 0.3,
             s_delta: 0.9,
-            sf_v: 0.95,
+            sf_v: 0.9,
             sf_ax: 0.85,
             delta_max: 0.6,
             drive_share: 0.64,

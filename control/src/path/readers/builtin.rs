@@ -141,8 +141,8 @@ pub fn dlc() -> Path {
 /// The `ramp` highway exit (issue 4): from the origin heading +x, 100 m straight → 40 m clothoid
 /// (ρ 0 → 1/45 1/m) → circular arc R = 45 m sweeping 90° (70.69 m) → 40 m clothoid (1/45 → 0) →
 /// 100 m straight; a left turn (ρ > 0), total heading change 90° + 2·25.46° = 140.9°.
-/// "Arc through 90°" is read as the arc's own sweep. At μ = 0.35, sf_v = 0.95 the arc allows
-/// v_max = 0.95·√(μ g R) ≈ 11.8 m/s.
+/// "Arc through 90°" is read as the arc's own sweep. At μ = 0.35 the arc allows
+/// v_max = sf_v·√(μ g R) ≈ 11.2 m/s (sf_v = 0.9, the default; 11.8 m/s at the paper's 0.95).
 pub fn ramp() -> Path {
     let k = 1.0 / RAMP_RADIUS;
     PathBuilder::new(0.0, 0.0, 0.0)
