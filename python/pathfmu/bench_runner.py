@@ -236,14 +236,20 @@ def cpu_model() -> str:
     return f"{name}, {os.cpu_count()} CPUs"
 
 
+def own_time_us(result: BenchResult, loop: str, clock: str, minus: str = "FMU calls") -> list[float]:
+    """µs per step of ``loop`` minus ``minus`` (default: the bare FMU calls, i.e. the loop's own
+    time), paired by round; ``clock`` "cpu" or "wall"."""
+    a, b = result.per_step_us(loop, clock), result.per_step_us(minus, clock)
+    return [x - y for x, y in zip(a, b)]
+
+
 def table(result: BenchResult) -> str:
     """The benchmark table (µs per communication step, min / median)."""
     def mm(values: list[float]) -> str:
         return f"{min(values):8.1f} {statistics.median(values):8.1f}"
 
     def diff(loop: str, clock: str, minus: str = "FMU calls") -> list[float]:
-        a, b = result.per_step_us(loop, clock), result.per_step_us(minus, clock)
-        return [x - y for x, y in zip(a, b)]  # paired by round
+        return own_time_us(result, loop, clock, minus)
 
     def inside(clock: str) -> list[float]:
         return diff("FMU calls", clock, "ctypes only")

@@ -22,7 +22,6 @@ modelDescription.xml); controller 2 fixes m = m_nom and Iz = Iz_nom as the FMU d
 import itertools
 import json
 import os
-import shutil
 import subprocess
 import time
 import xml.etree.ElementTree as ET
@@ -30,6 +29,7 @@ import zipfile
 
 import numpy as np
 
+from pathfmu import cargo
 from pathfmu import fmu as pf
 from pathfmu import paths
 from pathfmu.errors import ToolError
@@ -190,23 +190,12 @@ def rust_example():
 
     `cargo build` runs every time (a no-op when up to date) so a stale binary is never used;
     set LMI_NO_BUILD=1 to use an existing binary as is. :class:`~pathfmu.errors.ToolError` when
-    there is no checkout, no cargo, or the build fails."""
-    repo = paths.REPO_ROOT
-    if repo is None:
-        raise ToolError("the Rust side of the cross-check needs a pathfmu checkout (cargo builds control's lmi_json example)")
-    target = os.environ.get("CARGO_TARGET_DIR", os.path.join(repo, "target"))
-    exe = os.path.join(target, "release", "examples", "lmi_json")
-    if not os.environ.get("LMI_NO_BUILD"):
-        if shutil.which("cargo") is None:
-            raise ToolError("cargo is not on PATH (needed to build control's lmi_json example)")
-        try:
-            subprocess.run(["cargo", "build", "--release", "-p", "control", "--example", "lmi_json"],
-                           cwd=repo, check=True)
-        except subprocess.CalledProcessError as exc:
-            raise ToolError(f"cargo build of the lmi_json example failed (exit {exc.returncode})") from exc
-    if not os.path.isfile(exe):
-        raise ToolError(f"{exe} does not exist (unset LMI_NO_BUILD to build it)")
-    return exe
+    there is no checkout, no cargo, or the build fails (:func:`pathfmu.cargo.release_binary`)."""
+    exe = cargo.release_binary(
+        "control", "lmi_json", build=not os.environ.get("LMI_NO_BUILD"),
+        no_checkout="the Rust side of the cross-check needs a pathfmu checkout (cargo builds control's lmi_json example)",
+        missing_hint="unset LMI_NO_BUILD to build it")
+    return str(exe)
 
 
 def run_rust(exe, params):

@@ -2,39 +2,21 @@
 //!
 //! Criterion reports wall-clock time, which on a shared machine includes time the thread
 //! waited for a core. After the criterion run the bench also prints the thread's CPU time per
-//! step (from `/proc/thread-self/schedstat`, Linux), which excludes that waiting.
+//! step (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, Linux), which excludes that waiting.
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
 use criterion::{Criterion, black_box, criterion_group};
-use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};
+use vehicle::ModelKind;
+
+#[path = "support/mod.rs"]
+mod support;
+use support::{inputs, thread_cpu_ns, warm_plant};
 
 const MODELS: [(&str, ModelKind); 2] = [
     ("single_track_10ms", ModelKind::SingleTrack),
     ("two_track_10ms", ModelKind::TwoTrack),
 ];
-
-fn inputs() -> PlantInputs {
-    PlantInputs {
-        delta_cmd: 0.02,
-        fx_cmd: 400.0,
-        mu: 1.0,
-        grade: 0.0,
-    }
-}
-
-/// A plant warmed up into a steady turn so the tyres are loaded and slipping.
-fn warm_plant(model: ModelKind) -> Plant {
-    let p = PlantParams {
-        model,
-        ..PlantParams::default()
-    };
-    let mut plant = Plant::new(&p).expect("default parameters are valid");
-    for _ in 0..300 {
-        plant.step(&inputs(), 0.01).expect("step");
-    }
-    plant
-}
 
 fn bench_step(c: &mut Criterion) {
     for (name, model) in MODELS {
@@ -50,12 +32,6 @@ fn bench_step(c: &mut Criterion) {
 }
 
 criterion_group!(benches, bench_step);
-
-/// CPU time of this thread [ns], or None where /proc/thread-self/schedstat is unavailable.
-fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
 
 fn cpu_time_table() {
     let n = 20_000;
