@@ -17,7 +17,7 @@ from pathfmu.errors import EXIT_CODES
 
 REPO = Path(__file__).resolve().parents[2]
 PATHFMU = Path(sys.executable).with_name("pathfmu")
-TODAY = {"run", "main", "ssp", "validate", "soak", "lmi-crosscheck", "bench-runner"}
+TODAY = {"run", "main", "ssp", "validate", "soak", "lmi-crosscheck", "bench-runner", "bench"}
 """The subcommands for what exists today (sweep, report and leaderboard come with their work)."""
 
 
