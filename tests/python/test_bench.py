@@ -82,7 +82,7 @@ def test_every_measured_cell_is_a_finite_figure_or_a_failure(quick: tuple[subpro
             for x in _numbers(cell):
                 assert math.isfinite(x), (key, cell)
                 assert x > 0 or key in DIFFERENCES, (key, cell)
-        assert measured.endswith(")") and "(n=" in measured, (key, measured)
+        assert measured.startswith(FAILED) or (measured.endswith(")") and "(n=" in measured), (key, measured)
         if ratio != NONE:
             assert float(ratio.split("×")[0]) > 0, (key, ratio)
         if target != NONE:
