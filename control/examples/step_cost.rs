@@ -26,7 +26,7 @@ mod support;
 
 /// What one variant steps.
 enum Subject {
-    Plant(Plant, usize),
+    Plant(Box<Plant>, usize),
     Controller(Box<PathController>, Vec<Measurement>),
 }
 
@@ -85,7 +85,10 @@ fn main() {
     .into_iter()
     .map(|(name, model)| {
         let plant = plant_support::warm_plant(model);
-        (name.to_string(), Subject::Plant(plant, plant_steps))
+        (
+            name.to_string(),
+            Subject::Plant(Box::new(plant), plant_steps),
+        )
     })
     .chain((1..=5).map(|kind| {
         let (ctrl, meas) = support::dlc_setup(kind, 1000);
