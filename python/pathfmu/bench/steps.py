@@ -62,6 +62,7 @@ def step_rows(s: Settings) -> list[Row]:
                   comparison=f"wall clock of the same passes: {minmed(wall, 'µs', digits=digits)}")
         if target is not None:
             row.target = f"≤ {target:g} µs"
-            row.met = met(median(cpu) <= target)
+            ok = median(cpu) <= target
+            row.met = met(ok, "" if ok else f"median {median(cpu):.{digits}f} µs > {target:g} µs")
         rows.append(row)
     return rows

@@ -20,7 +20,7 @@ from fmpy import extract
 from pathfmu import fmu as pf
 from pathfmu import lmi_cvxpy
 from pathfmu.bench.settings import Settings
-from pathfmu.bench.table import NONE, Row, failed_row, median, met, minmed, ratio
+from pathfmu.bench.table import FAILED, NONE, Row, failed_row, median, met, minmed, ratio
 
 PAPER_TARGET_S = 0.020
 """Issue 12: the paper's design synthesised in ≤ 20 ms."""
@@ -126,22 +126,23 @@ def synthesis_rows(s: Settings) -> list[Row]:
         t = times[v.key]
         target_s = PAPER_TARGET_S if v.cvxpy_controller else DEFAULT_TARGET_S
         fast = median(t) <= target_s
+        slow = "" if fast else f"median {1e3 * median(t):.1f} ms > {1e3 * target_s:g} ms"
         row = Row(v.key, v.label, minmed(t, "ms", 1e3), target=f"≤ {1e3 * target_s:g} ms",
-                  met=met(fast))
+                  met=met(fast, slow))
         if v.cvxpy_controller is not None:
             row.target += f"; ≥ {CVXPY_FACTOR:g}× faster than cvxpy"
             ck = f"cvxpy{v.cvxpy_controller}"
-            if cvxpy_error is not None:
-                row.comparison = f"FAILED: cvxpy is not installed ({cvxpy_error})"
-                row.met = met(fast, "cvxpy not measured")
-            elif ck in errors:
-                row.comparison = f"FAILED: cvxpy: {errors[ck]}"
-                row.met = met(fast, "cvxpy not measured")
+            if cvxpy_error is not None or ck in errors:
+                row.comparison = (f"{FAILED}: cvxpy is not installed ({cvxpy_error})" if cvxpy_error is not None
+                                  else f"{FAILED}: cvxpy: {errors[ck]}")
+                row.met = met(fast, "; ".join(filter(None, (slow, "cvxpy not measured"))))
             else:
                 c = times[ck]
                 row.comparison = f"cvxpy + Clarabel, same LMIs, steps 1+2: {minmed(c, 'ms', 1e3)}"
                 row.ratio = ratio(median(c), median(t))
-                row.met = met(fast and median(c) >= CVXPY_FACTOR * median(t))
+                factor = median(c) / median(t)
+                behind = "" if factor >= CVXPY_FACTOR else f"{factor:.1f}× < {CVXPY_FACTOR:g}×"
+                row.met = met(fast and not behind, "; ".join(filter(None, (slow, behind))))
         else:
             row.comparison = f"{NONE} (no cvxpy formulation of the actuator-aware LMIs)"
         rows.append(row)
