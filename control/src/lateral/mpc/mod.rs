@@ -37,6 +37,7 @@ pub mod blocking;
 pub mod condensed;
 pub mod dare;
 pub mod delay;
+pub mod dense_qp;
 pub mod horizon;
 pub mod model;
 pub mod qp;
