@@ -158,6 +158,7 @@ fn apply(p: &mut ControllerParams, kv: &str) {
         "mpc_r_rate" => p.mpc_r_rate = x,
         "mpc_horizon" => p.mpc_horizon = x,
         "mpc_dt" => p.mpc_dt = x,
+        "mpc_qp_solver" => p.mpc_qp_solver = x as i32,
         _ => panic!("unknown parameter {k} (see apply() for those this study varies)"),
     }
 }

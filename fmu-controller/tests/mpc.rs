@@ -46,6 +46,26 @@ fn bad_mpc_parameters_fail_exit_initialization_with_the_name() {
 }
 
 #[test]
+fn the_native_qp_solver_runs_and_bad_codes_are_refused() {
+    let c = mpc(false);
+    for bad in [0, 3] {
+        assert_eq!(c.set_integer("mpc_qp_solver", bad), fmi2Status_fmi2Error, "{bad}");
+    }
+    assert_eq!(c.set_integer("mpc_qp_solver", 2), 0);
+    feed(&c, 0.0, 0.3);
+    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+    let h = 0.01;
+    for i in 0..100 {
+        let t = i as f64 * h;
+        feed(&c, t, 0.3);
+        assert_eq!(c.step(t, h), fmi2Status_fmi2OK, "step {i}");
+        assert!(c.real("mpc_iterations") >= 1.0, "step {i}: the QP was solved");
+    }
+    assert_eq!(c.real("mpc_fallbacks"), 0.0);
+    assert_eq!(c.integer("mpc_qp_solver"), 2);
+}
+
+#[test]
 fn failing_qp_falls_back_counts_and_warns_once_per_100_samples() {
     let c = mpc(true);
     assert_eq!(c.set_real("mpc_max_iter", 1.0), 0);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{8b4c9c7c-f6e2-6438-2cb2-d7c3db3e1ceb}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{814f0681-2c2d-bd40-3956-30a1752cea05}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -739,6 +739,10 @@
     </ScalarVariable>
     <!-- index 171 -->
     <ScalarVariable name="path_end_mode" valueReference="170" description="Behaviour past the end of the path (output path_end true): 1 = keep following the end tangent and brake to a stop at the speed profile&apos;s deceleration limit, fmi2DoStep returns fmi2OK (a master stepping to a fixed stop time past the end finishes); 2 = the next fmi2DoStep returns fmi2Discard with fmi2Terminated = true" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="mpc_qp_solver" valueReference="171" description="QP solver of the MPC (controller 5): 1 = clarabel, 2 = the native dense interior-point solver (the same QP in its dense form; no heap allocation per sample; plans within 5e-4 rad of clarabel&apos;s, docs/controller.md section 2.10)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>

@@ -305,6 +305,11 @@ pub struct ControllerParams {
     /// result must not depend on the machine's load; a real-time target sets it (e.g. to the
     /// sample time).
     pub mpc_time_limit: f64,
+    /// `mpc_qp_solver`: the QP solver of the MPC: 1 = clarabel, 2 = the native dense
+    /// interior-point solver ([`crate::lateral::mpc::dense_qp`]: the same QP, no heap allocation
+    /// per sample). Default 1, the solver the MPC's figures were first measured with
+    /// (docs/controller.md §2.10 compares the two).
+    pub mpc_qp_solver: i32,
 }
 
 impl Default for ControllerParams {
@@ -388,6 +393,7 @@ impl Default for ControllerParams {
             mpc_dt: 0.05,
             mpc_max_iter: 50.0,
             mpc_time_limit: 0.0,
+            mpc_qp_solver: 1,
         }
     }
 }

@@ -57,7 +57,7 @@ pub enum Part {
     /// controller 3 with `lqr_actuator`): `aware_*`, `adapt_*`, `ff_inverse`, `sample_time`.
     ActuatorAware,
     /// The MPC (controller 5, [`crate::lateral::mpc`]): `mpc_q_ey`, `mpc_q_epsi`, `mpc_r`,
-    /// `mpc_r_rate`, `mpc_horizon`, `mpc_dt`, `mpc_max_iter`, `mpc_time_limit`.
+    /// `mpc_r_rate`, `mpc_horizon`, `mpc_dt`, `mpc_max_iter`, `mpc_time_limit`, `mpc_qp_solver`.
     Mpc,
 }
 
@@ -256,6 +256,7 @@ mod tests {
         assert_eq!(users("steer_tau"), [1, 2, 3, 5]);
         assert_eq!(users("aware_tol_ey"), [1, 2, 3]);
         assert_eq!(users("mpc_horizon"), [5]);
+        assert_eq!(users("mpc_qp_solver"), [5]);
         assert_eq!(users("road_id"), [1, 2, 3, 4, 5]);
         assert_eq!(users("lane_id"), [1, 2, 3, 4, 5]);
         assert!(!Integrated.uses("no_such_parameter"));

@@ -367,6 +367,12 @@ impl ControllerParams {
                 ] {
                     r.push(rule(n, v, v.fract() == 0.0, "must be a whole number"));
                 }
+                r.push(rule(
+                    "mpc_qp_solver",
+                    f64::from(p.mpc_qp_solver),
+                    matches!(p.mpc_qp_solver, 1 | 2),
+                    "must be 1 (clarabel) or 2 (the native dense QP solver)",
+                ));
                 r
             }
         }

@@ -17,7 +17,8 @@
 //! 3. **QP** ([`qp`]): cost and constraints of [`horizon`], condensed with move blocking
 //!    ([`blocking`], the default: 11 decision variables for N = 40, the fastest here, see
 //!    docs/controller.md §2.10), fully condensed ([`condensed`]) or sparse ([`sparse`]), solved
-//!    by clarabel on a solver built once. u_0 is applied (projected once more onto the magnitude and first-move rate
+//!    on a solver built once: clarabel (the default) or, for the two dense forms, the native
+//!    allocation-free solver of [`dense_qp`] (`mpc_qp_solver` = 2). u_0 is applied (projected once more onto the magnitude and first-move rate
 //!    bounds, which the interior-point solution satisfies anyway).
 //! 4. **Fallback**: if the QP fails ([`QpFailure`]: any status but Solved/AlmostSolved, an
 //!    exhausted iteration or time budget, non-finite data or solution), the command is the
@@ -51,7 +52,7 @@ use delay::{CommandHistory, lag_step};
 use horizon::{Horizon, Weights};
 use model::{AugmentedModel, Discrete, SpeedTable, TableEntry, V2, V5};
 use qp::Qp;
-pub use qp::{Budget, QpFailure, QpForm};
+pub use qp::{Budget, QpFailure, QpForm, QpSolver};
 pub use report::{Fallback, MpcStats, MpcWarning};
 
 use super::LateralContext;
@@ -88,6 +89,8 @@ pub struct MpcConfig {
     pub speed_range: (f64, f64),
     /// How the QP is posed.
     pub form: QpForm,
+    /// Which solver solves it (`mpc_qp_solver`).
+    pub solver: QpSolver,
     /// Time constant T_w of the disturbance estimate \[s\]: [`DISTURBANCE_TIME_FACTOR`] ×
     /// (`steer_delay` + `steer_tau`); 0 switches the estimate off.
     pub t_dist: f64,
@@ -127,6 +130,8 @@ impl MpcConfig {
             },
             speed_range: (p.vx_min, p.vx_max.max(TABLE_TOP_FACTOR * p.v_cruise)),
             form,
+            // Validated by the caller (`ControllerParams::validate`: 1 or 2).
+            solver: QpSolver::try_from(p.mpc_qp_solver).unwrap_or_default(),
             t_dist: DISTURBANCE_TIME_FACTOR * (p.steer_delay + p.steer_tau),
         }
     }
@@ -134,20 +139,36 @@ impl MpcConfig {
 
 /// Why the MPC could not be designed.
 #[derive(Debug, Clone, PartialEq)]
-pub struct MpcError {
-    /// Speed of the failing terminal-cost design \[m/s\].
-    pub vx: f64,
-    /// What failed.
-    pub what: String,
+pub enum MpcError {
+    /// The terminal cost (DARE) failed at a speed of the table.
+    TerminalCost {
+        /// Speed of the failing terminal-cost design \[m/s\].
+        vx: f64,
+        /// What failed.
+        what: String,
+    },
+    /// The solver cannot solve the QP in this form (the native solver is dense: not the sparse
+    /// form).
+    SolverForm {
+        /// The solver asked for.
+        solver: QpSolver,
+        /// The form asked for.
+        form: QpForm,
+    },
 }
 
 impl fmt::Display for MpcError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "MPC terminal cost at vx = {} m/s: {}",
-            self.vx, self.what
-        )
+        match self {
+            MpcError::TerminalCost { vx, what } => {
+                write!(f, "MPC terminal cost at vx = {vx} m/s: {what}")
+            }
+            MpcError::SolverForm { solver, form } => write!(
+                f,
+                "MPC QP solver {solver:?} (mpc_qp_solver = {}) cannot solve the QP form {form:?}: the native solver solves the dense forms Blocked and Condensed only",
+                i32::from(*solver)
+            ),
+        }
     }
 }
 
@@ -247,7 +268,7 @@ impl MpcLaw {
         let table = SpeedTable::build(cfg.speed_range.0, cfg.speed_range.1, |v| {
             let step = cfg.model.zoh(v, cfg.dt);
             let terminal = dare::dare(&step.phi, &step.gamma, &stage, w.r)
-                .map_err(|what| MpcError { vx: v, what })?;
+                .map_err(|what| MpcError::TerminalCost { vx: v, what })?;
             Ok(TableEntry { step, terminal })
         })?;
         let n = cfg.horizon;
@@ -263,7 +284,7 @@ impl MpcLaw {
         hz.bound = cfg.limits.bound(v);
         hz.rate_first = cfg.rate_max * cfg.dt;
         hz.rate = cfg.rate_max * cfg.dt;
-        let qp = Qp::new(cfg.form, &hz, &w, cfg.budget);
+        let qp = Qp::with_solver(cfg.form, cfg.solver, &hz, &w, cfg.budget)?;
         let capacity = delay::history_capacity(cfg.delay) + 1;
         let zero = Discrete::zero();
         Ok(MpcLaw {
@@ -327,6 +348,11 @@ impl MpcLaw {
     /// The QP form.
     pub fn form(&self) -> QpForm {
         self.qp.form()
+    }
+
+    /// The QP solver.
+    pub fn solver(&self) -> QpSolver {
+        self.qp.solver()
     }
 
     fn zoh_piece(&mut self, v: f64, dt: f64) -> Discrete {

@@ -1,11 +1,17 @@
-//! The MPC's QP solver: clarabel's interior-point method on a solver built once at design time,
-//! each sample's data written with clarabel's data-update functions (`update_P`, `update_q`,
-//! `update_A`, `update_b`: values only, the sparsity patterns and the equilibration of the
-//! design-time data are kept; presolve and zero dropping are off so that updates are accepted).
+//! The MPC's QP solver, built once at design time: clarabel's interior-point method
+//! ([`QpSolver::Clarabel`], the default) or the native dense solver of [`super::dense_qp`]
+//! ([`QpSolver::Native`], the dense forms only; `mpc_qp_solver`, docs/controller.md §2.10).
+//!
+//! clarabel: each sample's data are written with clarabel's data-update functions (`update_P`,
+//! `update_q`, `update_A`, `update_b`: values only, the sparsity patterns and the equilibration
+//! of the design-time data are kept; presolve and zero dropping are off so that updates are
+//! accepted). The native solver reads the same P (upper triangle), q and b buffers; its A is the
+//! constant one of the dense forms, given once at design time.
 //!
 //! Budget per sample: `mpc_max_iter` iterations and, if `mpc_time_limit` > 0, a wall-clock limit.
-//! Anything but `Solved`/`AlmostSolved` with finite values, or data that is not finite, is a
-//! failure ([`QpFailure`]) which the law turns into its fallback command.
+//! Anything but `Solved`/`AlmostSolved` with finite values (clarabel) or the native solver's
+//! stopping rule 1, or data that is not finite, is a failure ([`QpFailure`]) which the law turns
+//! into its fallback command.
 //!
 //! Allocation: the update functions and the solve work in the solver's own storage. Measured with
 //! the counting allocator of `tests/alloc_free.rs`: each `solve` of clarabel 0.11.1 makes exactly
@@ -14,7 +20,8 @@
 //! the nested map of "IP iteration", re-created at the first timed section of the next loop.
 //! No setting or cargo feature disables the timers, and the solver's `timers` field cannot be
 //! emptied (`solve` unwraps it): nothing in clarabel 0.11.1's API avoids it; the test pins that
-//! count (one per QP, no growth).
+//! count (one per QP, no growth). The native solver allocates nothing after it is built (the
+//! same test: zero allocations per sample).
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -23,8 +30,45 @@ use clarabel::solver::{
 };
 
 use super::blocking::Blocking;
+use super::dense_qp::{DenseQp, DenseQpError};
 use super::horizon::{Horizon, Weights};
-use super::{condensed, sparse};
+use super::{MpcError, condensed, sparse};
+
+/// Which solver solves the QP (the FMU's `mpc_qp_solver`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum QpSolver {
+    /// clarabel (the default): every [`QpForm`]; one heap allocation per solve.
+    #[default]
+    Clarabel,
+    /// The native dense interior-point solver ([`super::dense_qp`]): [`QpForm::Blocked`] and
+    /// [`QpForm::Condensed`] only; no heap allocation after design.
+    Native,
+}
+
+/// The FMU's `mpc_qp_solver` code: 1 = [`QpSolver::Clarabel`], 2 = [`QpSolver::Native`].
+impl From<QpSolver> for i32 {
+    fn from(s: QpSolver) -> i32 {
+        match s {
+            QpSolver::Clarabel => 1,
+            QpSolver::Native => 2,
+        }
+    }
+}
+
+/// From the FMU's `mpc_qp_solver` code; the error names the codes.
+impl TryFrom<i32> for QpSolver {
+    type Error = String;
+
+    fn try_from(code: i32) -> Result<Self, String> {
+        match code {
+            1 => Ok(QpSolver::Clarabel),
+            2 => Ok(QpSolver::Native),
+            _ => Err(format!(
+                "mpc_qp_solver = {code}: must be 1 (clarabel) or 2 (the native dense QP solver)"
+            )),
+        }
+    }
+}
 
 /// How the QP is posed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -48,8 +92,38 @@ pub enum QpFailure {
     UpdateRejected,
     /// clarabel stopped with this status (iteration or time budget, numerical trouble, …).
     Status(SolverStatus),
-    /// Solved, but the plan is not finite.
+    /// Solved, but the plan is not finite (native solver: an iterate became non-finite).
     NonFiniteSolution,
+    /// Native solver: the iteration budget (`mpc_max_iter`) ran out.
+    IterationLimit,
+    /// Native solver: the wall-clock budget (`mpc_time_limit`) ran out.
+    TimeLimit,
+    /// Native solver: a certificate of infeasibility was found.
+    Infeasible,
+    /// Native solver: the normal matrix is not positive definite (the pivot of `column`,
+    /// relative to its diagonal, was `pivot`).
+    NonPositivePivot {
+        /// Column of the normal matrix.
+        column: usize,
+        /// The pivot divided by the column's diagonal.
+        pivot: f64,
+    },
+}
+
+impl From<DenseQpError> for QpFailure {
+    fn from(e: DenseQpError) -> Self {
+        match e {
+            DenseQpError::DataSize { .. } => QpFailure::UpdateRejected,
+            DenseQpError::NonFiniteData => QpFailure::NonFiniteData,
+            DenseQpError::IterationLimit => QpFailure::IterationLimit,
+            DenseQpError::TimeLimit => QpFailure::TimeLimit,
+            DenseQpError::Infeasible => QpFailure::Infeasible,
+            DenseQpError::NonPositivePivot { column, pivot } => {
+                QpFailure::NonPositivePivot { column, pivot }
+            }
+            DenseQpError::NonFiniteIterate => QpFailure::NonFiniteSolution,
+        }
+    }
 }
 
 impl std::fmt::Display for QpFailure {
@@ -59,6 +133,13 @@ impl std::fmt::Display for QpFailure {
             QpFailure::UpdateRejected => write!(f, "QP data update rejected"),
             QpFailure::Status(s) => write!(f, "QP solver status {s:?}"),
             QpFailure::NonFiniteSolution => write!(f, "QP solution not finite"),
+            QpFailure::IterationLimit => write!(f, "QP iteration budget exhausted (native solver)"),
+            QpFailure::TimeLimit => write!(f, "QP time limit reached (native solver)"),
+            QpFailure::Infeasible => write!(f, "QP infeasible (native solver's certificate)"),
+            QpFailure::NonPositivePivot { column, pivot } => write!(
+                f,
+                "QP normal matrix not positive definite (native solver: pivot {pivot:.3e} of its diagonal in column {column})"
+            ),
         }
     }
 }
@@ -97,38 +178,47 @@ impl Template {
     }
 }
 
+/// The solver proper.
+enum Backend {
+    /// clarabel, with the design-time problem it was built from (to rebuild it for a clone).
+    Clarabel {
+        template: Template,
+        solver: Box<DefaultSolver<f64>>,
+    },
+    /// The native dense solver.
+    Native(DenseQp),
+}
+
+impl Clone for Backend {
+    fn clone(&self) -> Self {
+        match self {
+            Backend::Clarabel { template, .. } => Backend::Clarabel {
+                template: template.clone(),
+                solver: Box::new(template.solver()),
+            },
+            Backend::Native(d) => Backend::Native(d.clone()),
+        }
+    }
+}
+
 /// A solver built once plus the buffers of one sample's data.
+#[derive(Clone)]
 pub struct Qp {
     form: QpForm,
     n: usize,
     blocking: Blocking,
-    template: Template,
-    solver: DefaultSolver<f64>,
+    backend: Backend,
     buffers: Buffers,
     scratch: condensed::Scratch,
     /// Iterations of the last solve.
     pub iterations: u32,
 }
 
-impl Clone for Qp {
-    fn clone(&self) -> Self {
-        Qp {
-            form: self.form,
-            n: self.n,
-            blocking: self.blocking.clone(),
-            template: self.template.clone(),
-            solver: self.template.solver(),
-            buffers: self.buffers.clone(),
-            scratch: self.scratch.clone(),
-            iterations: self.iterations,
-        }
-    }
-}
-
 impl std::fmt::Debug for Qp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Qp")
             .field("form", &self.form)
+            .field("solver", &self.solver())
             .field("n", &self.n)
             .field("variables", &self.buffers.q.len())
             .field("rows", &self.buffers.b.len())
@@ -160,9 +250,29 @@ fn columns(
 }
 
 impl Qp {
-    /// Build the solver for horizon `hz.n` in `form`, with `hz` as the representative data that
-    /// fix clarabel's equilibration.
+    /// Build clarabel's solver for horizon `hz.n` in `form`, with `hz` as the representative
+    /// data that fix clarabel's equilibration.
     pub fn new(form: QpForm, hz: &Horizon, w: &Weights, budget: Budget) -> Self {
+        Self::build(form, QpSolver::Clarabel, hz, w, budget)
+    }
+
+    /// Build `solver` for horizon `hz.n` in `form` (`hz`: representative data, see
+    /// [`Qp::new`]). The native solver with [`QpForm::Sparse`] is refused
+    /// ([`MpcError::SolverForm`]): it solves the dense forms only.
+    pub fn with_solver(
+        form: QpForm,
+        solver: QpSolver,
+        hz: &Horizon,
+        w: &Weights,
+        budget: Budget,
+    ) -> Result<Self, MpcError> {
+        if solver == QpSolver::Native && form == QpForm::Sparse {
+            return Err(MpcError::SolverForm { solver, form });
+        }
+        Ok(Self::build(form, solver, hz, w, budget))
+    }
+
+    fn build(form: QpForm, solver: QpSolver, hz: &Horizon, w: &Weights, budget: Budget) -> Self {
         let n = hz.n;
         let blocking = match form {
             QpForm::Blocked => Blocking::schedule(n),
@@ -188,6 +298,11 @@ impl Qp {
             ),
         };
         let p = csc(nv, p_cols);
+        // The native solver keeps A by rows (built from these columns).
+        let a_cols_dense = match solver {
+            QpSolver::Native => a_cols.clone(),
+            QpSolver::Clarabel => Vec::new(),
+        };
         let a = csc(m, a_cols);
         let settings = DefaultSettings {
             max_iter: budget.max_iter,
@@ -220,24 +335,35 @@ impl Qp {
             q_full: vec![0.0; if full > 0 { n } else { 0 }],
         };
         buffers.fill(form, &blocking, hz, w, &mut scratch);
-        // The representative data are the template, so that clarabel's equilibration is
-        // computed on realistic magnitudes.
-        let mut template = Template {
-            p,
-            q: buffers.q.clone(),
-            a,
-            b: buffers.b.clone(),
-            cones,
-            settings,
+        let backend = match solver {
+            QpSolver::Native => Backend::Native(
+                DenseQp::new(nv, m, &a_cols_dense, budget.max_iter, budget.time_limit)
+                    .expect("the dense forms' constraint matrix is finite and within its rows"),
+            ),
+            QpSolver::Clarabel => {
+                // The representative data are the template, so that clarabel's equilibration is
+                // computed on realistic magnitudes.
+                let mut template = Template {
+                    p,
+                    q: buffers.q.clone(),
+                    a,
+                    b: buffers.b.clone(),
+                    cones,
+                    settings,
+                };
+                template.p.nzval.copy_from_slice(&buffers.p);
+                template.a.nzval.copy_from_slice(&buffers.a);
+                Backend::Clarabel {
+                    solver: Box::new(template.solver()),
+                    template,
+                }
+            }
         };
-        template.p.nzval.copy_from_slice(&buffers.p);
-        template.a.nzval.copy_from_slice(&buffers.a);
         Qp {
             form,
             n,
             blocking,
-            solver: template.solver(),
-            template,
+            backend,
             buffers,
             scratch,
             iterations: 0,
@@ -247,6 +373,14 @@ impl Qp {
     /// The form.
     pub fn form(&self) -> QpForm {
         self.form
+    }
+
+    /// The solver.
+    pub fn solver(&self) -> QpSolver {
+        match self.backend {
+            Backend::Clarabel { .. } => QpSolver::Clarabel,
+            Backend::Native(_) => QpSolver::Native,
+        }
     }
 
     /// Number of decision variables.
@@ -263,26 +397,35 @@ impl Qp {
         if !(finite(&d.p) && finite(&d.q) && finite(&d.a) && finite(&d.b)) {
             return Err(QpFailure::NonFiniteData);
         }
-        let s = &mut self.solver;
-        let updated = s
-            .update_P(&d.p)
-            .and_then(|_| s.update_q(&d.q))
-            .and_then(|_| match self.form {
-                QpForm::Blocked | QpForm::Condensed => Ok(()),
-                QpForm::Sparse => s.update_A(&d.a),
-            })
-            .and_then(|_| s.update_b(&d.b));
-        if updated.is_err() {
-            return Err(QpFailure::UpdateRejected);
-        }
-        s.solve();
-        self.iterations = s.solution.iterations;
-        match s.solution.status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-            other => return Err(QpFailure::Status(other)),
-        }
         let nb = self.blocking.blocks();
-        let v = &s.solution.x[..nb];
+        let v = match &mut self.backend {
+            Backend::Clarabel { solver: s, .. } => {
+                let updated = s
+                    .update_P(&d.p)
+                    .and_then(|_| s.update_q(&d.q))
+                    .and_then(|_| match self.form {
+                        QpForm::Blocked | QpForm::Condensed => Ok(()),
+                        QpForm::Sparse => s.update_A(&d.a),
+                    })
+                    .and_then(|_| s.update_b(&d.b));
+                if updated.is_err() {
+                    return Err(QpFailure::UpdateRejected);
+                }
+                s.solve();
+                self.iterations = s.solution.iterations;
+                match s.solution.status {
+                    SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+                    other => return Err(QpFailure::Status(other)),
+                }
+                &s.solution.x[..nb]
+            }
+            Backend::Native(dense) => {
+                let r = dense.solve(&d.p, &d.q, &d.b);
+                self.iterations = dense.iterations();
+                r?;
+                &dense.x()[..nb]
+            }
+        };
         if !finite(v) {
             return Err(QpFailure::NonFiniteSolution);
         }
