@@ -1,8 +1,9 @@
 //! `PathController::step` allocates nothing (issue 4: allocation-free step), checked with a
-//! counting global allocator. Controller 5 (MPC) is the exception that the test pins: each
-//! clarabel 0.11.1 QP solve makes exactly one allocation of its own (its timers' per-solve map,
-//! freed by the next solve), so a step allocates once per QP and never more, and the memory in
-//! use does not grow. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
+//! counting global allocator. Controller 5 (MPC) with clarabel (`mpc_qp_solver` = 1, the
+//! default) is the exception that the test pins: each clarabel 0.11.1 QP solve makes exactly one
+//! allocation of its own (its timers' per-solve map, freed by the next solve), so a step
+//! allocates once per QP and never more, and the memory in use does not grow. With the native
+//! QP solver (`mpc_qp_solver` = 2) controller 5 allocates nothing after its first step either. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
 //! forwards to the system allocator); the library itself is `#!\[deny(unsafe_code)\]`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -124,4 +125,29 @@ fn mpc_step_allocates_only_clarabels_one_block_per_qp() {
     assert_eq!(qps, meas.len() - 1);
     assert_eq!(n, qps, "{n} allocations in {qps} MPC steps");
     assert_eq!(live(), live_before, "memory in use grew");
+}
+
+#[test]
+fn mpc_step_with_the_native_qp_solver_does_not_allocate() {
+    use control::lateral::LateralLaw;
+    use control::lateral::mpc::QpSolver;
+    let (mut c, meas) = support::mpc_setup(2, 400);
+    let law = |c: &PathController| match c.lateral() {
+        LateralLaw::Mpc(m) => (m.solver(), m.stats()),
+        _ => unreachable!(),
+    };
+    assert_eq!(law(&c).0, QpSolver::Native);
+    let mut saved = Vec::with_capacity(c.state_len());
+    c.step(&meas[0], 0.01).unwrap();
+    let (before, live_before) = (allocs(), live());
+    for m in &meas[1..] {
+        std::hint::black_box(c.step(m, 0.01).unwrap());
+    }
+    save_restore_and_refuse(&mut c, &mut saved, &meas[0]);
+    let n = allocs() - before;
+    let st = law(&c).1;
+    // Every sample solved its QP (no fallback path hides the solver).
+    assert_eq!((st.solves, st.fallbacks), (meas.len() as u64, 0));
+    assert_eq!(n, 0, "{n} allocations in {} MPC steps", meas.len() - 1);
+    assert_eq!(live(), live_before, "memory in use changed");
 }

@@ -18,6 +18,10 @@
 //!   within the constraints without a fallback; that every corner settles is an ignored test
 //!   (3 of 32 do not).
 //!
+//! - the native QP solver (`mpc_qp_solver` = 2): the DLC, the ramp, the constraint-active run and
+//!   the 32 corners pass the same checks (settled where the clarabel runs are asserted settled, no
+//!   fallback, constraints hold).
+//!
 //! "Settled": max|e_y| over the last 2 s ≤ 0.05 m and the steering command's peak-to-peak over
 //! the last 2 s ≤ 0.01 rad (on the DLC and the ramp the path ends straight, so a steering
 //! oscillation shows as a peak-to-peak). The measured figures are printed
@@ -109,6 +113,14 @@ fn params(case: &Case) -> ControllerParams {
         steer_delay: case.steer_delay,
         steer_rate_max: case.steer_rate_max,
         ..ControllerParams::default()
+    }
+}
+
+/// `p` with the native QP solver.
+fn native(p: ControllerParams) -> ControllerParams {
+    ControllerParams {
+        mpc_qp_solver: 2,
+        ..p
     }
 }
 
@@ -330,6 +342,43 @@ fn constraints_active_run_settles() {
 }
 
 #[test]
+fn native_solver_dlc_todays_settings() {
+    let m = run(&DLC, native(params(&DLC)));
+    print("dlc, native QP solver", &m);
+    assert!(settled(&m), "{m:?}");
+    assert_eq!(m.fallbacks, 0);
+    constraints_hold(&m);
+    assert!(m.max_ey <= 0.08, "max|e_y| = {:.4} m > 0.08 m", m.max_ey);
+}
+
+#[test]
+fn native_solver_constraints_hold_when_active() {
+    let case = Case {
+        steer_rate_max: 0.12,
+        ..DLC
+    };
+    let m = run(&case, native(params(&case)));
+    print("dlc, steer_rate_max 0.12 rad/s, native QP solver", &m);
+    constraints_hold(&m);
+    assert!(
+        m.active >= 20,
+        "a constraint active at {} samples only",
+        m.active
+    );
+    assert_eq!(m.fallbacks, 0);
+    assert!(settled(&m), "{m:?}");
+}
+
+#[test]
+fn native_solver_ramp_with_the_speed_profile() {
+    let m = run(&RAMP, native(params(&RAMP)));
+    print("ramp, native QP solver", &m);
+    assert!(settled(&m), "{m:?}");
+    assert_eq!(m.fallbacks, 0);
+    constraints_hold(&m);
+}
+
+#[test]
 fn ramp_with_the_speed_profile() {
     let m = run(&RAMP, params(&RAMP));
     print("ramp", &m);
@@ -383,8 +432,9 @@ fn dlc_on_the_design_model() {
 }
 
 /// The 32 corners of the Monte Carlo box on the DLC, the controller told the plant's steering
-/// lag and dead time: (corner index, metrics), each printed.
-fn corners() -> Vec<(u32, Metrics)> {
+/// lag and dead time, with QP solver `solver` (`mpc_qp_solver`): (corner index, metrics), each
+/// printed.
+fn corners(solver: i32) -> Vec<(u32, Metrics)> {
     (0..32u32)
         .map(|corner| {
             let pick = |bit: u32, lo: f64, hi: f64| if corner >> bit & 1 == 0 { lo } else { hi };
@@ -398,10 +448,14 @@ fn corners() -> Vec<(u32, Metrics)> {
                 corridor: f64::INFINITY,
                 ..DLC
             };
-            let m = run(&case, params(&case));
+            let p = ControllerParams {
+                mpc_qp_solver: solver,
+                ..params(&case)
+            };
+            let m = run(&case, p);
             print(
                 &format!(
-                    "corner {corner}: m {} μ {} lky {} τ {} d {}",
+                    "solver {solver}, corner {corner}: m {} μ {} lky {} τ {} d {}",
                     case.m, case.mu, case.lky, case.steer_tau, case.steer_delay
                 ),
                 &m,
@@ -411,9 +465,8 @@ fn corners() -> Vec<(u32, Metrics)> {
         .collect()
 }
 
-#[test]
-fn monte_carlo_box_corners_complete_within_the_constraints() {
-    let all = corners();
+fn corners_complete_within_the_constraints(solver: i32) {
+    let all = corners(solver);
     for (corner, m) in &all {
         constraints_hold(m);
         assert!(m.reached_end, "corner {corner} did not reach the path end");
@@ -421,7 +474,17 @@ fn monte_carlo_box_corners_complete_within_the_constraints() {
     }
     let unsettled: Vec<u32> = all.iter().filter(|c| !settled(&c.1)).map(|c| c.0).collect();
     let worst = all.iter().map(|c| c.1.max_ey).fold(0.0, f64::max);
-    println!("corners: worst max|e_y| {worst:.4} m; not settled: {unsettled:?}");
+    println!("solver {solver}, corners: worst max|e_y| {worst:.4} m; not settled: {unsettled:?}");
+}
+
+#[test]
+fn monte_carlo_box_corners_complete_within_the_constraints() {
+    corners_complete_within_the_constraints(1);
+}
+
+#[test]
+fn native_solver_monte_carlo_box_corners_complete_within_the_constraints() {
+    corners_complete_within_the_constraints(2);
 }
 
 /// Measured: corners 16, 17 and 25 (μ 0.5, `tyre_lky` 0.7, `steer_delay` 0.1 s; at the friction
@@ -431,7 +494,7 @@ fn monte_carlo_box_corners_complete_within_the_constraints() {
 #[test]
 #[ignore = "3 of 32 corners not settled at the path end (16, 17, 25: μ 0.5, lky 0.7, d 0.1)"]
 fn monte_carlo_box_corners_settle() {
-    let unsettled: Vec<u32> = corners()
+    let unsettled: Vec<u32> = corners(1)
         .into_iter()
         .filter(|c| !settled(&c.1))
         .map(|c| c.0)

@@ -43,6 +43,18 @@ pub fn aware_setup(kind: i32, n: usize) -> (PathController, Vec<Measurement>) {
     with_measurements(control::design::build(p, dlc()).unwrap().controller, n)
 }
 
+/// Controller 5 with `mpc_qp_solver` = `solver` (FMU defaults otherwise) on the `dlc` path,
+/// with the measurements of [`dlc_setup`].
+#[allow(dead_code)]
+pub fn mpc_setup(solver: i32, n: usize) -> (PathController, Vec<Measurement>) {
+    let p = ControllerParams {
+        controller: 5,
+        mpc_qp_solver: solver,
+        ..ControllerParams::default()
+    };
+    with_measurements(control::design::build(p, dlc()).unwrap().controller, n)
+}
+
 fn with_measurements(ctrl: PathController, n: usize) -> (PathController, Vec<Measurement>) {
     let path = ctrl.path();
     let meas = (0..n)
