@@ -454,7 +454,8 @@ impl DenseQp {
             for t in 0..j {
                 d -= self.k[j * n + t] * self.k[j * n + t];
             }
-            if !(d > PIVOT_MIN * self.diag[j]) || !d.is_finite() {
+            // NaN fails `is_finite` (a NaN pivot is a breakdown too).
+            if !d.is_finite() || d <= PIVOT_MIN * self.diag[j] {
                 let pivot = if self.diag[j] != 0.0 {
                     d / self.diag[j]
                 } else {
