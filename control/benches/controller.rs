@@ -1,11 +1,12 @@
 //! Controller doStep time (target ≤ 2 µs for controllers 1–4, issue 4; ≤ 200 µs for the MPC of
 //! controller 5, issue 10): one `PathController::step` on the `dlc` path with a vehicle moving
-//! along it, for each controller kind (controller 5 with its default blocked QP), and controller 5
-//! with its QP in the sparse form too.
+//! along it, for each controller kind (controller 5 with its default blocked QP and clarabel), and
+//! controller 5 with its QP in the sparse form and with the native QP solver
+//! (`mpc_qp_solver` = 2) too.
 //! Controllers 1 and 2 use fixed test gains (the synthesis is benchmarked in `synthesis.rs`; gains
 //! do not change the step's cost). After criterion's figures, a table of controller 5's single
 //! steps timed one by one (min, median, p99, max over 20 passes along the path; blocked, full
-//! condensed and sparse QP): the QP's
+//! condensed and sparse QP with clarabel, blocked and full condensed with the native solver): the QP's
 //! iteration count varies from sample to sample, so its distribution matters.
 
 // criterion_group! generates an undocumented public function.
@@ -15,18 +16,20 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use control::lateral::LateralLaw;
-use control::lateral::mpc::{MpcLaw, QpForm};
+use control::lateral::mpc::{MpcLaw, QpForm, QpSolver};
 use control::{ControllerParams, Measurement, PathController};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
 
-/// Controller 5 with its QP posed in `form`, and the measurements of [`support::dlc_setup`].
-fn mpc_setup(form: QpForm) -> (PathController, Vec<Measurement>) {
+/// Controller 5 with its QP posed in `form` and solved by `solver`, and the measurements of
+/// [`support::dlc_setup`].
+fn mpc_setup(form: QpForm, solver: QpSolver) -> (PathController, Vec<Measurement>) {
     let (ctrl, meas) = support::dlc_setup(5, 1000);
     let p = ControllerParams {
         controller: 5,
+        mpc_qp_solver: solver.into(),
         ..ControllerParams::default()
     };
     let law = MpcLaw::design(&p, form).unwrap();
@@ -59,10 +62,16 @@ fn bench(c: &mut Criterion) {
                 support::dlc_setup(kind, 1000),
             )
         })
-        .chain([(
-            "controller_5_sparse_step".to_string(),
-            mpc_setup(QpForm::Sparse),
-        )])
+        .chain([
+            (
+                "controller_5_sparse_step".to_string(),
+                mpc_setup(QpForm::Sparse, QpSolver::Clarabel),
+            ),
+            (
+                "controller_5_native_step".to_string(),
+                mpc_setup(QpForm::Blocked, QpSolver::Native),
+            ),
+        ])
         .collect();
     for (name, (mut ctrl, meas)) in setups {
         // Time only the steps: the reset at the end of each pass along the path (and the first
@@ -89,12 +98,20 @@ fn bench(c: &mut Criterion) {
 }
 
 fn table(_: &mut Criterion) {
-    println!("controller 5, single steps [µs]:  form       min   median    p99      max");
-    for form in [QpForm::Blocked, QpForm::Condensed, QpForm::Sparse] {
-        let (mut ctrl, meas) = mpc_setup(form);
+    println!(
+        "controller 5, single steps [µs]:  form      solver       min   median    p99      max"
+    );
+    for (form, solver) in [
+        (QpForm::Blocked, QpSolver::Clarabel),
+        (QpForm::Condensed, QpSolver::Clarabel),
+        (QpForm::Sparse, QpSolver::Clarabel),
+        (QpForm::Blocked, QpSolver::Native),
+        (QpForm::Condensed, QpSolver::Native),
+    ] {
+        let (mut ctrl, meas) = mpc_setup(form, solver);
         let [lo, med, p99, hi] = single_steps(&mut ctrl, &meas);
         println!(
-            "                                  {form:<9?} {lo:7.1} {med:7.1} {p99:7.1} {hi:8.1}"
+            "                                  {form:<9?} {solver:<9?} {lo:7.1} {med:7.1} {p99:7.1} {hi:8.1}"
         );
     }
 }
