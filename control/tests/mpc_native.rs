@@ -112,6 +112,8 @@ struct Agreement {
     clarabel_lower: f64,
     native_iter: u32,
     clarabel_iter: u32,
+    /// Native solves accepted at the reduced tolerances.
+    reduced: usize,
     /// Blocked form: samples whose exact optimum was verified, and the largest distance of each
     /// solver's block values from it \[rad\].
     verified: usize,
@@ -204,6 +206,7 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
             }
         }
         a.native_iter = a.native_iter.max(native.iterations);
+        a.reduced += usize::from(native.reduced);
         a.clarabel_iter = a.clarabel_iter.max(l.stats().iterations);
         if cmd.path_end_reached {
             break;
@@ -227,7 +230,7 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
         );
     }
     println!(
-        "{form:?}, rate {rate:.3} rad/s: {} samples ({} with an active constraint): u_0 differs ≤ {:.2e} rad, plan ≤ {:.2e} rad, cost ≤ {:.2e} relative (native lower by ≤ {:.2e}, clarabel lower by ≤ {:.2e}); iterations ≤ {} native, ≤ {} clarabel",
+        "{form:?}, rate {rate:.3} rad/s: {} samples ({} with an active constraint): u_0 differs ≤ {:.2e} rad, plan ≤ {:.2e} rad, cost ≤ {:.2e} relative (native lower by ≤ {:.2e}, clarabel lower by ≤ {:.2e}); iterations ≤ {} native, ≤ {} clarabel; {} native solves at the reduced tolerances",
         a.samples,
         a.active,
         a.u0,
@@ -236,7 +239,8 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
         a.native_lower,
         a.clarabel_lower,
         a.native_iter,
-        a.clarabel_iter
+        a.clarabel_iter,
+        a.reduced
     );
     a
 }

@@ -49,7 +49,11 @@ fn bad_mpc_parameters_fail_exit_initialization_with_the_name() {
 fn the_native_qp_solver_runs_and_bad_codes_are_refused() {
     let c = mpc(false);
     for bad in [0, 3] {
-        assert_eq!(c.set_integer("mpc_qp_solver", bad), fmi2Status_fmi2Error, "{bad}");
+        assert_eq!(
+            c.set_integer("mpc_qp_solver", bad),
+            fmi2Status_fmi2Error,
+            "{bad}"
+        );
     }
     assert_eq!(c.set_integer("mpc_qp_solver", 2), 0);
     feed(&c, 0.0, 0.3);
@@ -59,7 +63,10 @@ fn the_native_qp_solver_runs_and_bad_codes_are_refused() {
         let t = i as f64 * h;
         feed(&c, t, 0.3);
         assert_eq!(c.step(t, h), fmi2Status_fmi2OK, "step {i}");
-        assert!(c.real("mpc_iterations") >= 1.0, "step {i}: the QP was solved");
+        assert!(
+            c.real("mpc_iterations") >= 1.0,
+            "step {i}: the QP was solved"
+        );
     }
     assert_eq!(c.real("mpc_fallbacks"), 0.0);
     assert_eq!(c.integer("mpc_qp_solver"), 2);

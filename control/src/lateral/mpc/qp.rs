@@ -212,6 +212,9 @@ pub struct Qp {
     scratch: condensed::Scratch,
     /// Iterations of the last solve.
     pub iterations: u32,
+    /// The last solve was the native solver's, accepted at its reduced tolerances
+    /// ([`super::dense_qp::REDUCED`]).
+    pub reduced: bool,
 }
 
 impl std::fmt::Debug for Qp {
@@ -367,6 +370,7 @@ impl Qp {
             buffers,
             scratch,
             iterations: 0,
+            reduced: false,
         }
     }
 
@@ -391,6 +395,7 @@ impl Qp {
     /// Solve for `hz`; on success the optimal inputs u_0 … u_{N−1} are written to `plan`.
     pub fn solve(&mut self, hz: &Horizon, w: &Weights, plan: &mut [f64]) -> Result<(), QpFailure> {
         self.iterations = 0;
+        self.reduced = false;
         let d = &mut self.buffers;
         d.fill(self.form, &self.blocking, hz, w, &mut self.scratch);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
@@ -423,6 +428,7 @@ impl Qp {
                 let r = dense.solve(&d.p, &d.q, &d.b);
                 self.iterations = dense.iterations();
                 r?;
+                self.reduced = dense.reduced();
                 &dense.x()[..nb]
             }
         };

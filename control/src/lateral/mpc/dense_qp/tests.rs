@@ -293,6 +293,20 @@ fn budget_and_breakdown_are_failures() {
 }
 
 #[test]
+fn the_wall_clock_limit_is_a_failure() {
+    // 1e-12 s: spent before the first iteration (the start point's factorisation alone takes
+    // longer), so the check after it always fires.
+    let p = DMatrix::identity(3, 3);
+    let a = box_rows(3);
+    let mut s = DenseQp::new(3, 6, &columns(&a), 50, 1e-12).unwrap();
+    assert_eq!(
+        s.solve(&packed(&p), &[-2.0, 3.0, 0.5], &[1.0; 6]),
+        Err(DenseQpError::TimeLimit)
+    );
+    assert_eq!(s.iterations(), 0);
+}
+
+#[test]
 fn solves_are_deterministic_and_independent_of_the_previous_one() {
     let p = DMatrix::from_row_slice(2, 2, &[2.0, 0.5, 0.5, 1.0]);
     let a = box_rows(2);
