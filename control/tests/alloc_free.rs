@@ -1,6 +1,6 @@
 //! `PathController::step` allocates nothing (issue 4: allocation-free step), checked with a
-//! counting global allocator. Controller 5 (MPC) with clarabel (`mpc_qp_solver` = 1, the
-//! default) is the exception that the test pins: each clarabel 0.11.1 QP solve makes exactly one
+//! counting global allocator. Controller 5 (MPC) with clarabel (`mpc_qp_solver` = 1; the
+//! default is 2) is the exception that the test pins: each clarabel 0.11.1 QP solve makes exactly one
 //! allocation of its own (its timers' per-solve map, freed by the next solve), so a step
 //! allocates once per QP and never more, and the memory in use does not grow. With the native
 //! QP solver (`mpc_qp_solver` = 2) controller 5 allocates nothing after its first step either. Only this test binary uses `unsafe` (the `GlobalAlloc` impl, which
@@ -108,7 +108,7 @@ fn step_save_restore_do_not_allocate() {
 #[test]
 fn mpc_step_allocates_only_clarabels_one_block_per_qp() {
     use control::lateral::LateralLaw;
-    let (mut c, meas) = support::dlc_setup(5, 400);
+    let (mut c, meas) = support::mpc_setup(1, 400);
     let solves = |c: &PathController| match c.lateral() {
         LateralLaw::Mpc(m) => m.stats().solves as usize,
         _ => unreachable!(),

@@ -15,9 +15,13 @@ use nalgebra::{SMatrix, SVector};
 
 const H: f64 = 0.01;
 
+/// Controller 5 with clarabel (`mpc_qp_solver` = 1): these tests pin the clarabel path (the
+/// sparse form, which only clarabel solves, and its budget and fallback behaviour); the native
+/// solver, the default, has its own in `mpc_native.rs` and `mpc_closed_loop.rs`.
 fn params() -> ControllerParams {
     ControllerParams {
         controller: 5,
+        mpc_qp_solver: 1,
         ..ControllerParams::default()
     }
 }

@@ -127,6 +127,7 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
     let p = ControllerParams {
         controller: 5,
         steer_rate_max: rate,
+        mpc_qp_solver: 1,
         ..ControllerParams::default()
     };
     let cfg = MpcConfig::from_params(&p, form);

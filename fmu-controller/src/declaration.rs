@@ -209,7 +209,7 @@ pub const END_PARAMETERS: ParamTable<ControllerSetup> = ParamTable::new(
     &[
         param!(Integer "path_end_mode" => path_end_mode, [1, 2], "Behaviour past the end of the path (output path_end true): 1 = keep following the end tangent and brake to a stop at the speed profile's deceleration limit, fmi2DoStep returns fmi2OK (a master stepping to a fixed stop time past the end finishes); 2 = the next fmi2DoStep returns fmi2Discard with fmi2Terminated = true"),
         // The MPC's QP solver (control::lateral::mpc::QpSolver).
-        param!(Integer "mpc_qp_solver" => params.mpc_qp_solver, [1, 2], "QP solver of the MPC (controller 5): 1 = clarabel, 2 = the native dense interior-point solver (the same QP in its dense form; no heap allocation per sample; plans within 5e-4 rad of clarabel's, docs/controller.md section 2.10)"),
+        param!(Integer "mpc_qp_solver" => params.mpc_qp_solver, [1, 2], "QP solver of the MPC (controller 5): 1 = clarabel, 2 = the native dense interior-point solver (default: the same QP in its dense form; no heap allocation per sample; plans within 5e-4 rad of clarabel's, docs/controller.md section 2.10)"),
     ],
 );
 

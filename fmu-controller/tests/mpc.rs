@@ -74,31 +74,35 @@ fn the_native_qp_solver_runs_and_bad_codes_are_refused() {
 
 #[test]
 fn failing_qp_falls_back_counts_and_warns_once_per_100_samples() {
-    let c = mpc(true);
-    assert_eq!(c.set_real("mpc_max_iter", 1.0), 0);
-    feed(&c, 0.0, 0.3);
-    assert_eq!(c.try_init(), fmi2Status_fmi2OK);
-    c.clear_logs();
-    let h = 0.01;
-    for i in 0..250 {
-        let t = i as f64 * h;
-        feed(&c, t, 0.3);
-        assert_eq!(c.step(t, h), fmi2Status_fmi2OK, "step {i}");
-        assert_eq!(c.real("mpc_fallbacks"), (i + 1) as f64);
-        let d = c.real("delta_cmd");
-        assert!(d.is_finite() && d.abs() <= c.real("delta_limit"));
+    // Both QP solvers: each names its own reason for the exhausted budget.
+    for (solver, reason) in [(2, "iteration budget exhausted"), (1, "MaxIterations")] {
+        let c = mpc(true);
+        assert_eq!(c.set_integer("mpc_qp_solver", solver), 0);
+        assert_eq!(c.set_real("mpc_max_iter", 1.0), 0);
+        feed(&c, 0.0, 0.3);
+        assert_eq!(c.try_init(), fmi2Status_fmi2OK);
+        c.clear_logs();
+        let h = 0.01;
+        for i in 0..250 {
+            let t = i as f64 * h;
+            feed(&c, t, 0.3);
+            assert_eq!(c.step(t, h), fmi2Status_fmi2OK, "solver {solver}, step {i}");
+            assert_eq!(c.real("mpc_fallbacks"), (i + 1) as f64);
+            let d = c.real("delta_cmd");
+            assert!(d.is_finite() && d.abs() <= c.real("delta_limit"));
+        }
+        let warnings: Vec<_> = c
+            .logs()
+            .into_iter()
+            .filter(|r| r.level == Level::Warn)
+            .map(|r| r.message)
+            .collect();
+        assert_eq!(warnings.len(), 3, "solver {solver}: {warnings:?}");
+        assert!(
+            warnings.iter().all(|w| w.contains(reason)),
+            "solver {solver}: {warnings:?}"
+        );
     }
-    let warnings: Vec<_> = c
-        .logs()
-        .into_iter()
-        .filter(|r| r.level == Level::Warn)
-        .map(|r| r.message)
-        .collect();
-    assert_eq!(warnings.len(), 3, "{warnings:?}");
-    assert!(
-        warnings.iter().all(|w| w.contains("MaxIterations")),
-        "{warnings:?}"
-    );
 }
 
 #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{c101aff3-07e4-e7ba-45d5-b823d2960601}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{935702cf-47d7-6098-cf23-38ca29b92150}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -742,8 +742,8 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="mpc_qp_solver" valueReference="171" description="QP solver of the MPC (controller 5): 1 = clarabel, 2 = the native dense interior-point solver (the same QP in its dense form; no heap allocation per sample; plans within 5e-4 rad of clarabel&apos;s, docs/controller.md section 2.10)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="mpc_qp_solver" valueReference="171" description="QP solver of the MPC (controller 5): 1 = clarabel, 2 = the native dense interior-point solver (default: the same QP in its dense form; no heap allocation per sample; plans within 5e-4 rad of clarabel&apos;s, docs/controller.md section 2.10)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

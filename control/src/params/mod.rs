@@ -312,8 +312,10 @@ pub struct ControllerParams {
     pub mpc_time_limit: f64,
     /// `mpc_qp_solver`: the QP solver of the MPC: 1 = clarabel, 2 = the native dense
     /// interior-point solver ([`crate::lateral::mpc::dense_qp`]: the same QP, no heap allocation
-    /// per sample). Default 1, the solver the MPC's figures were first measured with
-    /// (docs/controller.md §2.10 compares the two).
+    /// per sample). Default 2: allocation-free after initialisation, its plans closer to the
+    /// exact optimum than clarabel's and the same closed-loop results (docs/controller.md §2.10
+    /// compares the two); 1 selects clarabel, the solver the MPC's figures were first measured
+    /// with.
     pub mpc_qp_solver: i32,
 }
 
@@ -398,7 +400,7 @@ impl Default for ControllerParams {
             mpc_dt: 0.05,
             mpc_max_iter: 50.0,
             mpc_time_limit: 0.0,
-            mpc_qp_solver: 1,
+            mpc_qp_solver: 2,
         }
     }
 }
