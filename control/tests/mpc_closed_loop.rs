@@ -10,16 +10,17 @@
 //! - ramp (μ 0.35 from 15 m/s, safe speed profile): settled, no fallback;
 //! - constraints: |δ_cmd| ≤ bound and |Δδ_cmd| ≤ rate_max·h at every sample (except where a
 //!   bound that shrinks with speed forces a larger step: the bound wins), in the DLC and in a run
-//!   with a rate limit the manoeuvre needs more of (so the constraints are active); that this run
-//!   also settles is an ignored test (measured steering peak-to-peak 0.025 rad over the last 2 s);
+//!   with a rate limit the manoeuvre needs more of (so the constraints are active), which also
+//!   settles (with the full condensed QP it did not: steering peak-to-peak 0.025 rad over the last
+//!   2 s);
 //! - robustness: the 32 corners of the Monte Carlo box (m 1200–1700 kg with Iz scaled, μ 0.5–1
 //!   with `mu_est` = μ, `tyre_lky` 0.7–1.3, `steer_tau` 0.05–0.2 s, `steer_delay` 0–0.1 s, the
 //!   controller told the plant's steer_tau and steer_delay) on the DLC: every corner completes
 //!   within the constraints without a fallback; that every corner settles is an ignored test
 //!   (3 of 32 do not).
 //!
-//! - the native QP solver (`mpc_qp_solver` = 2): the DLC, the ramp, the constraint-active run and
-//!   the 32 corners pass the same checks (settled where the clarabel runs are asserted settled, no
+//! - both QP solvers (`mpc_qp_solver` = 2, native, the default; 1, clarabel): the DLC, the ramp,
+//!   the constraint-active run and the 32 corners pass the same checks with each (settled, no
 //!   fallback, constraints hold).
 //!
 //! "Settled": max|e_y| over the last 2 s ≤ 0.05 m and the steering command's peak-to-peak over
@@ -116,10 +117,13 @@ fn params(case: &Case) -> ControllerParams {
     }
 }
 
-/// `p` with the native QP solver.
-fn native(p: ControllerParams) -> ControllerParams {
+/// The two QP solvers (`mpc_qp_solver`): 2 = native (the default), 1 = clarabel.
+const SOLVERS: [i32; 2] = [2, 1];
+
+/// `p` with QP solver `solver`.
+fn with_solver(p: ControllerParams, solver: i32) -> ControllerParams {
     ControllerParams {
-        mpc_qp_solver: 2,
+        mpc_qp_solver: solver,
         ..p
     }
 }
@@ -270,11 +274,18 @@ fn constraints_hold(m: &Metrics) {
 
 #[test]
 fn dlc_todays_settings() {
-    let m = run(&DLC, params(&DLC));
-    print("dlc", &m);
-    assert!(settled(&m), "{m:?}");
-    assert_eq!(m.fallbacks, 0);
-    constraints_hold(&m);
+    for solver in SOLVERS {
+        let m = run(&DLC, with_solver(params(&DLC), solver));
+        print(&format!("dlc, solver {solver}"), &m);
+        assert!(settled(&m), "solver {solver}: {m:?}");
+        assert_eq!(m.fallbacks, 0);
+        constraints_hold(&m);
+        assert!(
+            m.max_ey <= 0.08,
+            "solver {solver}: max|e_y| = {:.4} m > 0.08 m",
+            m.max_ey
+        );
+    }
 }
 
 /// Issue 10's target for the DLC with today's settings: the plant's tyres (`tyre_lky` 0.8) are
@@ -317,15 +328,20 @@ fn constraints_hold_when_active() {
         steer_rate_max: 0.12,
         ..DLC
     };
-    let m = run(&case, params(&case));
-    print("dlc, steer_rate_max 0.12 rad/s", &m);
-    constraints_hold(&m);
-    assert!(
-        m.active >= 20,
-        "a constraint active at {} samples only",
-        m.active
-    );
-    assert_eq!(m.fallbacks, 0);
+    for solver in SOLVERS {
+        let m = run(&case, with_solver(params(&case), solver));
+        print(
+            &format!("dlc, steer_rate_max 0.12 rad/s, solver {solver}"),
+            &m,
+        );
+        constraints_hold(&m);
+        assert!(
+            m.active >= 20,
+            "solver {solver}: a constraint active at {} samples only",
+            m.active
+        );
+        assert_eq!(m.fallbacks, 0);
+    }
 }
 
 /// The run of [`constraints_hold_when_active`] settles (with the full condensed QP it did not:
@@ -336,55 +352,25 @@ fn constraints_active_run_settles() {
         steer_rate_max: 0.12,
         ..DLC
     };
-    let m = run(&case, params(&case));
-    print("dlc, steer_rate_max 0.12 rad/s", &m);
-    assert!(settled(&m), "{m:?}");
-}
-
-#[test]
-fn native_solver_dlc_todays_settings() {
-    let m = run(&DLC, native(params(&DLC)));
-    print("dlc, native QP solver", &m);
-    assert!(settled(&m), "{m:?}");
-    assert_eq!(m.fallbacks, 0);
-    constraints_hold(&m);
-    assert!(m.max_ey <= 0.08, "max|e_y| = {:.4} m > 0.08 m", m.max_ey);
-}
-
-#[test]
-fn native_solver_constraints_hold_when_active() {
-    let case = Case {
-        steer_rate_max: 0.12,
-        ..DLC
-    };
-    let m = run(&case, native(params(&case)));
-    print("dlc, steer_rate_max 0.12 rad/s, native QP solver", &m);
-    constraints_hold(&m);
-    assert!(
-        m.active >= 20,
-        "a constraint active at {} samples only",
-        m.active
-    );
-    assert_eq!(m.fallbacks, 0);
-    assert!(settled(&m), "{m:?}");
-}
-
-#[test]
-fn native_solver_ramp_with_the_speed_profile() {
-    let m = run(&RAMP, native(params(&RAMP)));
-    print("ramp, native QP solver", &m);
-    assert!(settled(&m), "{m:?}");
-    assert_eq!(m.fallbacks, 0);
-    constraints_hold(&m);
+    for solver in SOLVERS {
+        let m = run(&case, with_solver(params(&case), solver));
+        print(
+            &format!("dlc, steer_rate_max 0.12 rad/s, solver {solver}"),
+            &m,
+        );
+        assert!(settled(&m), "solver {solver}: {m:?}");
+    }
 }
 
 #[test]
 fn ramp_with_the_speed_profile() {
-    let m = run(&RAMP, params(&RAMP));
-    print("ramp", &m);
-    assert!(settled(&m), "{m:?}");
-    assert_eq!(m.fallbacks, 0);
-    constraints_hold(&m);
+    for solver in SOLVERS {
+        let m = run(&RAMP, with_solver(params(&RAMP), solver));
+        print(&format!("ramp, solver {solver}"), &m);
+        assert!(settled(&m), "solver {solver}: {m:?}");
+        assert_eq!(m.fallbacks, 0);
+        constraints_hold(&m);
+    }
 }
 
 /// R 150 m left at 20 m/s (a_y 2.7 m/s², μ 1) after a straight run-in and a 40 m clothoid; the

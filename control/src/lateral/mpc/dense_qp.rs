@@ -537,17 +537,7 @@ impl DenseQp {
             self.s.iter_mut().for_each(|x| *x = x.max(1.0));
             self.z.iter_mut().for_each(|x| *x = x.max(1.0));
         }
-        if self
-            .x
-            .iter()
-            .chain(&self.s)
-            .chain(&self.z)
-            .all(|v| v.is_finite())
-        {
-            Ok(())
-        } else {
-            Err(DenseQpError::NonFiniteIterate)
-        }
+        self.check_finite()
     }
 
     /// The direction (N1)–(N2) for the current r_c, into dx, ds, dz (factor current).
