@@ -18,6 +18,7 @@
 
 use std::fmt;
 
+use crate::design::DesignError;
 use crate::lateral::feedforward::Feedforward;
 use crate::lateral::limits::SteeringLimits;
 use crate::lateral::{LateralContext, LateralLaw};
@@ -25,7 +26,7 @@ use crate::longitudinal::rbf_smc::{NODES, RbfSmcState};
 use crate::longitudinal::speed_profile::SpeedProfile;
 use crate::longitudinal::surface::Surface;
 use crate::longitudinal::{LongitudinalInput, LongitudinalLaw};
-use crate::params::{ControllerKind, ControllerParams, ParamError};
+use crate::params::{ControllerKind, ControllerParams};
 use crate::path::{Path, Projection, wrap_angle};
 pub use crate::signals::{Command, Measurement};
 
@@ -153,8 +154,8 @@ impl PathController {
         params: ControllerParams,
         path: Path,
         lateral: LateralLaw,
-    ) -> Result<Self, ParamError> {
-        params.validate()?;
+    ) -> Result<Self, DesignError> {
+        params.validate().map_err(DesignError::Param)?;
         let kind = params.kind().expect("validated");
         let longitudinal = match kind {
             ControllerKind::Comparison => LongitudinalLaw::ExpReaching(params.exp_reaching_smc()),
@@ -171,7 +172,7 @@ impl PathController {
         Ok(PathController {
             feedforward: params.feedforward(),
             limits: params.steering_limits(),
-            profile: SpeedProfile::new(&path, params.speed_profile()),
+            profile: SpeedProfile::new(&path, params.speed_profile()).map_err(DesignError::Path)?,
             params,
             kind,
             path,

@@ -53,8 +53,10 @@ fn construction_checks_the_parameters() {
     let d = paper();
     let law = LateralLaw::LmiScheduled(gains());
     let bad = ControllerParams { m_min: 2000.0, ..d };
-    let e = PathController::new(bad, straight(), law.clone()).unwrap_err();
-    assert_eq!(e.name, "m_min");
+    match PathController::new(bad, straight(), law.clone()) {
+        Err(crate::design::DesignError::Param(e)) => assert_eq!(e.name, "m_min"),
+        other => panic!("{other:?}"),
+    }
     let c = PathController::new(d, straight(), law.clone()).unwrap();
     assert_eq!(c.lateral(), &law);
     assert_eq!(c.state_len(), STATE_LEN);

@@ -40,7 +40,7 @@ use crate::lmi::{
 };
 use crate::model::error_model::{ErrorModel, NominalParams};
 use crate::params::{ControllerKind, ControllerParams, ParamError};
-use crate::path::Path;
+use crate::path::{Path, PathError};
 
 /// Design choices that are not controller parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,6 +103,8 @@ pub enum DesignError {
     Lqr(LqrError),
     /// The MPC design failed (controller 5).
     Mpc(MpcError),
+    /// The path's speed profile could not be built (its memory refused).
+    Path(PathError),
     /// Given gains are not finite or not scheduled over the parameters' speed range.
     BadGains {
         /// What is wrong.
@@ -125,6 +127,7 @@ impl fmt::Display for DesignError {
             }
             DesignError::Lqr(e) => write!(f, "{e}"),
             DesignError::Mpc(e) => write!(f, "{e}"),
+            DesignError::Path(e) => write!(f, "speed profile: {e}"),
             DesignError::BadGains { what } => write!(f, "feedback gains: {what}"),
         }
     }

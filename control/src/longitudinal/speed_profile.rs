@@ -37,7 +37,7 @@
 //! a vehicle that follows it).
 
 use crate::model::G_ACC;
-use crate::path::Path;
+use crate::path::{Path, PathError, reserve_samples};
 
 /// Speed profile parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,12 +96,19 @@ impl SpeedProfileParams {
 
 impl SpeedProfile {
     /// Build the profile (backward pass) on the samples of `path`; the forward pass starts at
-    /// s = 0 with the cruise speed until [`SpeedProfile::set_entry`] is called.
-    pub fn new(path: &Path, params: SpeedProfileParams) -> Self {
-        let s = path.s_samples().to_vec();
-        let kabs: Vec<f64> = path.kappa_samples().iter().map(|k| k.abs()).collect();
-        let n = s.len();
-        let mut vb: Vec<f64> = kabs.iter().map(|&k| params.v_limit(k)).collect();
+    /// s = 0 with the cruise speed until [`SpeedProfile::set_entry`] is called. Its five arrays
+    /// of the path's length are reserved fallibly: [`PathError::OutOfMemory`] if the system
+    /// refuses the memory (the path's own arrays were reserved the same way).
+    pub fn new(path: &Path, params: SpeedProfileParams) -> Result<Self, PathError> {
+        let n = path.s_samples().len();
+        let filled = |values: &mut dyn Iterator<Item = f64>| -> Result<Vec<f64>, PathError> {
+            let mut v = reserve_samples(n)?;
+            v.extend(values);
+            Ok(v)
+        };
+        let s = filled(&mut path.s_samples().iter().copied())?;
+        let kabs = filled(&mut path.kappa_samples().iter().map(|k| k.abs()))?;
+        let mut vb = filled(&mut kabs.iter().map(|&k| params.v_limit(k)))?;
         for i in (0..n - 1).rev() {
             let ds = s[i + 1] - s[i];
             let k = kabs[i].max(kabs[i + 1]);
@@ -111,16 +118,18 @@ impl SpeedProfile {
             let reach = (vb[i + 1] * vb[i + 1] + 2.0 * a1.min(a2) * ds).sqrt();
             vb[i] = vb[i].min(reach);
         }
+        let v = filled(&mut vb.iter().copied())?;
+        let work = filled(&mut vb.iter().copied())?;
         let mut p = SpeedProfile {
             params,
             s,
             kabs,
-            v: vb.clone(),
-            work: vb.clone(),
+            v,
+            work,
             v_backward: vb,
         };
         p.set_entry(0.0, params.v_cruise);
-        p
+        Ok(p)
     }
 
     /// The parameters.
@@ -245,7 +254,7 @@ mod tests {
     #[test]
     fn ramp_profile_respects_friction_ellipse_and_arc_speed() {
         let path = ramp();
-        let mut prof = SpeedProfile::new(&path, params(0.35, 15.0));
+        let mut prof = SpeedProfile::new(&path, params(0.35, 15.0)).unwrap();
         prof.set_entry(0.0, 15.0);
         let vmax_arc = 0.95 * (0.35 * G_ACC * RAMP_RADIUS).sqrt();
         assert!((vmax_arc - 11.8).abs() < 0.05, "{vmax_arc}");
@@ -285,7 +294,7 @@ mod tests {
         // The backward pass brakes at the admissible deceleration: the first sample below cruise
         // is within one sample of where constant-friction braking would have to start.
         let path = ramp();
-        let prof = SpeedProfile::new(&path, params(0.35, 15.0));
+        let prof = SpeedProfile::new(&path, params(0.35, 15.0)).unwrap();
         let s_first = prof
             .s_samples()
             .iter()
@@ -311,8 +320,9 @@ mod tests {
                 smoothing: 0.0,
                 ..params(0.35, 15.0)
             },
-        );
-        let smooth = SpeedProfile::new(&path, params(0.35, 15.0));
+        )
+        .unwrap();
+        let smooth = SpeedProfile::new(&path, params(0.35, 15.0)).unwrap();
         let (vr, vs) = (raw.v_samples(), smooth.v_samples());
         assert!(vr.iter().zip(vs).all(|(r, s)| *s <= *r + 1e-12));
         // Largest change of a_x between neighbouring samples: a jump without smoothing.
@@ -336,7 +346,7 @@ mod tests {
     #[test]
     fn dlc_at_25_is_constant() {
         let path = dlc();
-        let prof = SpeedProfile::new(&path, params(0.75, 25.0));
+        let prof = SpeedProfile::new(&path, params(0.75, 25.0)).unwrap();
         assert!(prof.v_samples().iter().all(|&v| (v - 25.0).abs() < 1e-12));
     }
 
@@ -349,7 +359,8 @@ mod tests {
                 drive_share: 0.6,
                 ..params(0.75, 25.0)
             },
-        );
+        )
+        .unwrap();
         prof.set_entry(50.0, 20.0);
         let (v, a) = prof.reference(50.0);
         assert!((v - 20.0).abs() < 0.05, "v {v}");
@@ -359,5 +370,19 @@ mod tests {
             25.0,
             "before the entry point the backward profile applies"
         );
+    }
+
+    #[test]
+    fn a_refused_reservation_is_an_error_not_an_abort() {
+        // More samples than the address space holds: try_reserve refuses without allocating.
+        let n = usize::MAX / 4;
+        match crate::path::reserve_samples(n) {
+            Err(PathError::OutOfMemory { samples, bytes }) => {
+                assert_eq!((samples, bytes), (n, usize::MAX));
+                let msg = PathError::OutOfMemory { samples, bytes }.to_string();
+                assert!(msg.contains("cannot allocate"), "{msg}");
+            }
+            other => panic!("{other:?}"),
+        }
     }
 }

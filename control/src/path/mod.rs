@@ -43,6 +43,18 @@ pub const DS_MAX: f64 = 0.25;
 /// fallibly ([`PathError::OutOfMemory`]), so a failed allocation is an error, not an abort.
 pub const MAX_SAMPLES: usize = 400_000;
 
+/// An empty vector with room for `count` samples, reserved fallibly: a refused allocation is
+/// [`PathError::OutOfMemory`], not an abort (the path's arrays and the speed profile's).
+pub(crate) fn reserve_samples(count: usize) -> Result<Vec<f64>, PathError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(count)
+        .map_err(|_| PathError::OutOfMemory {
+            samples: count,
+            bytes: count.saturating_mul(std::mem::size_of::<f64>()),
+        })?;
+    Ok(v)
+}
+
 /// Minimum path length accepted \[m\].
 pub const MIN_LENGTH: f64 = 1.0;
 

@@ -2,7 +2,7 @@
 //! tangents, a cubic Hermite curve through the points, resampled at ≤ [`DS_MAX`].
 
 use crate::path::interpolation::gauss_legendre5;
-use crate::path::{DS_MAX, MAX_SAMPLES, MIN_LENGTH, Path, PathError, wrap_angle};
+use crate::path::{DS_MAX, MAX_SAMPLES, MIN_LENGTH, Path, PathError, reserve_samples, wrap_angle};
 
 impl Path {
     /// Build a smooth path through (x, y) points (at least 3, no repeated consecutive points,
@@ -112,12 +112,7 @@ pub(crate) fn from_xy_lines(
     }
     let count = needed as usize;
     let reserve = |first: f64| -> Result<Vec<f64>, PathError> {
-        let mut v = Vec::new();
-        v.try_reserve_exact(count)
-            .map_err(|_| PathError::OutOfMemory {
-                samples: count,
-                bytes: count * std::mem::size_of::<f64>(),
-            })?;
+        let mut v = reserve_samples(count)?;
         v.push(first);
         Ok(v)
     };
