@@ -4,8 +4,11 @@ A *variant* is a PathController ``controller`` option plus the parameters that s
 design (:data:`VARIANTS`; adding a controller is one entry). Each run is exactly what
 ``pathfmu run SCENARIO --controller N --set controller.KEY=VALUE …`` runs (:func:`run_one`
 builds it with :func:`pathfmu.run.apply_sets` and runs it with :func:`pathfmu.run.run_scenario`),
-and every figure in the table is a field of that run's :class:`pathfmu.metrics.Metrics`; the
-table adds units (degrees) and the rate usage only. Command line: ``pathfmu leaderboard``
+and every figure in the table is a field of that run's :class:`pathfmu.metrics.Metrics`, computed
+with the path geometry (:mod:`pathfmu.geometry`): the lateral error figures (max and RMS e_y, the
+corridor status, settled) come from the plant's X, Y against the centre line the controller
+follows, not from the controller's own e_y output; the column ``max_ey_diff`` is the largest
+difference between the two over the run. The table adds units (degrees) and the rate usage only. Command line: ``pathfmu leaderboard``
 (:mod:`pathfmu.commands.leaderboard`).
 """
 
@@ -22,6 +25,8 @@ from typing import Any, Callable, Sequence
 from pathfmu import fmu as pf
 from pathfmu import paths
 from pathfmu.errors import PathfmuError, UsageError
+from pathfmu.geometry import run_geometry
+from pathfmu.metrics import geometric_metrics as metrics_with_geometry
 from pathfmu.run import apply_sets, run_scenario
 from pathfmu.scenario import resolve_scenario
 
@@ -77,6 +82,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("completed", "completed"),
     ("settled", "settled"),
     ("wall_time", "wall [s]"),
+    ("max_ey_diff", "max \\|e_y,geo − e_y,ctrl\\| [m]"),
 )
 """(CSV column, Markdown header) of the table, in order."""
 
@@ -104,6 +110,8 @@ class Row:
     settled: bool = False
     """:attr:`pathfmu.metrics.Metrics.settled` (last 2 s: max |e_y| ≤ 0.05 m, no sustained steering oscillation)."""
     wall_time: float = math.nan
+    max_ey_diff: float = math.nan
+    """max |e_y,geometry − e_y,controller| over the run (:func:`pathfmu.metrics.geometric_metrics`)."""
     error: str = ""
     command: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
@@ -146,9 +154,18 @@ def run_one(scenario_name: str, variant: Variant, fmu_dir: Path | None = None, d
                         plant_info=plant_info, controller_info=controller_info)
 
 
-def row_of(scenario: str, variant: Variant, record, duration: float | None = None) -> Row:
-    """The table row of a finished run (every figure a field of its metrics)."""
-    m = record.metrics
+def geometric_metrics(record, fmu_dir: Path | None = None):
+    """(:class:`pathfmu.metrics.Metrics`, max |e_y,geometry − e_y,controller|) of a run, with e_y
+    from X, Y and the path the controller followed (its ``path``, ``road_id``, ``lane_id`` as
+    read back from the FMU): :func:`pathfmu.metrics.geometric_metrics`."""
+    geometry = run_geometry(record.controller_parameters, fmu_dir)
+    return metrics_with_geometry(record.result.data, geometry, corridor=record.scenario.corridor)
+
+
+def row_of(scenario: str, variant: Variant, record, duration: float | None = None,
+           fmu_dir: Path | None = None) -> Row:
+    """The table row of a finished run (every figure a field of its :func:`geometric_metrics`)."""
+    m, ey_diff = geometric_metrics(record, fmu_dir)
     rate_max = record.plant_parameters.get("steer_rate_max")
     usage = m.max_steer_rate / rate_max if rate_max else math.nan
     if record.result.error:
@@ -165,7 +182,8 @@ def row_of(scenario: str, variant: Variant, record, duration: float | None = Non
         max_ey=m.max_ey, rms_ey=m.rms_ey, rms_epsi_deg=math.degrees(m.rms_epsi), max_util=m.max_util,
         max_delta_deg=math.degrees(m.max_delta), max_steer_rate_deg=math.degrees(m.max_steer_rate),
         rate_usage=usage, completed=bool(record.result.stopped), settled=bool(m.settled),
-        wall_time=record.wall_time, error=error, command=replay_command(scenario, variant, duration),
+        wall_time=record.wall_time, max_ey_diff=ey_diff, error=error,
+        command=replay_command(scenario, variant, duration),
     )
 
 
@@ -184,7 +202,7 @@ def run_leaderboard(scenarios: Sequence[str], variants: Sequence[Variant], fmu_d
             t0 = time.perf_counter()
             try:
                 record = run_one(scenario, variant, fmu_dir, duration, infos)
-                rows.append(row_of(scenario, variant, record, duration))
+                rows.append(row_of(scenario, variant, record, duration, fmu_dir))
             except PathfmuError as exc:
                 rows.append(Row(scenario=scenario, variant=variant.name, controller=variant.controller,
                                 status="error", error=str(exc), wall_time=time.perf_counter() - t0,
@@ -201,7 +219,8 @@ def _fmt(key: str, value: Any) -> str:
         if not math.isfinite(value):
             return "—"
         digits = {"max_ey": 3, "rms_ey": 4, "rms_epsi_deg": 3, "max_util": 3, "max_delta_deg": 2,
-                  "max_steer_rate_deg": 1, "rate_usage": 2, "wall_time": 1}.get(key, 4)
+                  "max_steer_rate_deg": 1, "rate_usage": 2, "wall_time": 1,
+                  "max_ey_diff": 5}.get(key, 4)
         return f"{value:.{digits}f}"
     return str(value)
 

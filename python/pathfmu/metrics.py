@@ -3,7 +3,10 @@
 Definitions (all over the whole recorded run, samples t_k = t0 + k·h, k = 0 … N−1):
 
 - velocity error e_v = vx − vx_ref (plant vx, controller vx_ref); lateral error e_y and heading
-  error e_psi as output by PathController (its projection onto the reference path);
+  error e_psi as output by PathController (its projection onto the reference path); with the
+  path geometry (:func:`geometric_metrics`, :mod:`pathfmu.geometry`) e_y is instead the signed
+  distance of the plant's X, Y to that path, and every e_y figure (max, RMS, corridor, settled)
+  uses it;
   RMS(x) = sqrt(mean(x_k²)), max = max |x_k|;
 - max sideslip = max |beta| (plant output), max tyre utilisation = max of ``util_max``
   (|F|/(μ·Fz), the worst of the four wheels), max |delta| from the plant's *actual* road-wheel
@@ -30,6 +33,8 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
+
+from pathfmu.geometry import PathGeometry, lateral_error
 
 
 def rms(x: np.ndarray) -> float:
@@ -172,14 +177,22 @@ def _util(data: np.ndarray) -> np.ndarray:
     return np.max(np.vstack([_col(data, n) for n in wheels]), axis=0)
 
 
-def compute_metrics(data: np.ndarray, corridor: float = 1.0) -> Metrics:
-    """Metrics of a recorded run (structured array with ``time`` and the contract's columns)."""
+def compute_metrics(data: np.ndarray, corridor: float = 1.0, ey: np.ndarray | None = None) -> Metrics:
+    """Metrics of a recorded run (structured array with ``time`` and the contract's columns).
+
+    ``ey``: the lateral error to use instead of the recorded ``e_y`` column (one value per row;
+    :func:`geometric_metrics` passes the one measured from X, Y)."""
     if corridor <= 0:
         raise ValueError(f"corridor half-width must be > 0 m, got {corridor}")
     t = _col(data, "time")
     h = float(np.median(np.diff(t))) if t.size > 1 else math.nan
     ev = _col(data, "vx") - _col(data, "vx_ref")
-    ey = _col(data, "e_y")
+    if ey is None:
+        ey = _col(data, "e_y")
+    else:
+        ey = np.asarray(ey, dtype=float)
+        if ey.shape != t.shape:
+            raise ValueError(f"ey must have one value per recorded row ({t.size}), got shape {ey.shape}")
     epsi = _col(data, "e_psi")
     delta = _col(data, "delta")
     finite = all(bool(np.all(np.isfinite(np.asarray(data[n], dtype=float)))) for n in data.dtype.names)
@@ -213,3 +226,12 @@ def compute_metrics(data: np.ndarray, corridor: float = 1.0) -> Metrics:
         steer_oscillation=reversals >= OSC_MIN_REVERSALS,
         settled=settled(ey_tail, delta_tail, finite),
     )
+
+
+def geometric_metrics(data: np.ndarray, geometry: PathGeometry, corridor: float = 1.0) -> tuple[Metrics, float]:
+    """(:func:`compute_metrics` with e_y from the recorded X, Y against ``geometry``, max
+    |e_y,geometry − e_y,controller| over the run). ``geometry`` is the path the controller
+    followed (:func:`pathfmu.geometry.run_geometry`); e_y is
+    :func:`pathfmu.geometry.lateral_error` (windowed nearest-segment search, left positive)."""
+    ey_geo = lateral_error(geometry, _col(data, "X"), _col(data, "Y"))
+    return compute_metrics(data, corridor, ey=ey_geo), max_abs(ey_geo - _col(data, "e_y"))

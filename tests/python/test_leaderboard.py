@@ -1,5 +1,6 @@
 """`pathfmu leaderboard`: the variants as data, and the table holding exactly what `pathfmu run`
-(pathfmu.run.run_scenario) measures for the same run; errors are rows and a non-zero exit."""
+(pathfmu.run.run_scenario) measures for the same run, with e_y from X, Y and the path geometry
+(pathfmu.geometry); errors are rows and a non-zero exit."""
 
 from __future__ import annotations
 
@@ -10,6 +11,8 @@ import pytest
 
 from pathfmu import cli
 from pathfmu import leaderboard as lb
+from pathfmu.geometry import run_geometry
+from pathfmu.metrics import geometric_metrics
 from pathfmu.run import apply_sets, run_scenario
 from pathfmu.scenario import resolve_scenario
 
@@ -51,16 +54,20 @@ def test_table_holds_what_the_runner_measures(tmp_path: Path, plant_fmu: Path, c
         sc = apply_sets(resolve_scenario(row["scenario"]), variant.sets())
         sc = sc.with_overrides(controller=variant.controller, duration=1.5)
         rec = run_scenario(sc, fmu_dir=plant_fmu.parent, echo_fmu_errors=False)
-        m = rec.metrics
+        geometry = run_geometry(rec.controller_parameters, plant_fmu.parent)
+        m, ey_diff = geometric_metrics(rec.result.data, geometry, corridor=sc.corridor)
         want = {
             "max_ey": m.max_ey, "rms_ey": m.rms_ey, "rms_epsi_deg": math.degrees(m.rms_epsi),
             "max_util": m.max_util, "max_delta_deg": math.degrees(m.max_delta),
             "max_steer_rate_deg": math.degrees(m.max_steer_rate),
             "rate_usage": m.max_steer_rate / rec.plant_parameters["steer_rate_max"],
+            "max_ey_diff": ey_diff,
         }
         for key, value in want.items():
             assert float(row[key]) == value, f"{row['scenario']}/{row['variant']} {key}: {row[key]} vs {value}"
         assert row["controller"] == str(variant.controller)
+        # The geometric and the controller's e_y are two measurements of the same error.
+        assert abs(m.max_ey - rec.metrics.max_ey) <= ey_diff <= 1e-4
         # 1.5 s is before either path's end: not completed, and too short to be judged settled.
         assert row["completed"] == "False" and row["settled"] == str(m.settled) == "False"
         assert row["status"] == ("ok" if m.corridor_pass else "corridor")
