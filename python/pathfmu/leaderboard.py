@@ -16,17 +16,19 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 import subprocess
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
+import numpy as np
 from pathfmu import fmu as pf
 from pathfmu import paths
 from pathfmu.errors import PathfmuError, UsageError
-from pathfmu.geometry import run_geometry
-from pathfmu.metrics import geometric_metrics as metrics_with_geometry
+from pathfmu.geometry import project_points, run_geometry
+from pathfmu.metrics import compute_metrics, max_abs
 from pathfmu.run import apply_sets, run_scenario
 from pathfmu.scenario import resolve_scenario
 
@@ -115,6 +117,7 @@ class Row:
     error: str = ""
     command: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    """The geometric trace of a finished run: ``s`` and ``e_y`` arrays (:func:`geometric_run`)."""
 
     def cells(self) -> dict[str, Any]:
         """The CSV columns of this row (every :data:`COLUMNS` key, then error and command)."""
@@ -154,18 +157,28 @@ def run_one(scenario_name: str, variant: Variant, fmu_dir: Path | None = None, d
                         plant_info=plant_info, controller_info=controller_info)
 
 
-def geometric_metrics(record, fmu_dir: Path | None = None):
-    """(:class:`pathfmu.metrics.Metrics`, max |e_y,geometry − e_y,controller|) of a run, with e_y
-    from X, Y and the path the controller followed (its ``path``, ``road_id``, ``lane_id`` as
-    read back from the FMU): :func:`pathfmu.metrics.geometric_metrics`."""
+def geometric_run(record, fmu_dir: Path | None = None):
+    """(:class:`pathfmu.metrics.Metrics`, max |e_y,geometry − e_y,controller|, s, e_y) of a run,
+    with e_y (one value per recorded row) from X, Y against the path the controller followed (its
+    ``path``, ``road_id``, ``lane_id`` as read back from the FMU) and s the arc length of each
+    row's nearest path point (:func:`pathfmu.geometry.project_points`); the same figures as
+    :func:`pathfmu.metrics.geometric_metrics`."""
     geometry = run_geometry(record.controller_parameters, fmu_dir)
-    return metrics_with_geometry(record.result.data, geometry, corridor=record.scenario.corridor)
+    data = record.result.data
+    ey, s = project_points(geometry, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
+    m = compute_metrics(data, corridor=record.scenario.corridor, ey=ey)
+    return m, max_abs(ey - np.asarray(data["e_y"], dtype=float)), s, ey
+
+
+def geometric_metrics(record, fmu_dir: Path | None = None):
+    """The first two items of :func:`geometric_run`: the metrics and max |e_y,geo − e_y,ctrl|."""
+    return geometric_run(record, fmu_dir)[:2]
 
 
 def row_of(scenario: str, variant: Variant, record, duration: float | None = None,
            fmu_dir: Path | None = None) -> Row:
     """The table row of a finished run (every figure a field of its :func:`geometric_metrics`)."""
-    m, ey_diff = geometric_metrics(record, fmu_dir)
+    m, ey_diff, s_geo, ey_geo = geometric_run(record, fmu_dir)
     rate_max = record.plant_parameters.get("steer_rate_max")
     usage = m.max_steer_rate / rate_max if rate_max else math.nan
     if record.result.error:
@@ -183,7 +196,7 @@ def row_of(scenario: str, variant: Variant, record, duration: float | None = Non
         max_delta_deg=math.degrees(m.max_delta), max_steer_rate_deg=math.degrees(m.max_steer_rate),
         rate_usage=usage, completed=bool(record.result.stopped), settled=bool(m.settled),
         wall_time=record.wall_time, max_ey_diff=ey_diff, error=error,
-        command=replay_command(scenario, variant, duration),
+        command=replay_command(scenario, variant, duration), extra={"s": s_geo, "e_y": ey_geo},
     )
 
 
@@ -239,6 +252,37 @@ def markdown(rows: Sequence[Row], header: str = "") -> str:
         lines.append("Runs that errored or stopped early:")
         lines.extend(f"- {r.scenario} / {r.variant}: {r.error} (replay: `{r.command}`)" for r in failed)
     return "\n".join(lines) + "\n"
+
+
+def write_figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
+    """One PNG per scenario, ``ey_<scenario>.png`` in ``out_dir``: the geometric e_y over the
+    path's arc length s of every variant that ran (rows without a trace are left out)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    for scenario in dict.fromkeys(r.scenario for r in rows):
+        traced = [r for r in rows if r.scenario == scenario and "e_y" in r.extra]
+        if not traced:
+            continue
+        fig, ax = plt.subplots(figsize=(9, 4.5))
+        for r in traced:
+            ax.plot(r.extra["s"], r.extra["e_y"], lw=1.0, label=f"{r.variant} (max {r.max_ey:.3f} m)")
+        ax.axhline(0.0, color="0.5", lw=0.5)
+        ax.set_xlabel("s along the path [m]")
+        ax.set_ylabel("e_y from X, Y and the path [m] (left > 0)")
+        ax.set_title(f"{scenario}: lateral error of every variant")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+        fig.tight_layout()
+        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", Path(scenario).stem)
+        path = out_dir / f"ey_{stem}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
 
 
 def write_csv(rows: Sequence[Row], path: Path) -> None:

@@ -49,6 +49,8 @@ def test_table_holds_what_the_runner_measures(tmp_path: Path, plant_fmu: Path, c
         ("dlc", "aware"), ("dlc", "lqr-fair"), ("slalom", "aware"), ("slalom", "lqr-fair")]
     md = (out / "leaderboard.md").read_text()
     assert md.count("\n| dlc |") == 2 and md.count("\n| slalom |") == 2
+    for name in ("ey_dlc.png", "ey_slalom.png"):  # one figure per scenario
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for row in rows:
         variant = lb.variants_by_name([row["variant"]])[0]
         sc = apply_sets(resolve_scenario(row["scenario"]), variant.sets())

@@ -1,7 +1,9 @@
 """Run every controller variant on every scenario of the suite through the two FMUs and write
-the leaderboard: a Markdown table and a CSV with, per run, max|e_y|, RMS e_y, RMS e_psi,
+the leaderboard: a Markdown table and a CSV with, per run, max|e_y|, RMS e_y (both from X, Y
+and the path geometry, :mod:`pathfmu.geometry`), RMS e_psi,
 max tyre utilisation, max |delta|, max steering rate and its share of the plant's rate limit,
-whether the run reached the path's end and settled, and its wall time. Each run is exactly
+whether the run reached the path's end and settled, its wall time and max |e_y,geometry −
+e_y,controller|; and one PNG per scenario of the geometric e_y over s. Each run is exactly
 `pathfmu run SCENARIO --controller N --set ...` (the table lists that command for runs that
 failed; the CSV for every run)."""
 
@@ -28,7 +30,7 @@ EXIT_CHECK = "a run errored (e.g. an FMU error at initialization) or stopped ear
 EPILOG = "variants (controller option + design parameters):\n" + "\n".join(
     f"  {v.name:9s} controller {v.controller} {' '.join(v.sets())}: {v.description}" for v in lb.VARIANTS
 ) + "\nscenarios: " + " ".join(lb.SCENARIOS) + " (scripts/scenarios/<name>.toml)\n" \
-    "outputs: OUT/leaderboard.md, OUT/leaderboard.csv"
+    "outputs: OUT/leaderboard.md, OUT/leaderboard.csv, OUT/ey_<scenario>.png (geometric e_y over s)"
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -64,8 +66,11 @@ def execute(args: argparse.Namespace) -> int:
     text = lb.markdown(rows, header)
     (args.out / "leaderboard.md").write_text(text, encoding="utf-8")
     lb.write_csv(rows, args.out / "leaderboard.csv")
+    figures = lb.write_figures(rows, args.out)
     print(text, end="")
     print(f"wrote {args.out / 'leaderboard.md'}\n      {args.out / 'leaderboard.csv'}")
+    for path in figures:
+        print(f"      {path}")
     failed = [r for r in rows if r.status in ("error", "stopped")]
     for r in failed:
         print(f"leaderboard: {r.scenario} / {r.variant} {r.status}: {r.error}", file=sys.stderr)
