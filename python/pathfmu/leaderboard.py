@@ -231,9 +231,10 @@ def _fmt(key: str, value: Any) -> str:
     if isinstance(value, float):
         if not math.isfinite(value):
             return "—"
+        if key == "max_ey_diff":
+            return f"{value:.1e}"
         digits = {"max_ey": 3, "rms_ey": 4, "rms_epsi_deg": 3, "max_util": 3, "max_delta_deg": 2,
-                  "max_steer_rate_deg": 1, "rate_usage": 2, "wall_time": 1,
-                  "max_ey_diff": 5}.get(key, 4)
+                  "max_steer_rate_deg": 1, "rate_usage": 2, "wall_time": 1}.get(key, 4)
         return f"{value:.{digits}f}"
     return str(value)
 
