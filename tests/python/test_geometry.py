@@ -124,3 +124,29 @@ def test_dlc_run_geometric_ey_agrees_with_the_controller(plant_fmu: Path, contro
     assert m.max_ey == pytest.approx(rec.metrics.max_ey, abs=sag + 1e-5)
     assert m.max_ey > 0.005  # the run does leave the path: the comparison is not of zeros
     assert m.settled == rec.metrics.settled
+
+
+def test_user_csv_path_is_the_smoothed_curve_through_its_points(tmp_path: Path, controller_fmu: Path) -> None:
+    # A quarter circle of radius 40 m given as points every 2 m: the controller resamples it into
+    # a smooth curve through them, which path_samples writes, so every given point is on it.
+    phi = np.linspace(0.0, math.pi / 2, 32)
+    px, py = 40.0 * np.sin(phi), 40.0 - 40.0 * np.cos(phi)
+    csv = tmp_path / "arc.csv"
+    csv.write_text("x,y\n" + "".join(f"{a:.12f},{b:.12f}\n" for a, b in zip(px, py)))
+    g = geo.path_geometry(str(csv), fmu_dir=controller_fmu.parent)
+    assert g.length == pytest.approx(40.0 * math.pi / 2, rel=1e-5)
+    # Bound 5e-5 m: the 0.05 m chords of a 40 m radius sag by 7.8e-6 m (measured 7.9e-6 m).
+    e = geo.lateral_error(g, px, py)
+    assert np.max(np.abs(e)) < 5e-5
+    # 0.5 m inside the left turn is 0.5 m left of it.
+    e_in = geo.lateral_error(g, 39.5 * np.sin(phi), 40.0 - 39.5 * np.cos(phi))
+    np.testing.assert_allclose(e_in, 0.5, atol=5e-5)
+
+
+def test_compute_metrics_refuses_an_ey_of_the_wrong_length(plant_fmu: Path, controller_fmu: Path) -> None:
+    from pathfmu.metrics import compute_metrics
+
+    rec = run_scenario(resolve_scenario("dlc").with_overrides(duration=0.5), fmu_dir=plant_fmu.parent,
+                       echo_fmu_errors=False)
+    with pytest.raises(ValueError, match="one value per recorded row"):
+        compute_metrics(rec.result.data, ey=np.zeros(3))
