@@ -38,8 +38,11 @@ pub fn pack_fmu(out: &Path, entries: &[Entry<'_>]) -> io::Result<()> {
                     .map_err(io::Error::other)?;
             }
         }
+        // Deflate at its highest level: the archive is written once and read by every import
+        // (3 kB less for PathController.fmu than the default level 6, against its size budget).
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
+            .compression_level(Some(9))
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(if e.executable { 0o755 } else { 0o644 });
         zip.start_file(e.path.as_str(), opts)
