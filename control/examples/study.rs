@@ -8,6 +8,7 @@
 //! ```text
 //! cargo run --release -p control --example study -- suite [all] [key=value ...]
 //! cargo run --release -p control --example study -- mc N SEED told|nominal [key=value ...]
+//! cargo run --release -p control --example study -- one M MU LKY TAU DELAY told|nominal [key=value ...]
 //! ```
 //! `all`: besides the DLC and the ramp, the other five scenarios of `scripts/scenarios/`
 //! (dlc_mu1, dlc_mu05, iso3888_2, slalom, mixed_road; same μ, speeds, plant and start).
@@ -69,7 +70,7 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
         n += 1;
         m.max_ey = m.max_ey.max(cmd.e_y.abs());
         m.max_util = m.max_util.max(o.util_max);
-        hist.push((k as f64 * DT, cmd.e_y, cmd.delta_cmd));
+        hist.push((k as f64 * DT, cmd.e_y, o.delta));
         if std::env::var("TRACE").is_ok() && k % 25 == 0 {
             let a = cmd.aware.unwrap_or_default();
             eprintln!(
@@ -115,12 +116,36 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     let t_end = hist.last().map_or(0.0, |h| h.0);
     let last: Vec<_> = hist.iter().filter(|h| h.0 > t_end - 2.0).collect();
     let ey_last = last.iter().map(|h| h.1.abs()).fold(0.0, f64::max);
-    let (umin, umax) = last
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), h| (a.min(h.2), b.max(h.2)));
-    let osc = umax - umin > 1f64.to_radians() && ey_last > 0.02;
+    let delta_tail: Vec<f64> = last.iter().map(|h| h.2).collect();
+    let osc = steering_reversals(&delta_tail, 0.1f64.to_radians()) >= 3;
     m.settled = m.completed && ey_last <= 0.05 && !osc;
     Ok(m)
+}
+
+/// The settled test of `python/pathfmu/metrics.py` (the FMU study's): reversals of the actual
+/// road-wheel angle between swings of at least `amplitude` (hysteresis turning points).
+fn steering_reversals(x: &[f64], amplitude: f64) -> usize {
+    let Some(&x0) = x.first() else { return 0 };
+    let (mut lo, mut hi, mut dir, mut ext, mut n) = (x0, x0, 0i8, 0.0, 0usize);
+    for &v in &x[1..] {
+        match dir {
+            0 => {
+                lo = lo.min(v);
+                hi = hi.max(v);
+                if v - lo >= amplitude {
+                    (dir, ext) = (1, v);
+                } else if hi - v >= amplitude {
+                    (dir, ext) = (-1, v);
+                }
+            }
+            1 if v > ext => ext = v,
+            1 if ext - v >= amplitude => (n, dir, ext) = (n + 1, -1, v),
+            -1 if v < ext => ext = v,
+            -1 if v - ext >= amplitude => (n, dir, ext) = (n + 1, 1, v),
+            _ => {}
+        }
+    }
+    n
 }
 
 /// `key=value` overrides of the design parameters this study varies.
@@ -181,6 +206,42 @@ fn nominal_plant(v0: f64) -> PlantParams {
     };
     pl.tyre.lky = 0.8;
     pl
+}
+
+/// One draw of the robustness box: the plant's parameters, and the controller told the drawn
+/// actuator when `told`.
+fn draw_case(
+    base: &ControllerParams,
+    told: bool,
+    m: f64,
+    mu: f64,
+    lky: f64,
+    tau: f64,
+    delay: f64,
+) -> (ControllerParams, Case) {
+    let mut pl = PlantParams {
+        m,
+        iz: 1964.0 * m / 1410.0,
+        vx0: 25.0,
+        steer_tau: tau,
+        steer_delay: delay,
+        ..PlantParams::default()
+    };
+    pl.tyre.lky = lky;
+    let mut p = *base;
+    p.v_cruise = 25.0;
+    p.mu_est = mu;
+    if told {
+        p.steer_tau = tau;
+        p.steer_delay = delay;
+    }
+    let case = Case {
+        path: dlc(),
+        mu,
+        t_max: 14.0,
+        plant: pl,
+    };
+    (p, case)
 }
 
 /// xorshift64*: deterministic uniform draws.
@@ -281,28 +342,7 @@ fn main() {
                 let lky = rng.uniform(0.7, 1.3);
                 let tau = rng.uniform(0.05, 0.2);
                 let delay = rng.uniform(0.0, 0.1);
-                let mut pl = PlantParams {
-                    m,
-                    iz: 1964.0 * m / 1410.0,
-                    vx0: 25.0,
-                    steer_tau: tau,
-                    steer_delay: delay,
-                    ..PlantParams::default()
-                };
-                pl.tyre.lky = lky;
-                let mut p = base;
-                p.v_cruise = 25.0;
-                p.mu_est = mu;
-                if told {
-                    p.steer_tau = tau;
-                    p.steer_delay = delay;
-                }
-                let case = Case {
-                    path: dlc(),
-                    mu,
-                    t_max: 14.0,
-                    plant: pl,
-                };
+                let (p, case) = draw_case(&base, told, m, mu, lky, tau, delay);
                 if std::env::var("ONLY").is_ok_and(|s| s != i.to_string()) {
                     continue;
                 }
@@ -340,6 +380,28 @@ fn main() {
                 me[me.len() - 1]
             );
         }
-        _ => eprintln!("usage: study suite|mc …"),
+        "one" => {
+            let x: Vec<f64> = (1..=5)
+                .map(|i| {
+                    args.get(i)
+                        .and_then(|s| s.parse().ok())
+                        .expect("one M MU LKY TAU DELAY")
+                })
+                .collect();
+            let told = args.get(6).map(String::as_str) != Some("nominal");
+            let mut base = base();
+            for kv in args.iter().skip(7) {
+                apply(&mut base, kv);
+            }
+            let (p, case) = draw_case(&base, told, x[0], x[1], x[2], x[3], x[4]);
+            match run(&p, &case) {
+                Ok(r) => println!(
+                    "max|e_y| {:.4} RMS {:.4} util {:.2} settled {}",
+                    r.max_ey, r.rms_ey, r.max_util, r.settled
+                ),
+                Err(e) => println!("FAILED {e}"),
+            }
+        }
+        _ => eprintln!("usage: study suite|mc|one …"),
     }
 }
