@@ -8,7 +8,8 @@ and every figure in the table is a field of that run's :class:`pathfmu.metrics.M
 with the path geometry (:mod:`pathfmu.geometry`): the lateral error figures (max and RMS e_y, the
 corridor status, settled) come from the plant's X, Y against the centre line the controller
 follows, not from the controller's own e_y output; the column ``max_ey_diff`` is the largest
-difference between the two over the run. The table adds units (degrees) and the rate usage only. Command line: ``pathfmu leaderboard``
+difference between the two over the run. The table adds units (degrees) and the rate usage only; the README's
+scenario × variant pivot of it is :mod:`pathfmu.leaderboard_pivot`. Command line: ``pathfmu leaderboard``
 (:mod:`pathfmu.commands.leaderboard`).
 """
 

@@ -11,6 +11,7 @@ import pytest
 
 from pathfmu import cli
 from pathfmu import leaderboard as lb
+from pathfmu import leaderboard_pivot as pivot
 from pathfmu.geometry import run_geometry
 from pathfmu.metrics import geometric_metrics
 from pathfmu.run import apply_sets, run_scenario
@@ -40,11 +41,18 @@ def test_unknown_variant_is_a_usage_error(capsys: pytest.CaptureFixture[str]) ->
 
 def test_table_holds_what_the_runner_measures(tmp_path: Path, plant_fmu: Path, controller_fmu: Path) -> None:
     out = tmp_path / "lb"
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# x\n{pivot.BEGIN}\nold\n{pivot.END}\nafter\n")
     code = cli.main(["leaderboard", "--scenarios", "dlc", "slalom", "--variants", "aware", "lqr-fair",
                      "--duration", "1.5", "--fmu-dir", str(plant_fmu.parent), "--out", str(out),
-                     "--progress", "off"])
+                     "--readme", str(readme), "--progress", "off"])
     assert code == 0
     rows = lb.read_csv(out / "leaderboard.csv")
+    # The pivot of exactly these rows, in pivot.md and between the README's markers.
+    table = (out / "pivot.md").read_text()
+    assert table == pivot.pivot_markdown(rows, lb.git_commit())
+    assert readme.read_text() == f"# x\n{pivot.BEGIN}\n{table}{pivot.END}\nafter\n"
+    assert "| dlc | " in table and "| slalom | " in table and "| scenario | aware | lqr-fair |" in table
     assert [(r["scenario"], r["variant"]) for r in rows] == [
         ("dlc", "aware"), ("dlc", "lqr-fair"), ("slalom", "aware"), ("slalom", "lqr-fair")]
     md = (out / "leaderboard.md").read_text()
