@@ -21,13 +21,15 @@ def target_dir() -> Path | None:
 
 
 def release_binary(package: str, name: str, kind: str = "example", build: bool = True,
-                   no_checkout: str | None = None, missing_hint: str = "") -> Path:
+                   no_checkout: str | None = None, missing_hint: str = "", quiet_if_built: bool = False) -> Path:
     """Path of the release build of ``package``'s ``kind`` ("example" or "bin") ``name``.
 
     With ``build`` cargo builds it first (a no-op when it is up to date), so a stale binary is
     never used; without, the binary is used as it is. :class:`~pathfmu.errors.ToolError` when
     there is no checkout (``no_checkout`` is then the message), no cargo, the build fails, or the
-    binary does not exist (``missing_hint`` appended in parentheses)."""
+    binary does not exist (``missing_hint`` appended in parentheses). ``quiet_if_built``: when the
+    binary is already there, cargo runs with ``--quiet`` (its up-to-date check prints nothing
+    into a command's output; errors still show); a first build shows its progress."""
     what = f"{package}'s {name} {kind}"
     target = target_dir()
     if target is None:
@@ -38,7 +40,8 @@ def release_binary(package: str, name: str, kind: str = "example", build: bool =
         if shutil.which("cargo") is None:
             raise ToolError(f"cargo is not on PATH (needed to build {what})")
         try:
-            subprocess.run(["cargo", "build", "--release", "-p", package, f"--{kind}", name],
+            quiet = ["--quiet"] if quiet_if_built and exe.is_file() else []
+            subprocess.run(["cargo", "build", "--release", *quiet, "-p", package, f"--{kind}", name],
                            cwd=paths.REPO_ROOT, check=True)
         except subprocess.CalledProcessError as exc:
             raise ToolError(f"cargo build of the {name} {kind} failed (exit {exc.returncode})") from exc

@@ -278,7 +278,8 @@ def project_points_sequential(g: PathGeometry, x, y, back: float = WINDOW_BACK,
 def _samples_binary() -> str:
     return str(cargo.release_binary(
         "control", "path_samples",
-        no_checkout="the geometric lateral error needs a pathfmu checkout (cargo builds control's path_samples example)"))
+        no_checkout="the geometric lateral error needs a pathfmu checkout (cargo builds control's path_samples example)",
+        quiet_if_built=True))
 
 
 def _resources(controller_fmu: Path, tmp: Path) -> Path:
@@ -303,12 +304,15 @@ def _geometry_cached(path: str, road_id: str, lane_id: int, controller_fmu: str)
     return PathGeometry.from_csv_text(proc.stdout)
 
 
-def path_geometry(path: str, road_id: str = "", lane_id: int = 0, fmu_dir: Path | None = None) -> PathGeometry:
+def path_geometry(path: str, road_id: str = "", lane_id: int = 0, fmu_dir: Path | None = None,
+                  controller_fmu: Path | None = None) -> PathGeometry:
     """The centre line PathController follows for the parameters ``path``, ``road_id``,
-    ``lane_id`` (cached per value); :class:`~pathfmu.errors.ToolError` when it cannot be made."""
+    ``lane_id`` (cached per value); :class:`~pathfmu.errors.ToolError` when it cannot be made.
+    Relative files are looked up in the resources of ``controller_fmu`` (default
+    PathController.fmu in ``fmu_dir``)."""
     from pathfmu import fmu as pf  # fmpy only when a geometry is made: metrics import this module
 
-    fmu = pf.fmu_path(pf.CONTROLLER_NAME, fmu_dir)
+    fmu = Path(controller_fmu) if controller_fmu is not None else pf.fmu_path(pf.CONTROLLER_NAME, fmu_dir)
     return _geometry_cached(str(path), str(road_id), int(lane_id), str(fmu) if fmu.is_file() else "")
 
 

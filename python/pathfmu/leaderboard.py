@@ -150,12 +150,13 @@ def replay_command(scenario: str, variant: Variant, duration: float | None) -> s
 
 def run_one(scenario_name: str, variant: Variant, fmu_dir: Path | None = None, duration: float | None = None,
             infos: tuple[pf.FmuInfo, pf.FmuInfo] | None = None):
-    """The :class:`pathfmu.run.RunRecord` of one (scenario, variant), as ``pathfmu run`` makes it."""
+    """The :class:`pathfmu.run.RunRecord` of one (scenario, variant), as ``pathfmu run`` makes it
+    (with the geometric e_y)."""
     scenario = apply_sets(resolve_scenario(scenario_name), variant.sets())
     scenario = scenario.with_overrides(controller=variant.controller, duration=duration)
     plant_info, controller_info = infos if infos else (None, None)
     return run_scenario(scenario, fmu_dir=fmu_dir, echo_fmu_errors=False,
-                        plant_info=plant_info, controller_info=controller_info)
+                        plant_info=plant_info, controller_info=controller_info, geometric_ey=True)
 
 
 def geometric_run(record, fmu_dir: Path | None = None):
@@ -163,11 +164,16 @@ def geometric_run(record, fmu_dir: Path | None = None):
     with e_y (one value per recorded row) from X, Y against the path the controller followed (its
     ``path``, ``road_id``, ``lane_id`` as read back from the FMU) and s the arc length of each
     row's nearest path point (:func:`pathfmu.geometry.project_points`); the same figures as
-    :func:`pathfmu.metrics.geometric_metrics`."""
-    geometry = run_geometry(record.controller_parameters, fmu_dir)
+    :func:`pathfmu.metrics.geometric_metrics`. A record made with the geometric e_y
+    (:func:`run_one`) is used as it is; a path geometry that cannot be made is a
+    :class:`~pathfmu.errors.ToolError`."""
     data = record.result.data
-    ey, s = project_points(geometry, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
-    m = compute_metrics(data, corridor=record.scenario.corridor, ey=ey)
+    if record.ey_trace is not None and record.metrics.ey_source == "geometry":
+        m, s, ey = record.metrics, record.ey_trace["s"], record.ey_trace["e_y"]
+    else:
+        geometry = run_geometry(record.controller_parameters, fmu_dir)
+        ey, s = project_points(geometry, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
+        m = compute_metrics(data, corridor=record.scenario.corridor, ey=ey)
     return m, max_abs(ey - np.asarray(data["e_y"], dtype=float)), s, ey
 
 

@@ -5,8 +5,9 @@ Definitions (all over the whole recorded run, samples t_k = t0 + k·h, k = 0 …
 - velocity error e_v = vx − vx_ref (plant vx, controller vx_ref); lateral error e_y and heading
   error e_psi as output by PathController (its projection onto the reference path); with the
   path geometry (:func:`geometric_metrics`, :mod:`pathfmu.geometry`) e_y is instead the signed
-  distance of the plant's X, Y to that path, and every e_y figure (max, RMS, corridor, settled)
-  uses it;
+  distance of the plant's X, Y to that path, and every e_y figure (max, RMS, corridor, settled,
+  max_ey_tail) uses it (``ey_source`` says which; ``max_ey_ctrl`` and ``max_ey_diff`` keep the
+  controller's max |e_y| and the largest difference);
   RMS(x) = sqrt(mean(x_k²)), max = max |x_k|;
 - max sideslip = max |beta| (plant output), max tyre utilisation = max of ``util_max``
   (|F|/(μ·Fz), the worst of the four wheels), max |delta| from the plant's *actual* road-wheel
@@ -154,6 +155,16 @@ class Metrics:
     """``steer_reversals_tail >= OSC_MIN_REVERSALS``: a sustained steering oscillation."""
     settled: bool
     """See :func:`settled`."""
+    max_ey_ctrl: float = math.nan
+    """max |e_y| of PathController's own e_y output (the same as ``max_ey`` when ``ey_source``
+    is ``controller``)."""
+    max_ey_diff: float = math.nan
+    """max |e_y − e_y,controller| over the run: how far the e_y of every e_y figure is from the
+    controller's own (NaN when they are the same signal)."""
+    ey_source: str = "controller"
+    """Where the e_y of ``max_ey``, ``rms_ey``, ``corridor_pass``, ``max_ey_tail`` and ``settled``
+    comes from: ``geometry`` (the plant's X, Y against the path, :mod:`pathfmu.geometry`) or
+    ``controller`` (PathController's e_y output, when no path geometry could be made)."""
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-friendly dictionary (NaN becomes None)."""
@@ -177,22 +188,26 @@ def _util(data: np.ndarray) -> np.ndarray:
     return np.max(np.vstack([_col(data, n) for n in wheels]), axis=0)
 
 
-def compute_metrics(data: np.ndarray, corridor: float = 1.0, ey: np.ndarray | None = None) -> Metrics:
+def compute_metrics(data: np.ndarray, corridor: float = 1.0, ey: np.ndarray | None = None,
+                    ey_source: str = "geometry") -> Metrics:
     """Metrics of a recorded run (structured array with ``time`` and the contract's columns).
 
     ``ey``: the lateral error to use instead of the recorded ``e_y`` column (one value per row;
-    :func:`geometric_metrics` passes the one measured from X, Y)."""
+    :func:`geometric_metrics` passes the one measured from X, Y), named ``ey_source`` in the
+    result; without it the metrics are of the controller's e_y (``ey_source`` ``controller``)."""
     if corridor <= 0:
         raise ValueError(f"corridor half-width must be > 0 m, got {corridor}")
     t = _col(data, "time")
     h = float(np.median(np.diff(t))) if t.size > 1 else math.nan
     ev = _col(data, "vx") - _col(data, "vx_ref")
+    ey_ctrl = _col(data, "e_y")
     if ey is None:
-        ey = _col(data, "e_y")
+        ey, ey_diff, ey_source = ey_ctrl, math.nan, "controller"
     else:
         ey = np.asarray(ey, dtype=float)
         if ey.shape != t.shape:
             raise ValueError(f"ey must have one value per recorded row ({t.size}), got shape {ey.shape}")
+        ey_diff = max_abs(ey - ey_ctrl)
     epsi = _col(data, "e_psi")
     delta = _col(data, "delta")
     finite = all(bool(np.all(np.isfinite(np.asarray(data[n], dtype=float)))) for n in data.dtype.names)
@@ -225,6 +240,9 @@ def compute_metrics(data: np.ndarray, corridor: float = 1.0, ey: np.ndarray | No
         steer_reversals_tail=reversals,
         steer_oscillation=reversals >= OSC_MIN_REVERSALS,
         settled=settled(ey_tail, delta_tail, finite),
+        max_ey_ctrl=max_abs(ey_ctrl),
+        max_ey_diff=ey_diff,
+        ey_source=str(ey_source),
     )
 
 

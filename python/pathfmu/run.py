@@ -1,7 +1,8 @@
 """Run a pathfmu scenario: PathController.fmu coupled to VehiclePlant.fmu through fmpy.
 
 Library use: :func:`run_scenario` returns a :class:`RunRecord` (trajectories, metrics, the
-parameter values both FMUs actually used); :func:`write_outputs` writes the CSV and JSON files;
+parameter values both FMUs actually used; with ``geometric_ey`` the e_y figures are measured from
+the plant's X, Y against the path, :func:`geometric_metrics`); :func:`write_outputs` writes the CSV and JSON files;
 :func:`apply_sets` applies ``section.key=value`` overrides. Command line: ``pathfmu run --help``
 (:mod:`pathfmu.commands.run`).
 """
@@ -17,14 +18,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
+import numpy as np
 from fmpy.fmi1 import FMICallException
 from fmpy.util import write_csv
 
 from pathfmu import cosim
 from pathfmu import fmu as pf
 from pathfmu import paths
-from pathfmu.errors import FmuError
+from pathfmu.errors import FmuError, ToolError
 from pathfmu.fmu_log import LogCapture
+from pathfmu.geometry import project_points, run_geometry
 from pathfmu.metrics import Metrics, compute_metrics
 from pathfmu.scenario import Scenario, ScenarioError, scenario_from_dict
 
@@ -50,6 +53,11 @@ class RunRecord:
     controller_log: list[str] = field(default_factory=list)
     fmu_errors: list[str] = field(default_factory=list)
     """Messages of status fmi2Error/fmi2Fatal that the FMUs logged, ``<instance>: <text>``."""
+    ey_trace: dict[str, Any] | None = None
+    """With the geometric e_y: ``{"s": …, "e_y": …}``, the arc length of each row's nearest path
+    point and the e_y measured there (:func:`pathfmu.geometry.project_points`); else None."""
+    ey_note: str = ""
+    """Why the metrics use the controller's e_y although the geometric one was asked for."""
 
     @property
     def stem(self) -> str:
@@ -70,6 +78,7 @@ class RunRecord:
             "controller_parameters": _jsonable(self.controller_parameters),
             "controller_log": self.controller_log,
             "fmu_errors": self.fmu_errors,
+            "ey_note": self.ey_note,
             "wall_time_s": round(self.wall_time, 3),
         }
 
@@ -130,6 +139,7 @@ def run_scenario(
     loop: str = "auto",
     echo_fmu_errors: bool = True,
     marks: Callable[[str], None] | None = None,
+    geometric_ey: bool = False,
 ) -> RunRecord:
     """Run one scenario through fmpy and compute its metrics.
 
@@ -140,6 +150,9 @@ def run_scenario(
     raised when an FMI call fails outside the stepping loop, e.g. an infeasible synthesis in
     fmi2ExitInitializationMode). A failing step ends the run with ``result.error`` set unless
     ``stop_on_error``. ``marks``: see :func:`pathfmu.cosim.run_coupled` (benchmarks).
+    ``geometric_ey``: the e_y figures from X, Y against the path the controller followed
+    (:func:`geometric_metrics`; the controller's e_y, with :attr:`RunRecord.ey_note` saying why,
+    when the path geometry cannot be made); without it, from the controller's e_y output.
     """
     plant_info = plant_info or pf.load_info(pf.require_fmu(pf.PLANT_NAME, fmu_dir))
     controller_info = controller_info or pf.load_info(pf.require_fmu(pf.CONTROLLER_NAME, fmu_dir))
@@ -181,7 +194,12 @@ def run_scenario(
         log_lines = [line for line in controller.log.lines() if "[OK]" not in line or "synth" in line.lower()]
         fmu_errors = _fmu_errors(plant, controller)
     wall = time.perf_counter() - t_wall
-    metrics = compute_metrics(result.data, corridor=scenario.corridor)
+    trace, note = None, ""
+    if geometric_ey:
+        metrics, trace, note = geometric_metrics(result.data, scenario.corridor, ctrl_params,
+                                                 Path(controller_info.path).parent)
+    else:
+        metrics = compute_metrics(result.data, corridor=scenario.corridor)
     return RunRecord(
         scenario=scenario,
         result=result,
@@ -193,7 +211,27 @@ def run_scenario(
         wall_time=wall,
         controller_log=log_lines[:50],
         fmu_errors=fmu_errors[:20],
+        ey_trace=trace,
+        ey_note=note,
     )
+
+
+def geometric_metrics(data, corridor: float, controller_parameters: dict[str, Any],
+                      fmu_dir: Path | None = None) -> tuple[Metrics, dict[str, Any] | None, str]:
+    """(metrics, trace, note) of a recorded run with e_y from its X, Y against the path the
+    controller followed (its ``path``, ``road_id``, ``lane_id`` as read back from the FMU;
+    :func:`pathfmu.geometry.run_geometry`, :func:`pathfmu.geometry.project_points`): every e_y
+    figure of the :class:`~pathfmu.metrics.Metrics` is geometric, ``max_ey_ctrl`` and
+    ``max_ey_diff`` compare with the controller's e_y; trace as :attr:`RunRecord.ey_trace`.
+    When the geometry cannot be made (no checkout to build ``path_samples`` in, cargo missing,
+    …) the metrics are of the controller's e_y, trace None, and note says why."""
+    try:
+        g = run_geometry(controller_parameters, fmu_dir)
+    except ToolError as exc:
+        note = f"e_y from the controller: no path geometry ({' '.join(str(exc).split())})"
+        return compute_metrics(data, corridor=corridor), None, note
+    ey, s = project_points(g, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
+    return compute_metrics(data, corridor=corridor, ey=ey), {"s": s, "e_y": ey}, ""
 
 
 def _fmu_errors(*slaves: pf.Slave) -> list[str]:

@@ -114,6 +114,17 @@ def test_every_run_recorded_once(swept) -> None:
     assert any("8 runs" in line for line in log)
 
 
+def test_lateral_error_is_geometric_with_the_controllers_beside(swept) -> None:
+    _, out, _, _ = swept
+    rows = read_results(out).to_pylist()
+    assert {r["ey_source"] for r in rows} == {"geometry"}
+    for r in rows:
+        # two measurements of one error (tests/python/test_geometry.py bounds them on the DLC)
+        assert 0 < r["max_ey_diff"] <= 1e-4
+        assert abs(r["max_ey"] - r["max_ey_ctrl"]) <= r["max_ey_diff"]
+        assert r["max_ey"] > 1e-3  # the runs leave the path: not a comparison of zeros
+
+
 def test_same_draws_and_derived_values(swept) -> None:
     plan, out, _, _ = swept
     rows = read_results(out).to_pylist()
@@ -215,3 +226,53 @@ def test_report_of_the_sweep(swept, tmp_path: Path) -> None:
     worst = max((r for r in res.rows if r["controller"] == 3), key=lambda r: r["max_ey"])
     assert worst["replay"] in text
     assert "Extraction of both FMUs, once per worker process" in text
+    diff = max(r["max_ey_diff"] for r in res.rows)
+    assert (f"8 run(s) have every e_y figure (max|e_y|, corridor, settled) from the plant's X, Y against the "
+            f"path geometry; largest max|e_y,geometry − e_y,controller| {diff:.1e} m") in text
+    assert "own e_y output" not in text
+
+
+def test_report_names_runs_recorded_with_the_controllers_e_y(swept) -> None:
+    _, out, _, _ = swept
+    res = report.load(out)
+    for r in res.rows[:3]:  # as rows recorded before the column existed, or without a geometry
+        r["ey_source"] = None if r is res.rows[0] else "controller"
+    note = report.ey_source_note(res)
+    assert note.startswith("Lateral error: 5 run(s) have every e_y figure")
+    assert note.endswith("; 3 run(s) from PathController's own e_y output (no path geometry, or recorded "
+                         "before the geometric e_y; column ey_source).")
+
+
+def test_a_run_without_its_path_geometry_uses_the_controllers_e_y(plant_fmu: Path, controller_fmu: Path,
+                                                                 tmp_path: Path) -> None:
+    from pathfmu.sweep.worker import FmuCache, execute_run
+
+    plan = _plan(REUSE, plant_fmu, controller_fmu)
+    cache = FmuCache.from_paths(plant_fmu, controller_fmu, tmp_path / "cache")
+    try:
+        row = execute_run(cache, plan.runs[0].payload(), geometries={})
+    finally:
+        cache.close()
+    assert row["status"] == "ok" and row["ey_source"] == "controller"
+    assert row["max_ey"] == row["max_ey_ctrl"] > 0 and row["max_ey_diff"] is None
+
+
+def test_plan_geometries_one_per_path_and_the_reason_for_a_missing_one(
+        monkeypatch: pytest.MonkeyPatch, plant_fmu: Path, controller_fmu: Path) -> None:
+    from pathfmu.errors import ToolError
+    from pathfmu.sweep import engine
+
+    plan = _plan(SPEC, plant_fmu, controller_fmu)
+    geometries = engine.plan_geometries(plan, list(range(len(plan.runs))), controller_fmu, echo=print)
+    assert list(geometries) == [("dlc", "", 0)]  # 8 runs, one path
+    calls, log = [], []
+
+    def refuse(*key, **_kwargs):
+        calls.append(key)
+        raise ToolError("cargo is not on PATH")
+
+    monkeypatch.setattr(engine, "path_geometry", refuse)
+    assert engine.plan_geometries(plan, list(range(len(plan.runs))), controller_fmu, echo=log.append) == {}
+    assert calls == [("dlc", "", 0)]  # asked once, not once per run
+    assert log == ["  no path geometry for path 'dlc' (road_id '', lane_id 0): cargo is not on PATH; "
+                   "its runs' e_y figures are the controller's (ey_source = controller)"]

@@ -1,7 +1,11 @@
 """Run one closed-loop scenario: PathController.fmu <-> VehiclePlant.fmu (FMI 2.0 co-simulation
 through fmpy's FMU2Slave). Writes <out>/<scenario>_ctrl<N>.csv (time + every Real output of both
 FMUs) and a .json summary with the metrics and the parameter values the FMUs used, and prints the
-metrics."""
+metrics. Every e_y figure (max/RMS e_y, corridor, settled, max_ey_tail) is measured from the
+plant's X, Y against the path the controller followed (pathfmu.geometry), as `pathfmu
+leaderboard` does; the summary also has max_ey_ctrl (from the controller's own e_y output),
+max_ey_diff (largest difference of the two) and ey_source (geometry, or controller when the path
+geometry cannot be made: ey_note says why)."""
 
 from __future__ import annotations
 
@@ -66,7 +70,7 @@ def execute(args: argparse.Namespace) -> int:
     scenario = scenario.with_overrides(controller=args.controller, step=args.step, duration=args.duration,
                                        coupling=args.coupling, corridor=args.corridor)
     bar = progress_bar(f"{scenario.name} ctrl{scenario.controller}", args.progress)
-    record = run_scenario(scenario, fmu_dir=args.fmu_dir, progress=bar, echo_fmu_errors=False)
+    record = run_scenario(scenario, fmu_dir=args.fmu_dir, progress=bar, echo_fmu_errors=False, geometric_ey=True)
     csv_path, json_path = write_outputs(record, args.out)
     m = record.metrics
     if record.result.error:
@@ -77,6 +81,11 @@ def execute(args: argparse.Namespace) -> int:
     print(f"  RMS  e_v {m.rms_ev:.4f} m/s   e_y {m.rms_ey:.4f} m   e_psi {m.rms_epsi:.5f} rad")
     print(f"  max |e_y| {m.max_ey:.3f} m  |beta| {math.degrees(m.max_beta):.2f} deg  util {m.max_util:.3f}  "
           f"|delta| {math.degrees(m.max_delta):.2f} deg")
+    if m.ey_source == "geometry":
+        print(f"  e_y from X, Y and the path; the controller's own: max |e_y| {m.max_ey_ctrl:.3f} m, "
+              f"largest difference {m.max_ey_diff:.1e} m")
+    else:
+        print(f"  {record.ey_note}")
     print(f"  corridor +-{m.corridor:g} m: {'PASS' if m.corridor_pass else 'FAIL'}")
     print(f"  wrote {csv_path}\n        {json_path}")
     return EXIT_OK if (m.corridor_pass and not record.result.error) else EXIT_CHECK_FAILED

@@ -10,8 +10,10 @@
    existing scheduler): a task whose worker dies while running it is rescheduled up to
    ``retries`` times, then dask gives up with ``KilledWorker`` and the run is recorded as
    ``lost`` with that reason;
-3. registers the :class:`~pathfmu.sweep.worker.FmuCachePlugin` (every worker extracts each FMU
-   once) and submits one task per run (key ``pathfmu-run-<run id>``);
+3. makes the centre line of every path the runs to do follow (:func:`plan_geometries`; a path
+   whose geometry cannot be made is reported, and its runs' e_y figures are the controller's),
+   registers the :class:`~pathfmu.sweep.worker.FmuCachePlugin` (every worker extracts each FMU
+   once and holds the geometries) and submits one task per run (key ``pathfmu-run-<run id>``);
 4. as results come in, writes each batch as one Parquet part with the plan's labels, the
    attempts (how many times a worker started the run: the ``pathfmu-sweep-start`` events) and
    the row the worker measured; at the end compacts the parts into ``results.parquet``.
@@ -31,7 +33,9 @@ from pathlib import Path
 from typing import Any, Callable
 
 from pathfmu import __version__
+from pathfmu import fmu as pf
 from pathfmu.errors import ToolError, UsageError
+from pathfmu.geometry import PathGeometry, path_geometry, scenario_path_key
 from pathfmu.progress import progress_bar
 from pathfmu.sweep.plan import Plan
 from pathfmu.sweep.store import ResultStore, planned_row, result_schema
@@ -94,6 +98,27 @@ def _check_builds(table: Any, hashes: dict[str, str], allow: bool, directory: Pa
             raise UsageError(f"{directory} holds runs made with another build of the {role} FMU "
                              f"(sha256 {sorted(other)[0]}…, now {hashes[role][:16]}…): use another --out, "
                              "or --allow-fmu-change to add runs of this build to them")
+
+
+def plan_geometries(plan: Plan, indices: list[int], controller_fmu: Path,
+                    echo: Callable[[str], None] = print) -> dict[tuple[str, str, int], PathGeometry]:
+    """Path key → centre line (:func:`pathfmu.geometry.path_geometry`) of every path the runs
+    ``indices`` of ``plan`` follow; a path whose geometry cannot be made is left out, with one
+    line through ``echo`` saying why."""
+    info = pf.load_info(Path(controller_fmu))
+    out: dict[tuple[str, str, int], PathGeometry] = {}
+    refused: set[tuple[str, str, int]] = set()
+    for i in indices:
+        key = scenario_path_key(plan.runs[i].scenario, info)
+        if key in out or key in refused:
+            continue
+        try:
+            out[key] = path_geometry(*key, controller_fmu=Path(controller_fmu))
+        except ToolError as exc:
+            refused.add(key)
+            echo(f"  no path geometry for path {key[0]!r} (road_id {key[1]!r}, lane_id {key[2]}): "
+                 f"{' '.join(str(exc).split())}; its runs' e_y figures are the controller's (ey_source = controller)")
+    return out
 
 
 def _connect(scheduler: str | None, workers: int | None, retries: int, timeout: float) -> tuple[Any, Any]:
@@ -170,8 +195,9 @@ def run_sweep(
         if outcome.skipped:
             echo(f"  {outcome.skipped} already recorded in {directory}: skipped")
         if todo:
+            geometries = plan_geometries(plan, todo, Path(controller_fmu), echo)
             _execute(plan, todo, store, schema, plant_bytes, ctrl_bytes, outcome, workers, scheduler, retries,
-                     progress, echo, connect_timeout, client)
+                     progress, echo, connect_timeout, client, geometries)
         final = store.compact()
     planned_ids = {r.run_id for r in plan.runs}
     if final is not None:
@@ -182,7 +208,8 @@ def run_sweep(
 
 def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant_bytes: bytes, ctrl_bytes: bytes,
              outcome: SweepOutcome, workers: int | None, scheduler: str | None, retries: int, progress: str,
-             echo: Callable[[str], None], connect_timeout: float, given_client: Any) -> None:
+             echo: Callable[[str], None], connect_timeout: float, given_client: Any,
+             geometries: dict[tuple[str, str, int], PathGeometry]) -> None:
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
@@ -191,7 +218,7 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
     else:
         client, cluster = _connect(scheduler, workers, retries, connect_timeout)
     previous_failures = None
-    plugin = FmuCachePlugin(plant_bytes, ctrl_bytes)
+    plugin = FmuCachePlugin(plant_bytes, ctrl_bytes, geometries)
     starts: Counter = Counter()
 
     def on_start(event: Any) -> None:
@@ -256,4 +283,4 @@ def _execute(plan: Plan, todo: list[int], store: ResultStore, schema: Any, plant
             cluster.close()
 
 
-__all__ = ["SweepOutcome", "run_sweep", "STATUSES"]
+__all__ = ["SweepOutcome", "plan_geometries", "run_sweep", "STATUSES"]

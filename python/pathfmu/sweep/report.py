@@ -11,6 +11,10 @@ Groups are (scenario, variant, controller). Definitions (``docs/sweeps.md``):
   (``--failure incomplete``), or not completed or max|e_y| above X m (``--failure X``);
 - worst runs: the runs that did not complete first, then by max|e_y|, each with the
   ``pathfmu run`` command that replays it alone.
+
+Every e_y figure is the one recorded: from the plant's X, Y against the path geometry
+(``ey_source`` = ``geometry``, :mod:`pathfmu.sweep.worker`) or the controller's e_y;
+:func:`ey_source_note` says which, for how many runs, and the largest ``max_ey_diff``.
 """
 
 from __future__ import annotations
@@ -276,6 +280,24 @@ def map_tables(res: Results, a: str, b: str, bins: int, failed: Any) -> str:
     return "\n".join(out)
 
 
+def ey_source_note(res: Results) -> str:
+    """One sentence: where the runs' e_y figures come from (``ey_source``; runs recorded before
+    the column existed count as the controller's) and the largest geometric − controller gap."""
+    made = [r for r in res.rows if r.get("max_ey") is not None]
+    geo = [r for r in made if r.get("ey_source") == "geometry"]
+    ctrl = len(made) - len(geo)
+    parts = []
+    if geo:
+        diffs = [r["max_ey_diff"] for r in geo if r.get("max_ey_diff") is not None]
+        worst = f"; largest max|e_y,geometry − e_y,controller| {max(diffs):.1e} m" if diffs else ""
+        parts.append(f"{len(geo)} run(s) have every e_y figure (max|e_y|, corridor, settled) from the plant's "
+                     f"X, Y against the path geometry{worst}")
+    if ctrl:
+        parts.append(f"{ctrl} run(s) from PathController's own e_y output (no path geometry, or recorded "
+                     "before the geometric e_y; column ey_source)")
+    return ("Lateral error: " + "; ".join(parts) + ".") if parts else ""
+
+
 def slug(text: str) -> str:
     """A file-name-safe form of ``text``."""
     return re.sub(r"[^A-Za-z0-9]+", "_", text).strip("_") or "x"
@@ -303,6 +325,9 @@ def write_report(res: Results, out_dir: Path, maps: Sequence[tuple[str, str]] = 
              "Definitions: docs/sweeps.md (completed = status ok; settled = completed and, over the last 2 s, "
              "max|e_y| ≤ 0.05 m with fewer than 3 steering reversals of ≥ 0.1°; percentages are of all runs "
              "of the row; median/p95/worst over the completed runs).", ""]
+    note = ey_source_note(res)
+    if note:
+        lines += [note, ""]
     if len(builds) > 1:
         lines += [f"**Note: these runs were made with {len(builds)} different FMU builds** "
                   "(columns plant_sha256, controller_sha256).", ""]

@@ -60,7 +60,7 @@ WORKER_COLUMNS: tuple[tuple[str, pa.DataType], ...] = (
 )
 """Where and when it ran (``*_at``: Unix time [s]) and on which FMU builds (SHA-256 prefixes)."""
 
-_ARROW = {"int": pa.int64(), "float": pa.float64(), "bool": pa.bool_()}
+_ARROW = {"int": pa.int64(), "float": pa.float64(), "bool": pa.bool_(), "str": pa.string()}
 _PARAM_ARROW = {"int64": pa.int64(), "float64": pa.float64(), "bool": pa.bool_(), "string": pa.string()}
 
 

@@ -23,6 +23,13 @@ initialization of both FMUs except the controller's ``fmi2ExitInitializationMode
 ``t_stepping`` (first to last step), ``t_close`` (terminate and free), ``t_total``; ``cpu_total``
 is the task thread's CPU time. ``worker_extract_s`` is the one-time extraction of the worker;
 ``worker_run_index`` counts the runs its cache has served (1 for the first run after extraction).
+
+Lateral error: the client makes the centre line of every path in the plan once
+(:func:`pathfmu.geometry.path_geometry`) and sends the geometries with the plugin; a run whose
+path (``path``, ``road_id``, ``lane_id`` as read back from the controller) has one gets every
+e_y figure from the plant's X, Y against it (``ey_source`` = ``geometry``, ``max_ey_ctrl`` and
+``max_ey_diff`` beside), as ``pathfmu run`` and ``pathfmu leaderboard`` do; one without, from
+the controller's e_y (``ey_source`` = ``controller``).
 """
 
 from __future__ import annotations
@@ -38,12 +45,14 @@ import traceback
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
+import numpy as np
 from fmpy import extract
 from fmpy.fmi1 import FMICallException
 
 from pathfmu import cosim
 from pathfmu import fmu as pf
 from pathfmu.fmu_log import LogCapture
+from pathfmu.geometry import PathGeometry, path_key, project_points
 from pathfmu.metrics import compute_metrics
 from pathfmu.run import PATH_END_OUTPUT, _fmu_errors, real_outputs
 from pathfmu.scenario import Scenario, ScenarioError, scenario_from_dict
@@ -115,14 +124,30 @@ except ImportError:  # pragma: no cover - distributed is pinned in requirements.
     WorkerPlugin = object  # type: ignore[assignment,misc]
 
 
+def geometries_sha256(geometries: Mapping[tuple[str, str, int], PathGeometry]) -> str:
+    """Hex SHA-256 of path keys and centre lines (what the workers compute e_y against)."""
+    h = hashlib.sha256()
+    for key in sorted(geometries):
+        g = geometries[key]
+        h.update(repr(key).encode())
+        for a in (g.s, g.x, g.y, g.psi, g.kappa):
+            h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+    return h.hexdigest()
+
+
 class FmuCachePlugin(WorkerPlugin):  # type: ignore[misc,valid-type]
     """The dask worker plugin that gives every worker its :class:`FmuCache` (see the module
-    docstring); ``name`` includes the FMUs' hashes, so sweeps of different builds on one cluster
-    do not share a cache."""
+    docstring) and the path geometries of the sweep (every worker, also one that joins later,
+    gets them once with the plugin); ``name`` includes the FMUs' hashes and that of the
+    geometries, so sweeps of different builds or paths on one cluster do not share a cache."""
 
-    def __init__(self, plant: bytes, controller: bytes) -> None:
+    def __init__(self, plant: bytes, controller: bytes,
+                 geometries: Mapping[tuple[str, str, int], PathGeometry] | None = None) -> None:
         self.fmus = {"plant": plant, "controller": controller}
+        self.geometries = dict(geometries or {})
         self.name = f"pathfmu-fmus-{sha256_bytes(plant)[:8]}-{sha256_bytes(controller)[:8]}"
+        if self.geometries:
+            self.name += f"-{geometries_sha256(self.geometries)[:8]}"
         self.cache: FmuCache | None = None
 
     def setup(self, worker: Any) -> None:
@@ -137,7 +162,8 @@ class FmuCachePlugin(WorkerPlugin):  # type: ignore[misc,valid-type]
 
 
 def run_task(plugin_name: str, payload: Mapping[str, Any]) -> dict[str, Any]:
-    """The dask task of one run: :func:`execute_run` with this worker's :class:`FmuCache`."""
+    """The dask task of one run: :func:`execute_run` with this worker's :class:`FmuCache` and
+    the plugin's path geometries."""
     from distributed import get_worker
 
     worker = get_worker()
@@ -145,7 +171,7 @@ def run_task(plugin_name: str, payload: Mapping[str, Any]) -> dict[str, Any]:
     if plugin is None or getattr(plugin, "cache", None) is None:
         raise RuntimeError(f"worker {worker.address} has no FMU cache {plugin_name!r} (plugin not set up)")
     worker.log_event(START_TOPIC, {"run_id": payload["run_id"], "worker": worker.address, "pid": os.getpid()})
-    return execute_run(plugin.cache, payload, worker=worker.address)
+    return execute_run(plugin.cache, payload, worker=worker.address, geometries=getattr(plugin, "geometries", None))
 
 
 class _Clock:
@@ -168,8 +194,11 @@ def _timed(fn: Callable[[], None], clock: _Clock, name: str) -> Callable[[], Non
     return wrapper
 
 
-def execute_run(cache: FmuCache, payload: Mapping[str, Any], worker: str = "local") -> dict[str, Any]:
-    """Run one sweep run on the cached FMUs; returns its measured row (never raises)."""
+def execute_run(cache: FmuCache, payload: Mapping[str, Any], worker: str = "local",
+                geometries: Mapping[tuple[str, str, int], PathGeometry] | None = None) -> dict[str, Any]:
+    """Run one sweep run on the cached FMUs; returns its measured row (never raises).
+    ``geometries``: path key (:func:`pathfmu.geometry.path_key`) → centre line, for the
+    geometric e_y (module docstring)."""
     started = time.time()
     cpu0 = time.thread_time()
     row: dict[str, Any] = {"run_id": payload["run_id"], "worker": worker, "host": socket.gethostname(),
@@ -184,7 +213,7 @@ def execute_run(cache: FmuCache, payload: Mapping[str, Any], worker: str = "loca
         data = {k: dict(v) for k, v in payload["scenario"].items()}
         source = data["scenario"].pop("source", None)
         scenario = scenario_from_dict(data, source=source)
-        row.update(_simulate(cache, scenario, clock))
+        row.update(_simulate(cache, scenario, clock, geometries or {}))
     except ScenarioError as exc:
         row.update(status="invalid", error=" ".join(str(exc).split()))
     except Exception as exc:  # noqa: BLE001 - a bug must become a recorded row, not a lost sweep
@@ -198,7 +227,8 @@ def execute_run(cache: FmuCache, payload: Mapping[str, Any], worker: str = "loca
     return row
 
 
-def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, Any]:
+def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock,
+              geometries: Mapping[tuple[str, str, int], PathGeometry]) -> dict[str, Any]:
     plant_info, ctrl_info = cache.infos["plant"], cache.infos["controller"]
     out: dict[str, Any] = {}
     stop_output = PATH_END_OUTPUT if scenario.stop_at_path_end else None
@@ -239,6 +269,7 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, A
         synth = controller.get(names)
         for column, param in SYNTHESIS_OUTPUTS.items():
             out[column] = float(synth[param]) if param in synth else None
+        key = path_key(controller.get([n for n in ("path", "road_id", "lane_id") if n in ctrl_info.variables]))
         errors = _fmu_errors(plant, controller)
     finally:
         t_close = time.perf_counter()
@@ -249,7 +280,13 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock) -> dict[str, A
     out["completed_steps"] = result.completed_steps
     out["stopped_at_path_end"] = result.stopped
     if result.completed_steps > 0:
-        out.update(compute_metrics(result.data, corridor=scenario.corridor).to_dict())
+        geometry = geometries.get(key)
+        if geometry is None:
+            metrics = compute_metrics(result.data, corridor=scenario.corridor)
+        else:
+            ey = project_points(geometry, result.data["X"], result.data["Y"])[0]
+            metrics = compute_metrics(result.data, corridor=scenario.corridor, ey=ey)
+        out.update(metrics.to_dict())
     if result.error or result.completed_steps == 0:
         out["status"] = "stopped"
         out["error"] = " ".join((result.error or "no step completed").split())

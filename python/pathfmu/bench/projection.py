@@ -3,8 +3,11 @@ measured on: runs the dlc and mixed_road scenarios once (controller 1) through b
 times the vectorised project_points and the one-point-after-the-other project_points_sequential
 on each run's X, Y, alternating them, and prints min / median wall and min CPU time of N rounds
 beside the run's own wall time. Checks that both give the same e_y and s (max difference printed).
+Also the one-time cost of making a path's geometry in a fresh process (cargo's up-to-date check
+of control's path_samples example, then path_samples itself), measured once per path.
 
-Usage: .venv/bin/python scripts/bench_projection.py [ROUNDS]   (default 5)
+Usage: .venv/bin/python -m pathfmu.bench.projection [ROUNDS]   (default 5). Not a row of
+``pathfmu bench`` (yet): a stand-alone measurement.
 """
 
 from __future__ import annotations
@@ -24,7 +27,12 @@ def main(rounds: int) -> None:
     cases = {}
     for name in ("dlc", "mixed_road"):
         rec = run_scenario(resolve_scenario(name), echo_fmu_errors=False)
+        geo._samples_binary.cache_clear()
+        geo._geometry_cached.cache_clear()
+        t0 = time.perf_counter()
         g = geo.run_geometry(rec.controller_parameters)
+        print(f"{name}: path geometry made in {time.perf_counter() - t0:.2f} s (cargo check + path_samples, once)",
+              flush=True)
         x, y = np.asarray(rec.result.data["X"], float), np.asarray(rec.result.data["Y"], float)
         cases[name] = (g, x, y, rec.wall_time)
     fns = (geo.project_points_sequential, geo.project_points)
