@@ -3,7 +3,7 @@
 //! aware_synthesis [native|clarabel]`. Environment: `TAU`, `DELAY` (told actuator), `VMIN`, `GF`
 //! (γ factor), `TOL_PSI`, `TINT`, `VEHICLE_ONLY`, `ACT_BOX`, and `REQ_BOX=τ_lo,τ_hi,d_lo,d_hi`
 //! (the worst sampled-loop radius with the true actuator at each point of a 3×3 grid of that box).
-use control::aware::certificate::verify;
+use control::aware::certificate::{mismatched_radius, verify};
 use control::aware::design_model::{AwareModel, SpeedTriangle};
 use control::aware::synthesis::{AwareOptions, synthesize};
 use control::model::actuator::SteeringActuator;
@@ -104,56 +104,22 @@ fn main() {
 
 /// `REQ_BOX=tau_lo,tau_hi,d_lo,d_hi`: worst spectral radius of the sampled loop with the actuator
 /// mismatched at every (τ, d) of a 3×3 grid of that box (over the verification's speeds, masses,
-/// inertias and the stiffness scaled together).
+/// inertias and the stiffness scaled together, [`mismatched_radius`]).
 fn required_box_report(
     model: &AwareModel,
     told: &SteeringActuator,
     sol: &control::aware::synthesis::AwareSolution,
 ) {
-    use control::aware::sampled::{FrozenPlant, closed_loop, spectral_radius};
     let Ok(s) = std::env::var("REQ_BOX") else {
         return;
     };
     let v: Vec<f64> = s.split(',').map(|x| x.parse().unwrap()).collect();
     let three = |a: f64, b: f64| [a, 0.5 * (a + b), b];
     for tau in three(v[0], v[1]) {
-        for d in three(v[2], v[3]) {
-            let mut worst = 0.0f64;
-            let mut at = String::new();
-            for i in 0..5 {
-                let vx = model.speeds.vx_min
-                    + (model.speeds.vx_max - model.speeds.vx_min) * i as f64 / 4.0;
-                let k = sol.gains.gain(vx);
-                for (cf, cr) in three(model.cf[0], model.cf[1])
-                    .into_iter()
-                    .zip(three(model.cr[0], model.cr[1]))
-                {
-                    for a in three(model.inv_m[0], model.inv_m[1]) {
-                        for b in three(model.inv_iz[0], model.inv_iz[1]) {
-                            let p = FrozenPlant {
-                                vx,
-                                m: 1.0 / a,
-                                iz: 1.0 / b,
-                                cf,
-                                cr,
-                                lf: model.lf,
-                                lr: model.lr,
-                                actuator: SteeringActuator { tau, delay: d },
-                            };
-                            let r = spectral_radius(&closed_loop(&p, &k, told, 0.01));
-                            if r > worst {
-                                worst = r;
-                                at = format!(
-                                    "v {vx:.1} cf {cf:.0} m {:.0} iz {:.0}",
-                                    1.0 / a,
-                                    1.0 / b
-                                );
-                            }
-                        }
-                    }
-                }
-            }
-            println!("tau {tau:.3} d {d:.3}: worst radius {worst:.5} at {at}");
+        for delay in three(v[2], v[3]) {
+            let (worst, at) =
+                mismatched_radius(model, told, 0.01, sol, &[SteeringActuator { tau, delay }]);
+            println!("tau {tau:.3} d {delay:.3}: worst radius {worst:.5} at {at}");
         }
     }
 }

@@ -378,10 +378,6 @@ pub fn actuator_coverage(
     h: f64,
     sol: &AwareSolution,
 ) -> (Option<ActuatorBox>, f64) {
-    let stiffness = three(model.cf)
-        .into_iter()
-        .zip(three(model.cr))
-        .collect::<Vec<_>>();
     let mut best = None;
     let mut best_radius = 0.0;
     for (r, dd) in COVERAGE_STEPS {
@@ -389,18 +385,11 @@ pub fn actuator_coverage(
             tau: [told.tau / r, told.tau * r],
             delay: [(told.delay - dd).max(0.0), told.delay + dd],
         };
-        let actuators = three(abox.tau)
+        let actuators: Vec<_> = three(abox.tau)
             .iter()
             .flat_map(|&tau| three(abox.delay).map(|delay| SteeringActuator { tau, delay }))
             .collect();
-        let g = Grid {
-            speeds: grid_speeds(model),
-            stiffness: stiffness.clone(),
-            inv_m: three(model.inv_m),
-            inv_iz: three(model.inv_iz),
-            actuators,
-        };
-        let (worst, _, _) = worst_radius(model, told, h, sol, &g);
+        let (worst, _) = mismatched_radius(model, told, h, sol, &actuators);
         if worst < 1.0 {
             best = Some(abox);
             best_radius = worst;
@@ -409,4 +398,25 @@ pub fn actuator_coverage(
         }
     }
     (best, best_radius)
+}
+
+/// The largest spectral radius of the sampled loop, and where, with the true actuator each of
+/// `actuators` while the controller's copy keeps `told`, over the grid of item 3 (five speeds,
+/// C_f and C_r scaled together, m and I_z at the ends and the middle of their ranges).
+pub fn mismatched_radius(
+    model: &AwareModel,
+    told: &SteeringActuator,
+    h: f64,
+    sol: &AwareSolution,
+    actuators: &[SteeringActuator],
+) -> (f64, String) {
+    let g = Grid {
+        speeds: grid_speeds(model),
+        stiffness: three(model.cf).into_iter().zip(three(model.cr)).collect(),
+        inv_m: three(model.inv_m),
+        inv_iz: three(model.inv_iz),
+        actuators: actuators.to_vec(),
+    };
+    let (worst, at, _) = worst_radius(model, told, h, sol, &g);
+    (worst, at)
 }
