@@ -10,10 +10,14 @@
 //! Same coupling and scenario set-up as `tests/closed_loop.rs`: 10 ms sample, controller first,
 //! plant mass 1410 kg, other plant parameters at their defaults.
 
+use control::ControllerParams;
 use control::design;
 use control::path::Path;
-use control::{ControllerParams, Measurement};
-use vehicle::{Plant, PlantInputs, PlantParams};
+use vehicle::{Plant, PlantParams};
+
+#[path = "../tests/support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -71,14 +75,7 @@ fn main() {
     let (mut sy, mut sp, mut sx, mut n) = (0.0, 0.0, 0.0, 0.0);
     for k in 0..(t_max / dt) as usize {
         let o = plant.outputs();
-        let meas = Measurement {
-            x: o.x,
-            y: o.y,
-            psi: o.psi,
-            vx: o.vx,
-            vy: o.vy,
-            r: o.r,
-        };
+        let meas = measurement(&o);
         let c = ctrl.step(&meas, dt).unwrap();
         sy += c.e_y * c.e_y;
         sp += c.e_psi * c.e_psi;
@@ -114,17 +111,7 @@ fn main() {
         if c.path_end_reached {
             break;
         }
-        plant
-            .step(
-                &PlantInputs {
-                    delta_cmd: c.delta_cmd,
-                    fx_cmd: c.fx_cmd,
-                    mu,
-                    grade: 0.0,
-                },
-                dt,
-            )
-            .unwrap();
+        step_plant(&mut plant, &c, mu, dt).unwrap();
     }
     eprintln!(
         "{scenario} controller {controller}: RMS e_x {:.4} m/s, e_y {:.4} m, e_psi {:.5} rad",

@@ -15,10 +15,14 @@
 //! `key=value` override design parameters (`controller=3`, `aware_gamma_factor=2`, …; see
 //! `apply`); the base is the actuator-aware design (`lateral_design=2`, `lqr_actuator=true`).
 
+use control::ControllerParams;
 use control::design;
 use control::path::{Path, dlc, ramp};
-use control::{ControllerParams, Measurement};
-use vehicle::{Plant, PlantInputs, PlantParams};
+use vehicle::{Plant, PlantParams};
+
+#[path = "../tests/support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -56,14 +60,7 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     let mut hist: Vec<(f64, f64, f64)> = Vec::new();
     for k in 0..steps {
         let o = plant.outputs();
-        let meas = Measurement {
-            x: o.x,
-            y: o.y,
-            psi: o.psi,
-            vx: o.vx,
-            vy: o.vy,
-            r: o.r,
-        };
+        let meas = measurement(&o);
         let cmd = ctrl.step(&meas, DT).map_err(|e| e.to_string())?;
         sum_ey += cmd.e_y * cmd.e_y;
         sum_epsi += cmd.e_psi * cmd.e_psi;
@@ -99,17 +96,7 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
         if cmd.e_y.abs() > 8.0 {
             break;
         }
-        plant
-            .step(
-                &PlantInputs {
-                    delta_cmd: cmd.delta_cmd,
-                    fx_cmd: cmd.fx_cmd,
-                    mu: case.mu,
-                    grade: 0.0,
-                },
-                DT,
-            )
-            .map_err(|e| e.to_string())?;
+        step_plant(&mut plant, &cmd, case.mu, DT).map_err(|e| e.to_string())?;
     }
     m.rms_ey = (sum_ey / n as f64).sqrt();
     m.rms_epsi = (sum_epsi / n as f64).sqrt();

@@ -17,7 +17,11 @@ use control::aware::synthesis::AwareGains;
 use control::design::{self, AwareReport};
 use control::path::{Path, PathBuilder, dlc, ramp};
 use control::{ControllerParams, Measurement, PathController};
-use vehicle::{Plant, PlantInputs, PlantParams};
+use vehicle::{Plant, PlantParams};
+
+#[path = "support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -78,15 +82,7 @@ fn plant(v0: f64) -> Plant {
 }
 
 fn measure(plant: &Plant) -> Measurement {
-    let o = plant.outputs();
-    Measurement {
-        x: o.x,
-        y: o.y,
-        psi: o.psi,
-        vx: o.vx,
-        vy: o.vy,
-        r: o.r,
-    }
+    measurement(&plant.outputs())
 }
 
 fn run(mut ctrl: PathController, mut plant: Plant, mu: f64, t_max: f64) -> Metrics {
@@ -105,13 +101,7 @@ fn run(mut ctrl: PathController, mut plant: Plant, mu: f64, t_max: f64) -> Metri
             m.reached_end = true;
             break;
         }
-        let u = PlantInputs {
-            delta_cmd: cmd.delta_cmd,
-            fx_cmd: cmd.fx_cmd,
-            mu,
-            grade: 0.0,
-        };
-        plant.step(&u, DT).unwrap();
+        step_plant(&mut plant, &cmd, mu, DT).unwrap();
     }
     m.rms_ey = (sum_ey / n as f64).sqrt();
     m.rms_epsi = (sum_epsi / n as f64).sqrt();
@@ -213,13 +203,7 @@ fn rebuild_and_state_restore_continue_bit_for_bit() {
             b = fresh;
         }
         for (pl, c) in [(&mut pa, &ca), (&mut pb, &cb)] {
-            let u = PlantInputs {
-                delta_cmd: c.delta_cmd,
-                fx_cmd: c.fx_cmd,
-                mu: 0.75,
-                grade: 0.0,
-            };
-            pl.step(&u, DT).unwrap();
+            step_plant(pl, c, 0.75, DT).unwrap();
         }
     }
     // A state of another length is refused, not half-read.
@@ -254,13 +238,7 @@ fn steering_swing_at_the_end(mut ctrl: PathController, mut plant: Plant) -> (f64
         if cmd.path_end_reached {
             break;
         }
-        let u = PlantInputs {
-            delta_cmd: cmd.delta_cmd,
-            fx_cmd: cmd.fx_cmd,
-            mu: 1.0,
-            grade: 0.0,
-        };
-        plant.step(&u, DT).unwrap();
+        step_plant(&mut plant, &cmd, 1.0, DT).unwrap();
     }
     let tail = &hist[hist.len().saturating_sub(200)..];
     let (lo, hi, ey) = tail

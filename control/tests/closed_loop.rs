@@ -17,8 +17,12 @@ use std::sync::OnceLock;
 use control::design::{self, DesignOptions};
 use control::lateral::scheduling::ScheduledGains;
 use control::path::{Path, dlc, ramp};
-use control::{ControllerKind, ControllerParams, Measurement, PathController};
-use vehicle::{Plant, PlantInputs, PlantParams};
+use control::{ControllerKind, ControllerParams, PathController};
+use vehicle::{Plant, PlantParams};
+
+#[path = "support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -130,14 +134,7 @@ fn run(controller: i32, sc: &Scenario) -> Metrics {
     let steps = (sc.t_max / DT).round() as usize;
     for k in 0..steps {
         let o = plant.outputs();
-        let meas = Measurement {
-            x: o.x,
-            y: o.y,
-            psi: o.psi,
-            vx: o.vx,
-            vy: o.vy,
-            r: o.r,
-        };
+        let meas = measurement(&o);
         let cmd = ctrl
             .step(&meas, DT)
             .unwrap_or_else(|e| panic!("{} ctrl {controller} t {}: {e}", sc.name, k as f64 * DT));
@@ -171,16 +168,7 @@ fn run(controller: i32, sc: &Scenario) -> Metrics {
             m.reached_end = true;
             break;
         }
-        plant
-            .step(
-                &PlantInputs {
-                    delta_cmd: cmd.delta_cmd,
-                    fx_cmd: cmd.fx_cmd,
-                    mu: sc.mu,
-                    grade: 0.0,
-                },
-                DT,
-            )
+        step_plant(&mut plant, &cmd, sc.mu, DT)
             .unwrap_or_else(|e| panic!("{} ctrl {controller}: plant step: {e}", sc.name));
     }
     let nf = n as f64;

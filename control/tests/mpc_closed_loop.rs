@@ -31,8 +31,12 @@
 use control::design;
 use control::lateral::LateralLaw;
 use control::path::{Path, PathBuilder, dlc, ramp};
-use control::{ControllerParams, Measurement, PathController};
-use vehicle::{Plant, PlantInputs, PlantParams, TyreParams};
+use control::{ControllerParams, PathController};
+use vehicle::{Plant, PlantParams, TyreParams};
+
+#[path = "support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -167,14 +171,7 @@ fn run(case: &Case, p: ControllerParams) -> Metrics {
     let steps = (case.t_max / DT).round() as usize;
     for k in 0..steps {
         let o = plant.outputs();
-        let meas = Measurement {
-            x: o.x,
-            y: o.y,
-            psi: o.psi,
-            vx: o.vx,
-            vy: o.vy,
-            r: o.r,
-        };
+        let meas = measurement(&o);
         let cmd = ctrl.step(&meas, DT).unwrap();
         assert!(cmd.delta_cmd.is_finite() && cmd.fx_cmd.is_finite());
         if let LateralLaw::Mpc(law) = ctrl.lateral() {
@@ -210,17 +207,7 @@ fn run(case: &Case, p: ControllerParams) -> Metrics {
             m.reached_end = true;
             break;
         }
-        plant
-            .step(
-                &PlantInputs {
-                    delta_cmd: cmd.delta_cmd,
-                    fx_cmd: cmd.fx_cmd,
-                    mu: case.mu,
-                    grade: 0.0,
-                },
-                DT,
-            )
-            .unwrap();
+        step_plant(&mut plant, &cmd, case.mu, DT).unwrap();
     }
     m.rms_ey = (sum / n as f64).sqrt();
     let t0 = m.t_end - 2.0;

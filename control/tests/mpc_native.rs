@@ -28,7 +28,11 @@ use control::lateral::mpc::{MpcConfig, MpcError, MpcLaw, QpFailure, QpForm, QpSo
 use control::path::dlc;
 use control::{ControllerParams, DesignError, Measurement, PathController, design};
 use nalgebra::{DMatrix, DVector};
-use vehicle::{Plant, PlantInputs, PlantParams};
+use vehicle::{Plant, PlantParams};
+
+#[path = "support/plant_loop.rs"]
+mod plant_loop;
+use plant_loop::{measurement, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -156,14 +160,7 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
     let mut a = Agreement::default();
     for _ in 0..1200 {
         let o = plant.outputs();
-        let meas = Measurement {
-            x: o.x,
-            y: o.y,
-            psi: o.psi,
-            vx: o.vx,
-            vy: o.vy,
-            r: o.r,
-        };
+        let meas = measurement(&o);
         let cmd = ctrl.step(&meas, DT).unwrap();
         let l = law(&ctrl);
         assert!(l.stats().last_failure.is_none(), "clarabel failed");
@@ -212,17 +209,7 @@ fn compare(form: QpForm, rate: f64) -> Agreement {
         if cmd.path_end_reached {
             break;
         }
-        plant
-            .step(
-                &PlantInputs {
-                    delta_cmd: cmd.delta_cmd,
-                    fx_cmd: cmd.fx_cmd,
-                    mu: 0.75,
-                    grade: 0.0,
-                },
-                DT,
-            )
-            .unwrap();
+        step_plant(&mut plant, &cmd, 0.75, DT).unwrap();
     }
     if form == QpForm::Blocked {
         println!(
