@@ -60,11 +60,7 @@ fn main() {
             let v = &rep.verification;
             println!(
                 "  lmi_max_eig {:e}, q_min_eig {:e}, sampled_max_radius {:.15}, coverage {:?} radius {:.15}",
-                v.lmi_max_eig,
-                v.q_min_eig,
-                v.sampled_max_radius,
-                v.actuator_box,
-                v.coverage_radius
+                v.lmi_max_eig, v.q_min_eig, v.sampled_max_radius, v.actuator_box, v.coverage_radius
             );
         }
     }

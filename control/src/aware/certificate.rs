@@ -291,13 +291,16 @@ fn grid_speeds(model: &AwareModel) -> Vec<f64> {
         .collect()
 }
 
-/// Largest spectral radius over the grid and where.
+/// Largest spectral radius over the grid and where. With `stop_unstable` the walk ends at the
+/// first point with radius ≥ 1 (or not computable), whose radius is then returned: enough for a
+/// check that only asks whether the whole grid is stable.
 fn worst_radius(
     model: &AwareModel,
     told: &SteeringActuator,
     h: f64,
     sol: &AwareSolution,
     g: &Grid,
+    stop_unstable: bool,
 ) -> (f64, String, usize) {
     let mut worst = 0.0f64;
     let mut worst_pt = String::new();
@@ -320,6 +323,9 @@ fn worst_radius(
                         };
                         let r = spectral_radius(&closed_loop(&p, &k, told, h));
                         n += 1;
+                        if stop_unstable && !(r < 1.0) {
+                            return (r, String::new(), n);
+                        }
                         if r > worst {
                             worst = r;
                             worst_pt = format!(
@@ -356,7 +362,7 @@ fn sampled_told(
         inv_iz: three(model.inv_iz),
         actuators: vec![*told],
     };
-    let (worst, pt, n) = worst_radius(model, told, h, sol, &g);
+    let (worst, pt, n) = worst_radius(model, told, h, sol, &g, false);
     if worst.is_nan() || worst >= 1.0 {
         return Err(AwareError::Verification(format!(
             "sampled loop with the told actuator unstable at {pt}: spectral radius {worst:.6} (must be < 1)"
@@ -400,7 +406,8 @@ pub fn actuator_coverage(
             inv_iz: three(model.inv_iz),
             actuators,
         };
-        let (worst, _, _) = worst_radius(model, told, h, sol, &g);
+        // A box with one unstable point is rejected whatever the others give: stop there.
+        let (worst, _, _) = worst_radius(model, told, h, sol, &g, true);
         if worst < 1.0 {
             best = Some(abox);
             best_radius = worst;

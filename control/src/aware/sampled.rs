@@ -151,10 +151,11 @@ pub fn closed_loop(
     acl
 }
 
-/// Spectral radius of a square matrix (largest |λ|, from the real Schur form).
-/// +∞ when the eigenvalues cannot be computed ([`crate::eigen`]).
+/// Spectral radius of a square matrix (largest |λ|): from the eigenvalues alone
+/// ([`super::radius`]), or, when that iteration does not converge within its cap, from the real
+/// Schur form ([`crate::eigen`]); +∞ when the eigenvalues cannot be computed.
 pub fn spectral_radius(a: &DMatrix<f64>) -> f64 {
-    crate::eigen::spectral_radius(a)
+    super::radius::spectral_radius(a).unwrap_or_else(|| crate::eigen::spectral_radius(a))
 }
 
 #[cfg(test)]
