@@ -28,7 +28,7 @@ use nalgebra::DMatrix;
 use sdp::{Lmi, ProblemBuilder, Status};
 
 use super::design_model::{AwareModel, Corner, NX};
-use super::sampled::{FrozenPlant, closed_loop, spectral_radius};
+use super::sampled::{FrozenPlant, closed_loop_with, spectral_radius};
 use super::synthesis::{
     AwareError, AwareOptions, AwareSolution, brl_physical, max_eig, state_scale,
 };
@@ -305,6 +305,7 @@ fn worst_radius(
     let mut worst = 0.0f64;
     let mut worst_pt = String::new();
     let mut n = 0;
+    let copy = crate::model::actuator::ActuatorModel::new(told, h).discrete();
     for &v in &g.speeds {
         let k = sol.gains.gain(v);
         for &(cf, cr) in &g.stiffness {
@@ -321,7 +322,7 @@ fn worst_radius(
                             lr: model.lr,
                             actuator: *act,
                         };
-                        let r = spectral_radius(&closed_loop(&p, &k, told, h));
+                        let r = spectral_radius(&closed_loop_with(&p, &k, &copy, h));
                         n += 1;
                         if stop_unstable && !(r < 1.0) {
                             return (r, String::new(), n);

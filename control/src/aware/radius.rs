@@ -41,9 +41,11 @@ pub fn spectral_radius(a: &DMatrix<f64>) -> Option<f64> {
 }
 
 /// In-place reduction of the row-major n × n `h` to upper Hessenberg form by Householder
-/// similarity transformations (entries below the subdiagonal set to zero).
+/// similarity transformations (entries below the subdiagonal set to zero). Both applications
+/// run along rows (the storage order).
 fn hessenberg(n: usize, h: &mut [f64]) {
     let mut v = vec![0.0; n];
+    let mut s = vec![0.0; n];
     for k in 0..n.saturating_sub(2) {
         let norm = (k + 1..n).map(|i| h[i * n + k].powi(2)).sum::<f64>().sqrt();
         if norm == 0.0 {
@@ -51,17 +53,27 @@ fn hessenberg(n: usize, h: &mut [f64]) {
         }
         let x0 = h[(k + 1) * n + k];
         let alpha = if x0 > 0.0 { -norm } else { norm };
-        let v = &mut v[..n - k - 1];
+        let m = n - k - 1;
+        let v = &mut v[..m];
         v[0] = x0 - alpha;
         for i in k + 2..n {
             v[i - k - 1] = h[i * n + k];
         }
         let beta = 2.0 / v.iter().map(|x| x * x).sum::<f64>();
-        // Left: rows k+1.., columns k.. (column k becomes (α, 0, …, 0)).
-        for j in k + 1..n {
-            let s = beta * (k + 1..n).map(|i| v[i - k - 1] * h[i * n + j]).sum::<f64>();
-            for i in k + 1..n {
-                h[i * n + j] -= s * v[i - k - 1];
+        // Left, rows k+1.., columns k+1..: s = β vᵀ H, H −= v s (column k becomes (α, 0, …)).
+        let s = &mut s[..m];
+        s.fill(0.0);
+        for (t, &vt) in v.iter().enumerate() {
+            let row = &h[(k + 1 + t) * n + k + 1..(k + 2 + t) * n];
+            for (sj, hj) in s.iter_mut().zip(row) {
+                *sj += vt * hj;
+            }
+        }
+        for (t, &vt) in v.iter().enumerate() {
+            let row = &mut h[(k + 1 + t) * n + k + 1..(k + 2 + t) * n];
+            let f = beta * vt;
+            for (hj, sj) in row.iter_mut().zip(s.iter()) {
+                *hj -= f * sj;
             }
         }
         h[(k + 1) * n + k] = alpha;
@@ -71,9 +83,9 @@ fn hessenberg(n: usize, h: &mut [f64]) {
         // Right: all rows, columns k+1...
         for i in 0..n {
             let row = &mut h[i * n + k + 1..(i + 1) * n];
-            let s = beta * row.iter().zip(v.iter()).map(|(a, b)| a * b).sum::<f64>();
+            let d = beta * row.iter().zip(v.iter()).map(|(a, b)| a * b).sum::<f64>();
             for (x, vj) in row.iter_mut().zip(v.iter()) {
-                *x -= s * vj;
+                *x -= d * vj;
             }
         }
     }
@@ -93,43 +105,57 @@ fn block_radius(a: f64, b: f64, c: f64, d: f64) -> f64 {
     }
 }
 
-/// Applies the reflector I − β v vᵀ (v of length `len` ≤ 3) to rows r0.. of the columns
-/// `cols` from the left.
+/// Applies the reflector I − β v vᵀ (v of length 2 or 3) from the left to rows r0.. in the
+/// columns c_lo..=c_hi.
 fn reflect_rows(
     n: usize,
     h: &mut [f64],
     r0: usize,
     v: &[f64],
     beta: f64,
-    cols: std::ops::RangeInclusive<usize>,
+    c_lo: usize,
+    c_hi: usize,
 ) {
-    for j in cols {
-        let s: f64 = v
-            .iter()
-            .enumerate()
-            .map(|(t, vt)| vt * h[(r0 + t) * n + j])
-            .sum();
-        let s = beta * s;
-        for (t, vt) in v.iter().enumerate() {
-            h[(r0 + t) * n + j] -= s * vt;
+    let w = c_hi + 1 - c_lo;
+    let (top, rest) = h[r0 * n..].split_at_mut(n);
+    let (mid, rest) = rest.split_at_mut(n);
+    let a = &mut top[c_lo..c_lo + w];
+    let b = &mut mid[c_lo..c_lo + w];
+    if v.len() == 3 {
+        let c = &mut rest[c_lo..c_lo + w];
+        let (v0, v1, v2) = (beta * v[0], beta * v[1], beta * v[2]);
+        for ((x, y), z) in a.iter_mut().zip(b.iter_mut()).zip(c.iter_mut()) {
+            let s = v[0] * *x + v[1] * *y + v[2] * *z;
+            *x -= s * v0;
+            *y -= s * v1;
+            *z -= s * v2;
+        }
+    } else {
+        let (v0, v1) = (beta * v[0], beta * v[1]);
+        for (x, y) in a.iter_mut().zip(b.iter_mut()) {
+            let s = v[0] * *x + v[1] * *y;
+            *x -= s * v0;
+            *y -= s * v1;
         }
     }
 }
 
-/// Applies the reflector I − β v vᵀ to columns c0.. of the rows `rows` from the right.
+/// Applies the reflector I − β v vᵀ from the right to columns c0.. of the rows r_lo..=r_hi.
 fn reflect_cols(
     n: usize,
     h: &mut [f64],
     c0: usize,
     v: &[f64],
     beta: f64,
-    rows: std::ops::RangeInclusive<usize>,
+    r_lo: usize,
+    r_hi: usize,
 ) {
-    for i in rows {
+    let bv: [f64; 3] = std::array::from_fn(|t| if t < v.len() { beta * v[t] } else { 0.0 });
+    for i in r_lo..=r_hi {
         let row = &mut h[i * n + c0..i * n + c0 + v.len()];
-        let s = beta * row.iter().zip(v).map(|(a, b)| a * b).sum::<f64>();
-        for (x, vt) in row.iter_mut().zip(v) {
-            *x -= s * vt;
+        let s: f64 = row.iter().zip(v).map(|(a, b)| a * b).sum();
+        for (x, b) in row.iter_mut().zip(bv) {
+            *x -= s * b;
         }
     }
 }
@@ -230,13 +256,13 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
             let (beta, alpha) = house(&x, &mut v);
             if beta != 0.0 {
                 let c_first = if k > l { k - 1 } else { l };
-                reflect_rows(n, h, k, &v, beta, c_first..=m);
+                reflect_rows(n, h, k, &v, beta, c_first, m);
                 if k > l {
                     h[k * n + k - 1] = alpha;
                     h[(k + 1) * n + k - 1] = 0.0;
                     h[(k + 2) * n + k - 1] = 0.0;
                 }
-                reflect_cols(n, h, k, &v, beta, l..=(k + 3).min(m));
+                reflect_cols(n, h, k, &v, beta, l, (k + 3).min(m));
             }
             x[0] = at(h, k + 1, k);
             x[1] = at(h, k + 2, k);
@@ -246,10 +272,10 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
         }
         let (beta, alpha) = house(&x[..2], &mut v);
         if beta != 0.0 {
-            reflect_rows(n, h, m - 1, &v[..2], beta, m - 2..=m);
+            reflect_rows(n, h, m - 1, &v[..2], beta, m - 2, m);
             h[(m - 1) * n + m - 2] = alpha;
             h[m * n + m - 2] = 0.0;
-            reflect_cols(n, h, m - 1, &v[..2], beta, l..=m);
+            reflect_cols(n, h, m - 1, &v[..2], beta, l, m);
         }
     }
 }

@@ -11,7 +11,7 @@
 //! The reference trajectory and the feedforward enter additively and do not change stability, so
 //! the loop is analysed around zero. Its spectral radius must be < 1.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix2, Matrix5, Matrix6, Vector2, Vector5};
 
 use crate::model::actuator::{ActuatorModel, SteeringActuator};
 
@@ -39,17 +39,19 @@ pub struct FrozenPlant {
 /// Number of gain entries: [∫e_y, e_y, Δψ, v_y, r, p, δ].
 pub const NK: usize = 7;
 
-/// exp([[A h, B h], [0, 0]]) → (A_d, B_d) for a dense system.
-fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, t: f64) -> (DMatrix<f64>, DMatrix<f64>) {
-    let n = a.nrows();
-    let m = b.ncols();
-    let mut big = DMatrix::zeros(n + m, n + m);
-    big.view_mut((0, 0), (n, n)).copy_from(&(a * t));
-    big.view_mut((0, n), (n, m)).copy_from(&(b * t));
+/// The continuous plant [e_y, Δψ, v_y, r, δ] with its input (the delayed command into the lag).
+type Plant5 = (Matrix5<f64>, Vector5<f64>);
+
+/// exp([[A t, B t], [0, 0]]) → (A_d, B_d): the zero-order hold of the 5-state plant over t
+/// (fixed-size, no allocation).
+fn zoh(a: &Matrix5<f64>, b: &Vector5<f64>, t: f64) -> Plant5 {
+    let mut big = Matrix6::zeros();
+    big.fixed_view_mut::<5, 5>(0, 0).copy_from(&(a * t));
+    big.fixed_view_mut::<5, 1>(0, 5).copy_from(&(b * t));
     let e = big.exp();
     (
-        e.view((0, 0), (n, n)).into_owned(),
-        e.view((0, n), (n, m)).into_owned(),
+        e.fixed_view::<5, 5>(0, 0).into_owned(),
+        e.fixed_view::<5, 1>(0, 5).into_owned(),
     )
 }
 
@@ -60,10 +62,21 @@ pub fn closed_loop(
     told: &SteeringActuator,
     h: f64,
 ) -> DMatrix<f64> {
+    closed_loop_with(p, k, &ActuatorModel::new(told, h).discrete(), h)
+}
+
+/// [`closed_loop`] with the controller's actuator copy already discretised (`copy` = its
+/// (A_m, B_m) from [`ActuatorModel::discrete`]; the same for every point of a grid).
+pub(crate) fn closed_loop_with(
+    p: &FrozenPlant,
+    k: &[f64; NK],
+    copy: &(Matrix2<f64>, Vector2<f64>),
+    h: f64,
+) -> DMatrix<f64> {
     let (v, m, iz, cf, cr, lf, lr) = (p.vx, p.m, p.iz, p.cf, p.cr, p.lf, p.lr);
     let tau = p.actuator.tau;
     // Continuous plant: [e_y, Δψ, v_y, r, δ], input: the delayed command into the lag.
-    let mut a = DMatrix::zeros(5, 5);
+    let mut a = Matrix5::zeros();
     a[(0, 1)] = v;
     a[(0, 2)] = 1.0;
     a[(1, 3)] = 1.0;
@@ -74,19 +87,21 @@ pub fn closed_loop(
     a[(2, 4)] = cf / m;
     a[(3, 4)] = cf * lf / iz;
     a[(4, 4)] = -1.0 / tau;
-    let mut b = DMatrix::zeros(5, 1);
-    b[(4, 0)] = 1.0 / tau;
+    let mut b = Vector5::zeros();
+    b[4] = 1.0 / tau;
     let d = p.actuator.delay.max(0.0);
     let nd = (d / h + 1e-9).floor() as usize;
     let f = (d - nd as f64 * h).max(0.0);
     let frac = f > 1e-12;
-    let (ad, b_full) = zoh(&a, &b, h);
-    let (b_old, b_new) = if frac {
-        let (_, bf) = zoh(&a, &b, f);
+    // With a fractional delay the hold over h is the one over h − f after the one over f
+    // (exp(M h) = exp(M (h − f)) exp(M f) for the augmented M): two exponentials, not three.
+    let (ad, b_old, b_new) = if frac {
+        let (af, bf) = zoh(&a, &b, f);
         let (ahf, bhf) = zoh(&a, &b, h - f);
-        (&ahf * bf, bhf)
+        (ahf * af, ahf * bf, bhf)
     } else {
-        (DMatrix::zeros(5, 1), b_full)
+        let (ad, bd) = zoh(&a, &b, h);
+        (ad, Vector5::zeros(), bd)
     };
     let nreg = nd + usize::from(frac);
     // Loop state: [plant 5, register nreg (u_{k−1} … u_{k−nreg}), I_{k−1}, p̂, δ̂].
@@ -103,20 +118,20 @@ pub fn closed_loop(
     l[(0, i_model)] = k[5];
     l[(0, i_model + 1)] = k[6];
     let mut acl = DMatrix::zeros(n, n);
-    acl.view_mut((0, 0), (5, 5)).copy_from(&ad);
+    acl.fixed_view_mut::<5, 5>(0, 0).copy_from(&ad);
     // The delayed commands act through the register (or directly without delay).
-    let add_col = |acl: &mut DMatrix<f64>, col: Option<usize>, bcol: &DMatrix<f64>| {
+    let add_col = |acl: &mut DMatrix<f64>, col: Option<usize>, bcol: &Vector5<f64>| {
         match col {
             Some(c) => {
                 for r in 0..5 {
-                    acl[(r, c)] += bcol[(r, 0)];
+                    acl[(r, c)] += bcol[r];
                 }
             }
             None => {
                 // Acts through u_k = L ξ.
                 for r in 0..5 {
                     for c in 0..n {
-                        acl[(r, c)] += bcol[(r, 0)] * l[(0, c)];
+                        acl[(r, c)] += bcol[r] * l[(0, c)];
                     }
                 }
             }
@@ -139,7 +154,7 @@ pub fn closed_loop(
     acl[(i_int, i_int)] = 1.0;
     acl[(i_int, 0)] = h;
     // Controller's actuator copy driven by u_k.
-    let (am, bm) = ActuatorModel::new(told, h).discrete();
+    let (am, bm) = copy;
     for r in 0..2 {
         for c in 0..2 {
             acl[(i_model + r, i_model + c)] += am[(r, c)];
