@@ -4,22 +4,28 @@
 //!
 //! Written for the block sizes of LMI problems (1 ≤ n ≤ ~40): plain loops whose innermost index
 //! runs down a column, so the compiler vectorises them, instantiated with compile-time sizes for
-//! n ≤ 8 ([`by_size`]); deterministic (fixed summation order).
+//! the block sizes of pathfmu's LMIs ([`by_size`]); deterministic (fixed summation order, the
+//! same operations in the same order whether the size is a constant or not, so the result does
+//! not depend on which sizes are instantiated).
 
-/// Calls `$f::<N>(args)` with N = n for 1 ≤ n ≤ 8, so that the compiler sees the loop bounds
-/// of the common small blocks (full unrolling and vectorisation), and N = 0 (size taken from the
-/// `n` argument) otherwise. Each kernel starts with `let n = size::<N>(n);`.
+/// Calls `$f::<N>(args)` with N = n for the block sizes of pathfmu's LMIs — 1 (linear
+/// inequalities), 4, 5 and 8 (the paper's design: 8 × 8 vertex LMIs, 4 × 4 and 5 × 5 bounds), 7,
+/// 8 and 11 (the actuator-aware design: Q, the step-2 gain bounds, the 11 × 11 reduced
+/// bounded-real LMIs) — so that the compiler sees the loop bounds (full unrolling and
+/// vectorisation), and N = 0 (size taken from the `n` argument) otherwise. Each kernel starts
+/// with `let n = size::<N>(n);`. Every arm is a copy of every kernel in the FMU binary, which
+/// has a size budget: sizes that no pathfmu problem has (2, 3, 6) take the generic arm.
+/// Measured (`cargo run --release -p control --example synthesis_timing`): the 11 arm takes the
+/// actuator-aware solve from 170 to 124 ms (minima of 5 rounds, 2 shared cores, load ≈ 4).
 macro_rules! by_size {
     ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
         match $n {
             1 => $f::<1>($($arg),*),
-            2 => $f::<2>($($arg),*),
-            3 => $f::<3>($($arg),*),
             4 => $f::<4>($($arg),*),
             5 => $f::<5>($($arg),*),
-            6 => $f::<6>($($arg),*),
             7 => $f::<7>($($arg),*),
             8 => $f::<8>($($arg),*),
+            11 => $f::<11>($($arg),*),
             _ => $f::<0>($($arg),*),
         }
     };
