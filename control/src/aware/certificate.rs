@@ -396,19 +396,48 @@ pub fn actuator_coverage(
             tau: [told.tau / r, told.tau * r],
             delay: [(told.delay - dd).max(0.0), told.delay + dd],
         };
-        let actuators = three(abox.tau)
-            .iter()
-            .flat_map(|&tau| three(abox.delay).map(|delay| SteeringActuator { tau, delay }))
+        // The box's worst radius is the maximum over its points, whatever the order they are
+        // visited in; a box with one unstable point is rejected whatever the others give, so the
+        // walk stops there. It visits one actuator at a time, the largest mismatches first (the
+        // box's corners, then its edges' middles, then the centre; longer dead time, then
+        // faster lag first), and the speeds from the top, so that a rejected box is found early
+        // (the default design's third box: after 12 points instead of 912).
+        let (taus, delays) = (three(abox.tau), three(abox.delay));
+        let mut actuators: Vec<(usize, SteeringActuator)> = (0..3)
+            .flat_map(|i| (0..3).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let inner = usize::from(i == 1) + usize::from(j == 1);
+                (
+                    inner,
+                    SteeringActuator {
+                        tau: taus[i],
+                        delay: delays[j],
+                    },
+                )
+            })
             .collect();
-        let g = Grid {
-            speeds: grid_speeds(model),
-            stiffness: stiffness.clone(),
-            inv_m: three(model.inv_m),
-            inv_iz: three(model.inv_iz),
-            actuators,
-        };
-        // A box with one unstable point is rejected whatever the others give: stop there.
-        let (worst, _, _) = worst_radius(model, told, h, sol, &g, true);
+        actuators.sort_by(|a, b| {
+            a.0.cmp(&b.0)
+                .then(b.1.delay.total_cmp(&a.1.delay))
+                .then(a.1.tau.total_cmp(&b.1.tau))
+        });
+        let mut speeds = grid_speeds(model);
+        speeds.reverse();
+        let mut worst = 0.0f64;
+        for (_, act) in &actuators {
+            let g = Grid {
+                speeds: speeds.clone(),
+                stiffness: stiffness.clone(),
+                inv_m: three(model.inv_m),
+                inv_iz: three(model.inv_iz),
+                actuators: vec![*act],
+            };
+            let (w, _, _) = worst_radius(model, told, h, sol, &g, true);
+            worst = if w < 1.0 { worst.max(w) } else { w };
+            if !(worst < 1.0) {
+                break;
+            }
+        }
         if worst < 1.0 {
             best = Some(abox);
             best_radius = worst;
