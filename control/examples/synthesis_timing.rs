@@ -4,7 +4,8 @@
 //! (`lateral_design` 2: solve, then verification = total − solve). Prints min / median over the
 //! rounds and γ*, γ and the gains in full precision (to compare two builds).
 //!
-//! `cargo run --release -p control --example synthesis_timing [rounds]` (default 11 rounds).
+//! `cargo run --release -p control --example synthesis_timing [rounds] [paper|aware]` (default 11
+//! rounds, both designs).
 //! No reuse: every call solves.
 use control::ControllerParams;
 use control::design::{self, DesignOptions};
@@ -22,6 +23,12 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(11);
+    let only = std::env::args().nth(2);
+    let (run_paper, run_aware) = match only.as_deref() {
+        Some("paper") => (true, false),
+        Some("aware") => (false, true),
+        _ => (true, true),
+    };
     let opts = DesignOptions {
         lmi_solver: LmiSolver::Native,
         reuse_synthesis: false,
@@ -37,12 +44,18 @@ fn main() {
     let mut last = None;
     for _ in 0..rounds {
         for (c, t) in [(1, &mut t1), (2, &mut t2)] {
+            if !run_paper {
+                continue;
+            }
             let t0 = Instant::now();
             let r = design::synthesis(&paper(c), &opts).expect("paper synthesis");
             t.push(t0.elapsed().as_secs_f64());
             if c == 1 {
                 last = r;
             }
+        }
+        if !run_aware {
+            continue;
         }
         let t0 = Instant::now();
         let rep = design::aware_synthesis(&aware, ControllerKind::Integrated).expect("aware");
@@ -75,11 +88,15 @@ fn main() {
         let (a, b) = stats(v.to_vec());
         format!("{:.1} / {:.1} ms", 1e3 * a, 1e3 * b)
     };
-    let verif: Vec<f64> = ta.iter().zip(&ts).map(|(a, s)| a - s).collect();
     println!("rounds {rounds}, min / median:");
-    println!("  paper design, controller 1, native: {}", ms(&t1));
-    println!("  paper design, controller 2, native: {}", ms(&t2));
-    println!("  default design (aware), total:      {}", ms(&ta));
-    println!("    solve:                            {}", ms(&ts));
-    println!("    verification:                     {}", ms(&verif));
+    if run_paper {
+        println!("  paper design, controller 1, native: {}", ms(&t1));
+        println!("  paper design, controller 2, native: {}", ms(&t2));
+    }
+    if run_aware {
+        let verif: Vec<f64> = ta.iter().zip(&ts).map(|(a, s)| a - s).collect();
+        println!("  default design (aware), total:      {}", ms(&ta));
+        println!("    solve:                            {}", ms(&ts));
+        println!("    verification:                     {}", ms(&verif));
+    }
 }
