@@ -324,7 +324,7 @@ fn worst_radius(
                         };
                         let r = spectral_radius(&closed_loop_with(&p, &k, &copy, h));
                         n += 1;
-                        if stop_unstable && !(r < 1.0) {
+                        if stop_unstable && (r.is_nan() || r >= 1.0) {
                             return (r, String::new(), n);
                         }
                         if r > worst {
@@ -434,7 +434,7 @@ pub fn actuator_coverage(
             };
             let (w, _, _) = worst_radius(model, told, h, sol, &g, true);
             worst = if w < 1.0 { worst.max(w) } else { w };
-            if !(worst < 1.0) {
+            if worst.is_nan() || worst >= 1.0 {
                 break;
             }
         }

@@ -180,7 +180,8 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
     let norm = h.iter().map(|x| x.abs()).fold(0.0f64, f64::max);
     let cap = MAX_SWEEPS * n;
     let mut steps = 0usize;
-    let mut since = 0usize;
+    // Steps left before an exceptional shift (every 10 steps without a deflation).
+    let mut until_exceptional = 10usize;
     let mut rho = 0.0f64;
     let mut hi = n - 1;
     let mut v = [0.0f64; 3];
@@ -201,7 +202,7 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
         }
         if lo == hi {
             rho = rho.max(h[hi * n + hi].abs());
-            since = 0;
+            until_exceptional = 10;
             if hi == 0 {
                 return Some(rho);
             }
@@ -212,7 +213,7 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
             let (a, b) = (h[lo * n + lo], h[lo * n + hi]);
             let (c, d) = (h[hi * n + lo], h[hi * n + hi]);
             rho = rho.max(block_radius(a, b, c, d));
-            since = 0;
+            until_exceptional = 10;
             if lo == 0 {
                 return Some(rho);
             }
@@ -220,7 +221,7 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
             continue;
         }
         steps += 1;
-        since += 1;
+        until_exceptional -= 1;
         if steps > cap {
             return None;
         }
@@ -228,7 +229,8 @@ fn hessenberg_radius(n: usize, h: &mut [f64]) -> Option<f64> {
         let at = |h: &[f64], i: usize, j: usize| h[i * n + j];
         // Double shift: trace and determinant of the trailing 2 × 2, or an exceptional pair
         // every 10 steps without deflation (breaks the cycles the standard shift can enter).
-        let (tr, det) = if since % 10 == 0 {
+        let (tr, det) = if until_exceptional == 0 {
+            until_exceptional = 10;
             let w = at(h, m, m - 1).abs() + at(h, m - 1, m - 2).abs();
             let x = at(h, m, m) + 0.75 * w;
             (2.0 * x, x * x + 0.4375 * w * w)
