@@ -28,7 +28,7 @@ use nalgebra::DMatrix;
 use sdp::{Lmi, ProblemBuilder, Status};
 
 use super::design_model::{AwareModel, Corner, NX};
-use super::sampled::{FrozenPlant, closed_loop, spectral_radius};
+use super::sampled::{FrozenPlant, closed_loop_with, spectral_radius};
 use super::synthesis::{
     AwareError, AwareOptions, AwareSolution, brl_physical, max_eig, state_scale,
 };
@@ -291,17 +291,21 @@ fn grid_speeds(model: &AwareModel) -> Vec<f64> {
         .collect()
 }
 
-/// Largest spectral radius over the grid and where.
+/// Largest spectral radius over the grid and where. With `stop_unstable` the walk ends at the
+/// first point with radius ≥ 1 (or not computable), whose radius is then returned: enough for a
+/// check that only asks whether the whole grid is stable.
 fn worst_radius(
     model: &AwareModel,
     told: &SteeringActuator,
     h: f64,
     sol: &AwareSolution,
     g: &Grid,
+    stop_unstable: bool,
 ) -> (f64, String, usize) {
     let mut worst = 0.0f64;
     let mut worst_pt = String::new();
     let mut n = 0;
+    let copy = crate::model::actuator::ActuatorModel::new(told, h).discrete();
     for &v in &g.speeds {
         let k = sol.gains.gain(v);
         for &(cf, cr) in &g.stiffness {
@@ -318,8 +322,11 @@ fn worst_radius(
                             lr: model.lr,
                             actuator: *act,
                         };
-                        let r = spectral_radius(&closed_loop(&p, &k, told, h));
+                        let r = spectral_radius(&closed_loop_with(&p, &k, &copy, h));
                         n += 1;
+                        if stop_unstable && (r.is_nan() || r >= 1.0) {
+                            return (r, String::new(), n);
+                        }
                         if r > worst {
                             worst = r;
                             worst_pt = format!(
@@ -356,7 +363,7 @@ fn sampled_told(
         inv_iz: three(model.inv_iz),
         actuators: vec![*told],
     };
-    let (worst, pt, n) = worst_radius(model, told, h, sol, &g);
+    let (worst, pt, n) = worst_radius(model, told, h, sol, &g, false);
     if worst.is_nan() || worst >= 1.0 {
         return Err(AwareError::Verification(format!(
             "sampled loop with the told actuator unstable at {pt}: spectral radius {worst:.6} (must be < 1)"
@@ -378,6 +385,10 @@ pub fn actuator_coverage(
     h: f64,
     sol: &AwareSolution,
 ) -> (Option<ActuatorBox>, f64) {
+    let stiffness = three(model.cf)
+        .into_iter()
+        .zip(three(model.cr))
+        .collect::<Vec<_>>();
     let mut best = None;
     let mut best_radius = 0.0;
     for (r, dd) in COVERAGE_STEPS {
@@ -385,11 +396,48 @@ pub fn actuator_coverage(
             tau: [told.tau / r, told.tau * r],
             delay: [(told.delay - dd).max(0.0), told.delay + dd],
         };
-        let actuators: Vec<_> = three(abox.tau)
-            .iter()
-            .flat_map(|&tau| three(abox.delay).map(|delay| SteeringActuator { tau, delay }))
+        // The box's worst radius is the maximum over its points, whatever the order they are
+        // visited in; a box with one unstable point is rejected whatever the others give, so the
+        // walk stops there. It visits one actuator at a time, the largest mismatches first (the
+        // box's corners, then its edges' middles, then the centre; longer dead time, then
+        // faster lag first), and the speeds from the top, so that a rejected box is found early
+        // (the default design's third box: after 12 points instead of 912).
+        let (taus, delays) = (three(abox.tau), three(abox.delay));
+        let mut actuators: Vec<(usize, SteeringActuator)> = (0..3)
+            .flat_map(|i| (0..3).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let inner = usize::from(i == 1) + usize::from(j == 1);
+                (
+                    inner,
+                    SteeringActuator {
+                        tau: taus[i],
+                        delay: delays[j],
+                    },
+                )
+            })
             .collect();
-        let (worst, _) = mismatched_radius(model, told, h, sol, &actuators);
+        actuators.sort_by(|a, b| {
+            a.0.cmp(&b.0)
+                .then(b.1.delay.total_cmp(&a.1.delay))
+                .then(a.1.tau.total_cmp(&b.1.tau))
+        });
+        let mut speeds = grid_speeds(model);
+        speeds.reverse();
+        let mut worst = 0.0f64;
+        for (_, act) in &actuators {
+            let g = Grid {
+                speeds: speeds.clone(),
+                stiffness: stiffness.clone(),
+                inv_m: three(model.inv_m),
+                inv_iz: three(model.inv_iz),
+                actuators: vec![*act],
+            };
+            let (w, _, _) = worst_radius(model, told, h, sol, &g, true);
+            worst = if w < 1.0 { worst.max(w) } else { w };
+            if worst.is_nan() || worst >= 1.0 {
+                break;
+            }
+        }
         if worst < 1.0 {
             best = Some(abox);
             best_radius = worst;
@@ -417,6 +465,6 @@ pub fn mismatched_radius(
         inv_iz: three(model.inv_iz),
         actuators: actuators.to_vec(),
     };
-    let (worst, at, _) = worst_radius(model, told, h, sol, &g);
+    let (worst, at, _) = worst_radius(model, told, h, sol, &g, false);
     (worst, at)
 }
