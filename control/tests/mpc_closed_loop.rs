@@ -259,14 +259,21 @@ fn constraints_hold(m: &Metrics) {
     );
 }
 
+/// `case` with QP solver `solver` (the FMU defaults otherwise), printed; it must settle, need no
+/// fallback command and keep every constraint.
+fn run_clean(label: &str, case: &Case, solver: i32) -> Metrics {
+    let m = run(case, with_solver(params(case), solver));
+    print(&format!("{label}, solver {solver}"), &m);
+    assert!(settled(&m), "solver {solver}: {m:?}");
+    assert_eq!(m.fallbacks, 0);
+    constraints_hold(&m);
+    m
+}
+
 #[test]
 fn dlc_todays_settings() {
     for solver in SOLVERS {
-        let m = run(&DLC, with_solver(params(&DLC), solver));
-        print(&format!("dlc, solver {solver}"), &m);
-        assert!(settled(&m), "solver {solver}: {m:?}");
-        assert_eq!(m.fallbacks, 0);
-        constraints_hold(&m);
+        let m = run_clean("dlc", &DLC, solver);
         assert!(
             m.max_ey <= 0.08,
             "solver {solver}: max|e_y| = {:.4} m > 0.08 m",
@@ -352,11 +359,7 @@ fn constraints_active_run_settles() {
 #[test]
 fn ramp_with_the_speed_profile() {
     for solver in SOLVERS {
-        let m = run(&RAMP, with_solver(params(&RAMP), solver));
-        print(&format!("ramp, solver {solver}"), &m);
-        assert!(settled(&m), "solver {solver}: {m:?}");
-        assert_eq!(m.fallbacks, 0);
-        constraints_hold(&m);
+        run_clean("ramp", &RAMP, solver);
     }
 }
 
