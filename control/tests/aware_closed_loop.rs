@@ -115,7 +115,7 @@ fn aware_design_is_verified_without_back_off() {
     assert!(s.gamma_star > 0.0 && s.gamma_star.is_finite());
     // The told actuator is the nominal one: the first rung of the ladder is accepted.
     assert!(
-        (s.gamma / s.gamma_star - 1.5).abs() < 1e-12,
+        (s.gamma / s.gamma_star - aware().aware_gamma_factor).abs() < 1e-12,
         "γ/γ* = {}",
         s.gamma / s.gamma_star
     );

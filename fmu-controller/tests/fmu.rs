@@ -84,9 +84,12 @@ fn the_actuator_aware_certificate_is_exposed_and_the_loop_steers_back() {
         c.real("aware_backoff"),
     );
     assert!(gs > 0.0 && gs.is_finite(), "gamma* {gs}");
-    // The told actuator is the nominal one: the first rung (aware_gamma_factor 1.5) is accepted.
+    // The told actuator is the nominal one: the first rung (γ = aware_gamma_factor·γ*) is
+    // accepted.
     assert!((backoff - 1.0).abs() < 1e-9, "back-off {backoff}");
-    assert!((g / gs - 1.5).abs() < 1e-9, "gamma {g} vs gamma* {gs}");
+    let f = c.real("aware_gamma_factor");
+    assert_eq!(f, control::ControllerParams::default().aware_gamma_factor);
+    assert!((g / gs - f).abs() < 1e-9, "gamma {g} vs gamma* {gs}");
     assert!(c.real("synthesis_time") > 0.0 && c.real("synthesis_iterations") > 0.0);
     assert!(c.real("lmi_max_eig") < 0.0 && c.real("aware_q_min_eig") > 0.0);
     assert!(c.real("aware_sampled_max_radius") < 1.0);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{935702cf-47d7-6098-cf23-38ca29b92150}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{eff19b3a-18b4-7114-5340-65547cf69058}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -479,7 +479,7 @@
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="aware_gamma_factor" valueReference="105" description="f in gamma = f * gamma* of the actuator-aware synthesis&apos; minimum-gain-energy step (errata 12), before the back-off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1.01" max="20" start="1.5"/>
+      <Real unit="1" min="1.01" max="20" start="1.8"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="aware_tol_ey" valueReference="106" description="Lateral-error tolerance of the actuator-aware design&apos;s performance output (Bryson&apos;s rule)" causality="parameter" variability="fixed" initial="exact">
@@ -511,7 +511,7 @@
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="adapt_t_forget" valueReference="113" description="Forgetting time constant of the stiffness estimate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.1" max="1000" start="1"/>
+      <Real unit="s" min="0.1" max="1000" start="1.5"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="adapt_alpha_min" valueReference="114" description="Smallest filtered slip angle that updates the stiffness estimate (excitation gate)" causality="parameter" variability="fixed" initial="exact">

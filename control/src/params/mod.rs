@@ -241,7 +241,8 @@ pub struct ControllerParams {
     /// `aware_vx_max`: upper end of design 2's speed polytope \[m/s\]. Default 30.
     pub aware_vx_max: f64,
     /// `aware_gamma_factor`: f in γ = f·γ* of design 2's minimum-gain-energy step (errata 12).
-    /// Default 1.5.
+    /// Default 1.8: the smallest factor of the scan in docs/controller.md §7.2 with which every
+    /// draw of the nominal-actuator Monte Carlo settles.
     pub aware_gamma_factor: f64,
     /// `aware_tol_ey`: lateral-error tolerance of design 2's performance output (Bryson's rule)
     /// \[m\]. Default 0.05.
@@ -264,7 +265,7 @@ pub struct ControllerParams {
     /// `adapt_max`: upper bound of the stiffness estimate as a factor of the nominal ratios
     /// \[-\]. Default 1.5.
     pub adapt_max: f64,
-    /// `adapt_t_forget`: forgetting time constant of the stiffness estimate \[s\]. Default 1: the
+    /// `adapt_t_forget`: forgetting time constant of the stiffness estimate \[s\]. Default 1.5: the
     /// estimate then follows the tyres' effective (secant) stiffness as the operating point
     /// moves through a manoeuvre (docs/controller.md §7.1 has the scan it was chosen from).
     pub adapt_t_forget: f64,
@@ -379,7 +380,7 @@ impl Default for ControllerParams {
             lateral_design: 2,
             aware_vx_min: 8.0,
             aware_vx_max: 30.0,
-            aware_gamma_factor: 1.5,
+            aware_gamma_factor: 1.8,
             aware_tol_ey: 0.05,
             aware_tol_epsi: 0.008727,
             aware_tol_delta: 0.05,
@@ -387,7 +388,7 @@ impl Default for ControllerParams {
             adapt_stiffness: true,
             adapt_min: 0.15,
             adapt_max: 1.5,
-            adapt_t_forget: 1.0,
+            adapt_t_forget: 1.5,
             adapt_alpha_min: 0.004,
             ff_inverse: true,
             lqr_actuator: true,
