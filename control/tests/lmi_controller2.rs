@@ -1,16 +1,21 @@
 //! Controller 2 of the paper: the same synthesis with m and Iz fixed at nominal values (only
 //! cornering-stiffness uncertainty): degenerate intervals must work. The design is the FMU's
-//! (`ControllerParams::default()` with `controller = 2`, through `design::synthesis`).
+//! (`ControllerParams::default()` with `controller = 2`, through `design::synthesis`), solved by
+//! clarabel (`lmi_solver` = 1), the solver of the paper-reproduction figures of
+//! docs/controller.md §3.8 (the native solver is compared with it in `lmi_solvers.rs`).
 
 use control::ControllerParams;
 use control::design::{self, DesignOptions};
-use control::lmi::SynthesisResult;
+use control::lmi::{LmiSolver, SynthesisResult};
 
-/// The FMU's synthesis for `controller` with the parameters `p` otherwise.
+/// The FMU's synthesis for `controller` with the parameters `p` otherwise, solved by clarabel.
 fn synthesis(controller: i32, p: ControllerParams) -> SynthesisResult {
     design::synthesis(
         &ControllerParams { controller, ..p },
-        &DesignOptions::default(),
+        &DesignOptions {
+            lmi_solver: LmiSolver::Clarabel,
+            ..DesignOptions::default()
+        },
     )
     .unwrap_or_else(|e| panic!("controller {controller}: {e}"))
     .expect("LMI gains")

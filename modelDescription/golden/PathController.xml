@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{eff19b3a-18b4-7114-5340-65547cf69058}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PathController" guid="{bce9a704-6cb1-a88f-f94c-e4b0e4439b84}" description="Integrated lateral + longitudinal path-following controller: curvature-preview feedforward, robust H-infinity LMI state feedback synthesised in the FMU, steering/rollover limits, RBF-NN adaptive sliding-mode speed control, safe speed profile; and baselines" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PathController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -575,7 +575,7 @@
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="lmi_solver" valueReference="129" description="SDP solver of the paper&apos;s LMI design (lateral_design = 1, controllers 1 and 2): 1 = clarabel, 2 = the native dense interior-point solver of the actuator-aware design (the same LMIs and verification, several times faster; gamma* and gains agree with clarabel&apos;s to the solver tolerance)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 131 -->
     <ScalarVariable name="mpc_fallbacks" valueReference="130" description="MPC (controller 5): samples so far whose QP failed (status other than Solved/AlmostSolved, budget exhausted, non-finite) and which used the fallback command; 0 for controllers 1-4" causality="output" variability="continuous" initial="calculated">

@@ -16,9 +16,12 @@ PAPER: tuple[str, ...] = (
     "controller.lateral_design=1",
     "controller.lqr_actuator=false",
     "controller.sf_v=0.95",
+    "controller.lmi_solver=1",
 )
-"""``--set`` overrides that select the paper's design (controllers 1 and 2), the plain LQR (3)
-and the paper's speed safety factor (eq. 53: 0.95; the FMU's default is 0.9, docs/controller.md §2.2)."""
+"""``--set`` overrides that select the paper's design (controllers 1 and 2), the plain LQR (3),
+the paper's speed safety factor (eq. 53: 0.95; the FMU's default is 0.9, docs/controller.md §2.2)
+and clarabel as the LMI solver the paper-reproduction figures and reference CSVs were made with
+(the FMU's default is the native solver, the same figures to the printed digits, docs/performance.md)."""
 
 DESIGNS: dict[str, tuple[str, ...]] = {"default": (), "paper": PAPER}
 """Design name → ``--set`` overrides."""

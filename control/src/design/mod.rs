@@ -51,7 +51,10 @@ pub struct DesignOptions {
     /// ([`reuse`]; the FMU's `reuse_synthesis`). Default true: the result is the same, only
     /// faster.
     pub reuse_synthesis: bool,
-    /// The SDP solver of the paper's design (the FMU's `lmi_solver`).
+    /// The SDP solver of the paper's design (the FMU's `lmi_solver`). Default
+    /// [`LmiSolver::Native`]: the same γ* to 2e-4 relative and the same closed loop to the printed
+    /// digits as clarabel, about ten times faster (docs/performance.md, "Synthesis").
+    /// ([`crate::lmi::SynthesisOptions`] itself keeps clarabel as its default.)
     pub lmi_solver: LmiSolver,
 }
 
@@ -60,7 +63,7 @@ impl Default for DesignOptions {
         DesignOptions {
             formulation: Formulation::default(),
             reuse_synthesis: true,
-            lmi_solver: LmiSolver::default(),
+            lmi_solver: LmiSolver::Native,
         }
     }
 }
