@@ -1,8 +1,9 @@
 //! Prints the actuator-aware design for the default box: γ*, γ, the vertex gains, K at a few
 //! speeds, the verification margins and the time. `cargo run --release -p control --example
 //! aware_synthesis [native|clarabel]`. Environment: `TAU`, `DELAY` (told actuator), `VMIN`, `GF`
-//! (γ factor), `TOL_PSI`, `TINT`, `VEHICLE_ONLY`, `ACT_BOX`, and `REQ_BOX=τ_lo,τ_hi,d_lo,d_hi`
-//! (the worst sampled-loop radius with the true actuator at each point of a 3×3 grid of that box).
+//! (γ factor, default the FMU's `aware_gamma_factor`), `TOL_PSI`, `TINT`, `VEHICLE_ONLY`,
+//! `ACT_BOX`, and `REQ_BOX=τ_lo,τ_hi,d_lo,d_hi` (the worst sampled-loop radius with the true
+//! actuator at each point of a 3×3 grid of that box).
 use control::aware::certificate::{mismatched_radius, verify};
 use control::aware::design_model::{AwareModel, SpeedTriangle};
 use control::aware::synthesis::{AwareOptions, synthesize};
@@ -55,7 +56,7 @@ fn main() {
         gamma_factor: std::env::var("GF")
             .ok()
             .and_then(|v| v.parse().ok())
-            .unwrap_or(1.5),
+            .unwrap_or(control::ControllerParams::default().aware_gamma_factor),
         tolerances: control::aware::synthesis::Tolerances {
             e_psi: std::env::var("TOL_PSI")
                 .ok()
