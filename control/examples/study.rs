@@ -22,7 +22,7 @@ use vehicle::{Plant, PlantParams};
 
 #[path = "../tests/support/plant_loop.rs"]
 mod plant_loop;
-use plant_loop::{measurement, step_plant};
+use plant_loop::{measurement, steering_reversals, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -107,32 +107,6 @@ fn run(p: &ControllerParams, case: &Case) -> Result<Metrics, String> {
     let osc = steering_reversals(&delta_tail, 0.1f64.to_radians()) >= 3;
     m.settled = m.completed && ey_last <= 0.05 && !osc;
     Ok(m)
-}
-
-/// The settled test of `python/pathfmu/metrics.py` (the FMU study's): reversals of the actual
-/// road-wheel angle between swings of at least `amplitude` (hysteresis turning points).
-fn steering_reversals(x: &[f64], amplitude: f64) -> usize {
-    let Some(&x0) = x.first() else { return 0 };
-    let (mut lo, mut hi, mut dir, mut ext, mut n) = (x0, x0, 0i8, 0.0, 0usize);
-    for &v in &x[1..] {
-        match dir {
-            0 => {
-                lo = lo.min(v);
-                hi = hi.max(v);
-                if v - lo >= amplitude {
-                    (dir, ext) = (1, v);
-                } else if hi - v >= amplitude {
-                    (dir, ext) = (-1, v);
-                }
-            }
-            1 if v > ext => ext = v,
-            1 if ext - v >= amplitude => (n, dir, ext) = (n + 1, -1, v),
-            -1 if v < ext => ext = v,
-            -1 if v - ext >= amplitude => (n, dir, ext) = (n + 1, 1, v),
-            _ => {}
-        }
-    }
-    n
 }
 
 /// `key=value` overrides of the design parameters this study varies.

@@ -10,6 +10,8 @@
 //! - Rebuilding from the certified gains (the FMU's restore) and saving/restoring the law's state
 //!   mid-run continue bit for bit.
 //! - Controller 3 with `lqr_actuator` (the LQR on the same actuator-augmented model) on the DLC.
+//! - Draws of the robustness study that the former γ factor 1.5 left unsettled settle with the
+//!   default, told only the nominal actuator.
 
 use std::sync::OnceLock;
 
@@ -21,7 +23,7 @@ use vehicle::{Plant, PlantParams};
 
 #[path = "support/plant_loop.rs"]
 mod plant_loop;
-use plant_loop::{measurement, step_plant};
+use plant_loop::{measurement, steering_reversals, step_plant};
 
 const DT: f64 = 0.01;
 
@@ -283,6 +285,60 @@ fn actuator_aware_lqr_settles_at_the_corners_of_the_monte_carlo_box() {
                 );
             }
         }
+    }
+}
+
+/// Draws of the nominal-actuator Monte Carlo (`study -- mc 150 1 nominal`, draws 6, 140 and 18,
+/// the plant's values as the study prints them) that the former `aware_gamma_factor` 1.5 left
+/// unsettled (`study -- one M MU LKY TAU DELAY nominal aware_gamma_factor=1.5
+/// adapt_t_forget=1`): a faster lag with a longer dead time than told (≈ 2 Hz, growing), and a
+/// wet road at the friction limit with a slow lag (ringing). With the default (docs/controller.md
+/// §7.1) each settles by the FMU study's test: path end reached, |e_y| ≤ 0.05 m and fewer than 3
+/// reversals of the road-wheel angle (swings ≥ 0.1°) over the last 2 s.
+#[test]
+fn actuator_mismatch_draws_of_the_monte_carlo_settle_with_the_default() {
+    for (m, mu, lky, tau, delay, ey_max) in [
+        (1437.0, 0.767, 1.173, 0.058, 0.091, 0.05),
+        (1417.0, 0.861, 1.257, 0.057, 0.087, 0.05),
+        (1436.0, 0.509, 0.817, 0.192, 0.098, 0.35),
+    ] {
+        let mut pl = PlantParams {
+            m,
+            iz: 1964.0 * m / 1410.0,
+            vx0: 25.0,
+            steer_tau: tau,
+            steer_delay: delay,
+            ..PlantParams::default()
+        };
+        pl.tyre.lky = lky;
+        let mut plant = Plant::new(&pl).unwrap();
+        let mut ctrl = controller(params(1, 25.0, mu), dlc());
+        let (mut hist, mut reached, mut max_ey) = (Vec::new(), false, 0.0f64);
+        for k in 0..1400 {
+            let cmd = ctrl.step(&measure(&plant), DT).unwrap();
+            hist.push((k as f64 * DT, cmd.e_y, plant.outputs().delta));
+            max_ey = max_ey.max(cmd.e_y.abs());
+            if cmd.path_end_reached {
+                reached = true;
+                break;
+            }
+            step_plant(&mut plant, &cmd, mu, DT).unwrap();
+        }
+        let t_end = hist.last().unwrap().0;
+        let tail: Vec<_> = hist.iter().filter(|h| h.0 > t_end - 2.0).collect();
+        let ey_tail = tail.iter().map(|h| h.1.abs()).fold(0.0, f64::max);
+        let deltas: Vec<f64> = tail.iter().map(|h| h.2).collect();
+        let reversals = steering_reversals(&deltas, 0.1f64.to_radians());
+        println!(
+            "m {m} mu {mu} lky {lky} tau {tau} d {delay}: max|e_y| {max_ey:.4} m, last 2 s \
+             |e_y| {ey_tail:.4} m, {reversals} reversals"
+        );
+        assert!(reached, "m {m} mu {mu}: the path end was not reached");
+        assert!(
+            ey_tail <= 0.05 && reversals < 3,
+            "m {m} mu {mu} tau {tau} d {delay}: not settled (|e_y| {ey_tail} m, {reversals} reversals)"
+        );
+        assert!(max_ey <= ey_max, "m {m} mu {mu}: max|e_y| {max_ey} m");
     }
 }
 

@@ -1,7 +1,7 @@
 //! The glue of a plain-Rust closed loop (`PathController` ↔ `vehicle::Plant`, no FMI), shared by
 //! the closed-loop tests and the `study` / `closed_loop` examples (each includes this file with
-//! `#[path]`): what the controller measures of the plant, and one plant step under a command on
-//! a level road.
+//! `#[path]`): what the controller measures of the plant, one plant step under a command on
+//! a level road, and the settled test's count of steering reversals.
 
 use control::{Command, Measurement};
 use vehicle::{Plant, PlantInputs, PlantOutputs, StepError};
@@ -31,4 +31,32 @@ pub fn step_plant(plant: &mut Plant, cmd: &Command, mu: f64, dt: f64) -> Result<
         },
         dt,
     )
+}
+
+/// The settled test of `python/pathfmu/metrics.py` (the FMU study's): the number of reversals
+/// of the road-wheel angle `x` between swings of at least `amplitude` (hysteresis turning
+/// points). A run is settled when the last 2 s have fewer than 3 at 0.1° (and |e_y| ≤ 0.05 m).
+#[allow(dead_code)] // not every crate that includes this file counts reversals
+pub fn steering_reversals(x: &[f64], amplitude: f64) -> usize {
+    let Some(&x0) = x.first() else { return 0 };
+    let (mut lo, mut hi, mut dir, mut ext, mut n) = (x0, x0, 0i8, 0.0, 0usize);
+    for &v in &x[1..] {
+        match dir {
+            0 => {
+                lo = lo.min(v);
+                hi = hi.max(v);
+                if v - lo >= amplitude {
+                    (dir, ext) = (1, v);
+                } else if hi - v >= amplitude {
+                    (dir, ext) = (-1, v);
+                }
+            }
+            1 if v > ext => ext = v,
+            1 if ext - v >= amplitude => (n, dir, ext) = (n + 1, -1, v),
+            -1 if v < ext => ext = v,
+            -1 if v - ext >= amplitude => (n, dir, ext) = (n + 1, 1, v),
+            _ => {}
+        }
+    }
+    n
 }
