@@ -280,6 +280,25 @@ struct Grid {
     actuators: Vec<SteeringActuator>,
 }
 
+impl Grid {
+    /// The grid over `speeds`, the `stiffness` pairs and `actuators`, with the model's masses
+    /// and inertias at three levels each.
+    fn new(
+        model: &AwareModel,
+        speeds: Vec<f64>,
+        stiffness: Vec<(f64, f64)>,
+        actuators: Vec<SteeringActuator>,
+    ) -> Self {
+        Grid {
+            speeds,
+            stiffness,
+            inv_m: three(model.inv_m),
+            inv_iz: three(model.inv_iz),
+            actuators,
+        }
+    }
+}
+
 fn three(iv: [f64; 2]) -> [f64; 3] {
     [iv[0], 0.5 * (iv[0] + iv[1]), iv[1]]
 }
@@ -356,13 +375,7 @@ fn sampled_told(
         .iter()
         .flat_map(|&cf| three(model.cr).map(|cr| (cf, cr)))
         .collect();
-    let g = Grid {
-        speeds: grid_speeds(model),
-        stiffness,
-        inv_m: three(model.inv_m),
-        inv_iz: three(model.inv_iz),
-        actuators: vec![*told],
-    };
+    let g = Grid::new(model, grid_speeds(model), stiffness, vec![*told]);
     let (worst, pt, n) = worst_radius(model, told, h, sol, &g, false);
     if worst.is_nan() || worst >= 1.0 {
         return Err(AwareError::Verification(format!(
@@ -425,13 +438,7 @@ pub fn actuator_coverage(
         speeds.reverse();
         let mut worst = 0.0f64;
         for (_, act) in &actuators {
-            let g = Grid {
-                speeds: speeds.clone(),
-                stiffness: stiffness.clone(),
-                inv_m: three(model.inv_m),
-                inv_iz: three(model.inv_iz),
-                actuators: vec![*act],
-            };
+            let g = Grid::new(model, speeds.clone(), stiffness.clone(), vec![*act]);
             let (w, _, _) = worst_radius(model, told, h, sol, &g, true);
             worst = if w < 1.0 { worst.max(w) } else { w };
             if worst.is_nan() || worst >= 1.0 {
@@ -458,13 +465,12 @@ pub fn mismatched_radius(
     sol: &AwareSolution,
     actuators: &[SteeringActuator],
 ) -> (f64, String) {
-    let g = Grid {
-        speeds: grid_speeds(model),
-        stiffness: three(model.cf).into_iter().zip(three(model.cr)).collect(),
-        inv_m: three(model.inv_m),
-        inv_iz: three(model.inv_iz),
-        actuators: actuators.to_vec(),
-    };
+    let g = Grid::new(
+        model,
+        grid_speeds(model),
+        three(model.cf).into_iter().zip(three(model.cr)).collect(),
+        actuators.to_vec(),
+    );
     let (worst, at, _) = worst_radius(model, told, h, sol, &g, false);
     (worst, at)
 }
