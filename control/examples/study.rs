@@ -22,7 +22,7 @@ use vehicle::{Plant, PlantParams};
 
 #[path = "../tests/support/plant_loop.rs"]
 mod plant_loop;
-use plant_loop::{measurement, steering_reversals, step_plant};
+use plant_loop::{measurement, steering_reversals, step_plant, study_plant};
 
 const DT: f64 = 0.01;
 
@@ -180,15 +180,7 @@ fn draw_case(
     tau: f64,
     delay: f64,
 ) -> (ControllerParams, Case) {
-    let mut pl = PlantParams {
-        m,
-        iz: 1964.0 * m / 1410.0,
-        vx0: 25.0,
-        steer_tau: tau,
-        steer_delay: delay,
-        ..PlantParams::default()
-    };
-    pl.tyre.lky = lky;
+    let pl = study_plant(m, lky, tau, delay);
     let mut p = *base;
     p.v_cruise = 25.0;
     p.mu_est = mu;

@@ -23,7 +23,7 @@ use vehicle::{Plant, PlantParams};
 
 #[path = "support/plant_loop.rs"]
 mod plant_loop;
-use plant_loop::{measurement, steering_reversals, step_plant};
+use plant_loop::{measurement, steering_reversals, step_plant, study_plant};
 
 const DT: f64 = 0.01;
 
@@ -260,15 +260,7 @@ fn actuator_aware_lqr_settles_at_the_corners_of_the_monte_carlo_box() {
     for lky in [0.7, 1.3] {
         for tau in [0.05, 0.2] {
             for delay in [0.0, 0.1] {
-                let mut pl = PlantParams {
-                    m: 1700.0,
-                    iz: 1964.0 * 1700.0 / 1410.0,
-                    vx0: 25.0,
-                    steer_tau: tau,
-                    steer_delay: delay,
-                    ..PlantParams::default()
-                };
-                pl.tyre.lky = lky;
+                let pl = study_plant(1700.0, lky, tau, delay);
                 let p = ControllerParams {
                     steer_tau: tau,
                     steer_delay: delay,
@@ -302,16 +294,7 @@ fn actuator_mismatch_draws_of_the_monte_carlo_settle_with_the_default() {
         (1417.0, 0.861, 1.257, 0.057, 0.087, 0.05),
         (1436.0, 0.509, 0.817, 0.192, 0.098, 0.35),
     ] {
-        let mut pl = PlantParams {
-            m,
-            iz: 1964.0 * m / 1410.0,
-            vx0: 25.0,
-            steer_tau: tau,
-            steer_delay: delay,
-            ..PlantParams::default()
-        };
-        pl.tyre.lky = lky;
-        let mut plant = Plant::new(&pl).unwrap();
+        let mut plant = Plant::new(&study_plant(m, lky, tau, delay)).unwrap();
         let mut ctrl = controller(params(1, 25.0, mu), dlc());
         let (mut hist, mut reached, mut max_ey) = (Vec::new(), false, 0.0f64);
         for k in 0..1400 {

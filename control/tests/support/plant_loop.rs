@@ -1,10 +1,11 @@
 //! The glue of a plain-Rust closed loop (`PathController` ↔ `vehicle::Plant`, no FMI), shared by
 //! the closed-loop tests and the `study` / `closed_loop` examples (each includes this file with
 //! `#[path]`): what the controller measures of the plant, one plant step under a command on
-//! a level road, and the settled test's count of steering reversals.
+//! a level road, the plant of a robustness-study draw, and the settled test's count of steering
+//! reversals.
 
 use control::{Command, Measurement};
-use vehicle::{Plant, PlantInputs, PlantOutputs, StepError};
+use vehicle::{Plant, PlantInputs, PlantOutputs, PlantParams, StepError};
 
 /// The controller's measurement of the plant's outputs (position, heading, body velocities,
 /// yaw rate).
@@ -59,4 +60,21 @@ pub fn steering_reversals(x: &[f64], amplitude: f64) -> usize {
         }
     }
     n
+}
+
+/// The plant of one draw of the robustness study (`scripts/sweeps/robustness.toml`): mass `m`
+/// with the yaw inertia scaled from 1964 kg·m² at 1410 kg, tyre stiffness scale `lky`, steering
+/// lag `tau` and dead time `delay`, entering the DLC at 25 m/s; the rest default.
+#[allow(dead_code)] // not every crate that includes this file runs study draws
+pub fn study_plant(m: f64, lky: f64, tau: f64, delay: f64) -> PlantParams {
+    let mut pl = PlantParams {
+        m,
+        iz: 1964.0 * m / 1410.0,
+        vx0: 25.0,
+        steer_tau: tau,
+        steer_delay: delay,
+        ..PlantParams::default()
+    };
+    pl.tyre.lky = lky;
+    pl
 }
