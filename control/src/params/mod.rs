@@ -241,7 +241,7 @@ pub struct ControllerParams {
     /// `aware_vx_max`: upper end of design 2's speed polytope \[m/s\]. Default 30.
     pub aware_vx_max: f64,
     /// `aware_gamma_factor`: f in γ = f·γ* of design 2's minimum-gain-energy step (errata 12).
-    /// Default 1.8: the smallest factor of the scan in docs/controller.md §7.2 with which every
+    /// Default 1.8: the smallest factor of the scan in docs/controller.md §7.1 with which every
     /// draw of the nominal-actuator Monte Carlo settles.
     pub aware_gamma_factor: f64,
     /// `aware_tol_ey`: lateral-error tolerance of design 2's performance output (Bryson's rule)
