@@ -28,9 +28,9 @@ import numpy as np
 from pathfmu import fmu as pf
 from pathfmu import paths
 from pathfmu.errors import PathfmuError, UsageError
-from pathfmu.geometry import project_points, run_geometry
-from pathfmu.metrics import compute_metrics, max_abs
-from pathfmu.run import apply_sets, run_scenario
+from pathfmu.geometry import run_geometry
+from pathfmu.metrics import max_abs
+from pathfmu.run import apply_sets, metrics_on_geometry, run_scenario
 from pathfmu.scenario import resolve_scenario
 
 
@@ -172,8 +172,7 @@ def geometric_run(record, fmu_dir: Path | None = None):
         m, s, ey = record.metrics, record.ey_trace["s"], record.ey_trace["e_y"]
     else:
         geometry = run_geometry(record.controller_parameters, fmu_dir)
-        ey, s = project_points(geometry, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
-        m = compute_metrics(data, corridor=record.scenario.corridor, ey=ey)
+        m, s, ey = metrics_on_geometry(data, record.scenario.corridor, geometry)
     return m, max_abs(ey - np.asarray(data["e_y"], dtype=float)), s, ey
 
 

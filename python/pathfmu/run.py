@@ -230,8 +230,17 @@ def geometric_metrics(data, corridor: float, controller_parameters: dict[str, An
     except ToolError as exc:
         note = f"e_y from the controller: no path geometry ({' '.join(str(exc).split())})"
         return compute_metrics(data, corridor=corridor), None, note
-    ey, s = project_points(g, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
-    return compute_metrics(data, corridor=corridor, ey=ey), {"s": s, "e_y": ey}, ""
+    metrics, s, ey = metrics_on_geometry(data, corridor, g)
+    return metrics, {"s": s, "e_y": ey}, ""
+
+
+def metrics_on_geometry(data, corridor: float, geometry) -> tuple[Metrics, np.ndarray, np.ndarray]:
+    """(metrics, s, e_y) of a recorded run with e_y from its X, Y against the centre line
+    ``geometry`` (:func:`pathfmu.geometry.project_points`: e_y and the arc length s of each
+    row's nearest path point); the one place the sweep workers, :func:`geometric_metrics` and
+    the leaderboard measure the geometric e_y."""
+    ey, s = project_points(geometry, np.asarray(data["X"], dtype=float), np.asarray(data["Y"], dtype=float))
+    return compute_metrics(data, corridor=corridor, ey=ey), s, ey
 
 
 def _fmu_errors(*slaves: pf.Slave) -> list[str]:

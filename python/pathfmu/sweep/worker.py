@@ -52,9 +52,9 @@ from fmpy.fmi1 import FMICallException
 from pathfmu import cosim
 from pathfmu import fmu as pf
 from pathfmu.fmu_log import LogCapture
-from pathfmu.geometry import PathGeometry, path_key, project_points
+from pathfmu.geometry import PathGeometry, path_key
 from pathfmu.metrics import compute_metrics
-from pathfmu.run import PATH_END_OUTPUT, _fmu_errors, real_outputs
+from pathfmu.run import PATH_END_OUTPUT, _fmu_errors, metrics_on_geometry, real_outputs
 from pathfmu.scenario import Scenario, ScenarioError, scenario_from_dict
 
 START_TOPIC = "pathfmu-sweep-start"
@@ -284,8 +284,7 @@ def _simulate(cache: FmuCache, scenario: Scenario, clock: _Clock,
         if geometry is None:
             metrics = compute_metrics(result.data, corridor=scenario.corridor)
         else:
-            ey = project_points(geometry, result.data["X"], result.data["Y"])[0]
-            metrics = compute_metrics(result.data, corridor=scenario.corridor, ey=ey)
+            metrics = metrics_on_geometry(result.data, scenario.corridor, geometry)[0]
         out.update(metrics.to_dict())
     if result.error or result.completed_steps == 0:
         out["status"] = "stopped"
