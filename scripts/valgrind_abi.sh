@@ -60,6 +60,7 @@ while read -r name exe; do
     cat "$log_dir/$name.log"
   fi
 done <<< "$bins"
-grep -h '^fuzz_calls:' "$log_dir"/fuzz_calls.log 2>/dev/null || true
+# the coverage line, wherever the harness's own "test … ok" output put it on its line
+grep -ho 'fuzz_calls: [0-9][0-9]* sequences .*' "$log_dir"/fuzz_calls.log 2>/dev/null || true
 echo "valgrind_abi: $total binaries, $failed failed, fuzzer sequences $sequences"
 [ "$failed" -eq 0 ]

@@ -78,7 +78,10 @@ fn random_call_sequences_keep_the_properties() {
         .map(|r| r.iter().map(get).collect())
         .collect();
     let machine: Vec<u64> = STATS.machine.iter().map(get).collect();
-    eprintln!(
+    // One string, one write: stderr is unbuffered, so a formatted eprintln! goes out in pieces
+    // and the harness's "test … ok" lines of the other test can land inside the coverage line
+    // (scripts/valgrind_abi.sh reads it with --nocapture).
+    let coverage = format!(
         "fuzz_calls: {n} sequences (base seed {base:#x}), {} instances, {} calls kept every property\n\
          statuses [OK, Warning, Discard, Error, Fatal] by group: doStep {:?}, set {:?}, get {:?}, FMU state {:?}, other {:?}\n\
          calls made in state [instantiated, initializationMode, stepComplete, stepInProgress, stepFailed, stepCanceled, terminated, error, fatal]: {machine:?}",
@@ -90,6 +93,11 @@ fn random_call_sequences_keep_the_properties() {
         st[3],
         st[4]
     );
+    {
+        use std::io::Write;
+        let mut err = std::io::stderr().lock();
+        let _ = err.write_all(format!("{coverage}\n").as_bytes());
+    }
     // The run reached every reachable state and both sides of the main functions.
     if n >= 2_000 {
         for (i, name) in [
