@@ -8,8 +8,9 @@
 //! Prints one line `sample NAME CPU_US WALL_US` per variant and round: the µs per step of this
 //! thread's CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, which excludes waiting for a
 //! core) and of wall time. The variants alternate within a round, their order reversed every other round.
-//! Plant: `PLANT_STEPS` 10 ms steps (1 ms RK4 substeps, default parameters) of a plant in a steady
-//! turn (the setup of vehicle's `benches/step.rs`). Controllers: one pass along the `dlc` path
+//! Plant: `PLANT_STEPS` 10 ms steps (1 ms RK4 substeps, default parameters; model 2 also with
+//! midpoint substeps, `integrator` = 2) of a plant in a steady turn (the setup of vehicle's
+//! `benches/step.rs`). Controllers: one pass along the `dlc` path
 //! of `benches/controller.rs` (999 timed steps after a reset and one untimed first step;
 //! controllers 1 and 2 with fixed test gains, 5 with its default blocked QP).
 
@@ -17,7 +18,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use control::{Measurement, PathController};
-use vehicle::{ModelKind, Plant};
+use vehicle::{Integrator, ModelKind, Plant};
 
 #[path = "../../vehicle/benches/support/mod.rs"]
 mod plant_support;
@@ -79,12 +80,17 @@ fn main() {
         std::process::exit(1);
     }
     let mut subjects: Vec<(String, Subject)> = [
-        ("plant_model_1", ModelKind::SingleTrack),
-        ("plant_model_2", ModelKind::TwoTrack),
+        ("plant_model_1", ModelKind::SingleTrack, Integrator::Rk4),
+        ("plant_model_2", ModelKind::TwoTrack, Integrator::Rk4),
+        (
+            "plant_model_2_midpoint",
+            ModelKind::TwoTrack,
+            Integrator::Midpoint,
+        ),
     ]
     .into_iter()
-    .map(|(name, model)| {
-        let plant = plant_support::warm_plant(model);
+    .map(|(name, model, integrator)| {
+        let plant = plant_support::warm_plant_with(model, integrator);
         (
             name.to_string(),
             Subject::Plant(Box::new(plant), plant_steps),

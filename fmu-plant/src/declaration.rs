@@ -8,8 +8,9 @@
 //! field's `PlantParams::default()` (see `docs/plant.md` for each default's source), and the
 //! values reach the struct through the same entry (`crate::model::params_from`). After the table
 //! comes `h_max` ([`H_MAX_VR`]), the largest communication step per `fmi2DoStep`, which is the
-//! FMU's and not the vehicle's (it bounds the work of one call). Variable names, units and value
-//! references are a contract.
+//! FMU's and not the vehicle's (it bounds the work of one call), then the parameters added later
+//! ([`END_PARAMETERS`]: `integrator`). Variable names, units and value references are a
+//! contract.
 
 use model_description::param_table::ParamTable;
 use model_description::{DefaultExperiment, LogCategory, ModelInfo, Variable, param};
@@ -48,7 +49,7 @@ pub const PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
         param!(Real "Y0" => y0, "m", [-1.0e6, 1.0e6], "Initial ground y position"),
         param!(Real "psi0" => psi0, "rad", [-10.0, 10.0], "Initial yaw angle"),
         param!(Real "vx0" => vx0, "m/s", [0.0, 80.0], "Initial longitudinal speed (wheels rolling freely)"),
-        param!(Real "dt_max" => dt_max, "s", [1.0e-5, 0.01], "Largest internal RK4 substep; each doStep uses ceil(h/dt_max) equal substeps"),
+        param!(Real "dt_max" => dt_max, "s", [1.0e-5, 0.01], "Largest internal RK4 substep (or midpoint substep, see integrator); each doStep uses ceil(h/dt_max) equal substeps"),
         param!(Real "track_f" => track_f, "m", [0.5, 3.0], "Front track width (model 2)"),
         param!(Real "track_r" => track_r, "m", [0.5, 3.0], "Rear track width (model 2)"),
         param!(Real "h_cg" => h_cg, "m", [0.0, 2.0], "Height of the centre of gravity (load transfer, model 2)"),
@@ -80,6 +81,15 @@ pub const PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
 /// Value reference of `h_max`, declared after the last entry of [`PARAMETERS`] (appended after
 /// the first release, so every earlier value reference stays).
 pub const H_MAX_VR: u32 = PARAMETERS.first_vr() + PARAMETERS.params().len() as u32;
+
+/// Parameters appended after `h_max` (value references from [`H_MAX_VR`] + 1, so every earlier
+/// one stays): entries over `vehicle::PlantParams` as in [`PARAMETERS`].
+pub const END_PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
+    H_MAX_VR + 1,
+    &[
+        param!(Integer "integrator" => integrator, [1, 2], "Method of each internal substep: 1 = classical RK4 (4 derivative evaluations per substep), 2 = explicit midpoint, second order (2 evaluations: half the cost of model 2; error against RK4 in docs/plant.md, Performance)"),
+    ],
+);
 
 /// Default of `h_max` [s]. Each `fmi2DoStep(t, h)` runs `ceil(h / dt_max)` RK4 substeps, so the
 /// work of one call grows with `h`; above `h_max` the step is refused with `fmi2Error` before any
@@ -172,6 +182,7 @@ pub fn model_info() -> ModelInfo {
         })
         .chain(PARAMETERS.variables(&PlantParams::default()))
         .chain(std::iter::once(h_max_variable()))
+        .chain(END_PARAMETERS.variables(&PlantParams::default()))
         .collect();
     ModelInfo::new(
         "VehiclePlant",

@@ -7,7 +7,7 @@
 //! A communication step above the parameter `h_max` is refused by the FMI layer
 //! ([`StepLimit::Parameter`]) with `fmi2Error` before any substep runs.
 
-use crate::declaration::{H_MAX_VR, PARAMETERS, PlantVar, model_info};
+use crate::declaration::{END_PARAMETERS, H_MAX_VR, PARAMETERS, PlantVar, model_info};
 use fmi2::fmu_state::f64s;
 use fmi2::model_description::ModelInfo;
 use fmi2::{CoSimModel, Context, ModelError, StepLimit, Value, Values};
@@ -18,14 +18,16 @@ pub struct PlantModel {
     plant: Option<Plant>,
 }
 
-/// The plant parameters from the FMU's parameter values: every entry of [`PARAMETERS`] writes
-/// its field (value checked against its declared range), then the cross-parameter rules of
-/// `PlantParams::validate`.
+/// The plant parameters from the FMU's parameter values: every entry of [`PARAMETERS`] and
+/// [`END_PARAMETERS`] writes its field (value checked against its declared range), then the
+/// cross-parameter rules of `PlantParams::validate`.
 pub fn params_from(v: &Values) -> Result<PlantParams, String> {
     let mut p = PlantParams::default();
-    PARAMETERS
-        .apply(&mut p, |vr| v.get(vr).map(Value::as_param))
-        .map_err(|e| e.to_string())?;
+    for table in [&PARAMETERS, &END_PARAMETERS] {
+        table
+            .apply(&mut p, |vr| v.get(vr).map(Value::as_param))
+            .map_err(|e| e.to_string())?;
+    }
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
 }
@@ -112,8 +114,8 @@ impl CoSimModel for PlantModel {
             fmi2::Status::Ok,
             "logPlant",
             &format!(
-                "VehiclePlant initialised: model {:?}, m {} kg, Iz {} kg.m2, lf {} m, lr {} m, vx0 {} m/s, dt_max {} s",
-                p.model, p.m, p.iz, p.lf, p.lr, p.vx0, p.dt_max
+                "VehiclePlant initialised: model {:?}, m {} kg, Iz {} kg.m2, lf {} m, lr {} m, vx0 {} m/s, dt_max {} s, integrator {:?}",
+                p.model, p.m, p.iz, p.lf, p.lr, p.vx0, p.dt_max, p.integrator
             ),
         );
         self.plant = Some(plant);

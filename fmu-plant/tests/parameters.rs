@@ -5,7 +5,7 @@
 use fmi2::model_description::{Causality, ScalarType, Start, Variable};
 use fmi2::{CoSimModel, Context, Logger, Status, Value, Values};
 use fmu_plant::PlantModel;
-use fmu_plant::declaration::{H_MAX_VR, PARAMETERS, model_info};
+use fmu_plant::declaration::{END_PARAMETERS, H_MAX_VR, PARAMETERS, model_info};
 use fmu_plant::model::params_from;
 use std::sync::{Arc, Mutex};
 use vehicle::PlantParams;
@@ -13,7 +13,7 @@ use vehicle::PlantParams;
 /// VehiclePlant driven through its exported C functions.
 type Plant = fmi2::testing::Fmu<PlantModel>;
 
-/// The parameters of the table (`h_max`, the FMU's step limit after it, is tested in
+/// The parameters of the two tables (`h_max`, the FMU's step limit between them, is tested in
 /// `tests/step_limit.rs`).
 fn parameters() -> Vec<Variable> {
     model_info()
@@ -21,6 +21,11 @@ fn parameters() -> Vec<Variable> {
         .into_iter()
         .filter(|v| v.causality == Causality::Parameter && v.value_reference != H_MAX_VR)
         .collect()
+}
+
+/// Entries of [`PARAMETERS`] and [`END_PARAMETERS`].
+fn table_len() -> usize {
+    PARAMETERS.params().len() + END_PARAMETERS.params().len()
 }
 
 /// `field.path = value` of every leaf of a `{:#?}` rendering (nested structs joined with `.`).
@@ -90,7 +95,7 @@ fn with_values(changes: &[(u32, Value)]) -> Values {
 #[test]
 fn every_parameter_reaches_its_own_field() {
     let params = parameters();
-    assert_eq!(params.len(), PARAMETERS.params().len());
+    assert_eq!(params.len(), table_len());
     let default = fields(&PlantParams::default());
     let n = params.len();
     let mut seen: Vec<String> = Vec::new();
@@ -196,7 +201,7 @@ fn every_declared_bound_initialises_and_steps_in_both_models() {
             }
         }
     }
-    assert_eq!(checked, 4 * PARAMETERS.params().len());
+    assert_eq!(checked, 4 * table_len());
 }
 
 /// Runs the model directly with a logger that keeps every message; returns the messages and

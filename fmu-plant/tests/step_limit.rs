@@ -6,7 +6,9 @@
 use fmi2::model_description::Causality;
 use fmi2::testing::{Fmu, Level, has};
 use fmu_plant::PlantModel;
-use fmu_plant::declaration::{H_MAX_DEFAULT, H_MAX_RANGE, H_MAX_VR, PARAMETERS, model_info};
+use fmu_plant::declaration::{
+    END_PARAMETERS, H_MAX_DEFAULT, H_MAX_RANGE, H_MAX_VR, PARAMETERS, model_info,
+};
 
 type Plant = Fmu<PlantModel>;
 
@@ -34,8 +36,14 @@ fn h_max_is_declared_after_the_table_with_its_range() {
     );
     assert_eq!(v.causality, Causality::Parameter);
     assert_eq!((v.min, v.max), (Some(H_MAX_RANGE.0), Some(H_MAX_RANGE.1)));
+    // Parameters added since come after it, so h_max keeps its value reference too.
+    assert_eq!(END_PARAMETERS.first_vr(), H_MAX_VR + 1);
     let last = info.variables.iter().map(|v| v.value_reference).max();
-    assert_eq!(last, Some(H_MAX_VR), "h_max is the last variable");
+    assert_eq!(
+        last,
+        Some(H_MAX_VR + END_PARAMETERS.params().len() as u32),
+        "only the later parameters follow h_max"
+    );
 }
 
 #[test]

@@ -104,7 +104,7 @@ def test_a_missing_binary_is_a_failed_row_not_a_crash(tmp_path: Path, plant_fmu:
     assert "Traceback" not in proc.stderr
     rows = _table(out.read_text(encoding="utf-8"))
     # step_cost measures rows 4 and 5 together; --only 4 reports row 4's variants
-    assert set(rows) == {"4a", "4b"}
+    assert set(rows) == {"4a", "4b", "4c"}
     for cells in rows.values():
         assert cells[2].startswith(f"{FAILED}: ToolError: ") and "step_cost does not exist" in cells[2], cells
 

@@ -1,4 +1,5 @@
-//! One 10 ms communication step (10 RK4 substeps of 1 ms) of each model.
+//! One 10 ms communication step (10 RK4 substeps of 1 ms) of each model, and of model 2 with
+//! explicit midpoint substeps (`integrator` = 2).
 //!
 //! Criterion reports wall-clock time, which on a shared machine includes time the thread
 //! waited for a core. After the criterion run the bench also prints the thread's CPU time per
@@ -7,20 +8,25 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, black_box, criterion_group};
-use vehicle::ModelKind;
+use vehicle::{Integrator, ModelKind};
 
 #[path = "support/mod.rs"]
 mod support;
-use support::{inputs, thread_cpu_ns, warm_plant};
+use support::{inputs, thread_cpu_ns, warm_plant_with};
 
-const MODELS: [(&str, ModelKind); 2] = [
-    ("single_track_10ms", ModelKind::SingleTrack),
-    ("two_track_10ms", ModelKind::TwoTrack),
+const MODELS: [(&str, ModelKind, Integrator); 3] = [
+    ("single_track_10ms", ModelKind::SingleTrack, Integrator::Rk4),
+    ("two_track_10ms", ModelKind::TwoTrack, Integrator::Rk4),
+    (
+        "two_track_10ms_mid",
+        ModelKind::TwoTrack,
+        Integrator::Midpoint,
+    ),
 ];
 
 fn bench_step(c: &mut Criterion) {
-    for (name, model) in MODELS {
-        let mut plant = warm_plant(model);
+    for (name, model, integrator) in MODELS {
+        let mut plant = warm_plant_with(model, integrator);
         let u = inputs();
         c.bench_function(name, |b| {
             b.iter(|| {
@@ -35,9 +41,11 @@ criterion_group!(benches, bench_step);
 
 fn cpu_time_table() {
     let n = 20_000;
-    println!("\nCPU time per 10 ms step (thread CPU time / {n} steps, 1 ms RK4 substeps):");
-    for (name, model) in MODELS {
-        let mut plant = warm_plant(model);
+    println!(
+        "\nCPU time per 10 ms step (thread CPU time / {n} steps, 1 ms substeps; _mid: midpoint):"
+    );
+    for (name, model, integrator) in MODELS {
+        let mut plant = warm_plant_with(model, integrator);
         let u = inputs();
         let (Some(t0), w0) = (thread_cpu_ns(), std::time::Instant::now()) else {
             println!("  {name}: thread CPU time not available on this system");

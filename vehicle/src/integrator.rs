@@ -1,6 +1,33 @@
-//! Classical fourth-order Runge–Kutta step on a fixed-size state (allocation-free).
+//! Fixed-step methods on a fixed-size state (allocation-free): classical fourth-order
+//! Runge–Kutta and the explicit midpoint rule, selected by [`Integrator`].
 
+use crate::params::Integrator;
 use nalgebra::SVector;
+
+/// One step of size `h` for ẋ = f(x) with the chosen method.
+pub fn step<const N: usize>(
+    method: Integrator,
+    x: &SVector<f64, N>,
+    h: f64,
+    f: impl FnMut(&SVector<f64, N>) -> SVector<f64, N>,
+) -> SVector<f64, N> {
+    match method {
+        Integrator::Rk4 => rk4(x, h, f),
+        Integrator::Midpoint => midpoint(x, h, f),
+    }
+}
+
+/// One explicit midpoint step of size `h`: x + h·f(x + (h/2)·f(x)) (second order, two
+/// evaluations).
+pub fn midpoint<const N: usize>(
+    x: &SVector<f64, N>,
+    h: f64,
+    mut f: impl FnMut(&SVector<f64, N>) -> SVector<f64, N>,
+) -> SVector<f64, N> {
+    let k1 = f(x);
+    let k2 = f(&(x + k1 * (0.5 * h)));
+    x + k2 * h
+}
 
 /// One RK4 step of size `h` for ẋ = f(x) (inputs are held by the caller's closure).
 pub fn rk4<const N: usize>(
@@ -33,6 +60,31 @@ mod tests {
             x = rk4(&x, 0.1, |x| -x);
         }
         assert!((x[0] - (-1.0f64).exp()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn midpoint_is_the_second_order_taylor_factor_and_second_order() {
+        // For ẋ = −x one midpoint step multiplies by 1 − h + h²/2 exactly.
+        let error = |n: usize| {
+            let h = 1.0 / n as f64;
+            let mut x = SVector::<f64, 1>::new(1.0);
+            for _ in 0..n {
+                x = step(Integrator::Midpoint, &x, h, |x| -x);
+            }
+            let factor: f64 = 1.0 - h + 0.5 * h * h;
+            assert!((x[0] - factor.powi(n as i32)).abs() < 1e-15);
+            (x[0] - (-1.0f64).exp()).abs()
+        };
+        // Halving the step divides the global error by ≈ 2² (by ≈ 2⁴ for RK4).
+        let ratio = error(10) / error(20);
+        assert!((3.8..4.2).contains(&ratio), "ratio {ratio}");
+    }
+
+    #[test]
+    fn step_dispatches_to_rk4_by_default() {
+        let x = SVector::<f64, 2>::new(1.0, -0.5);
+        let f = |x: &SVector<f64, 2>| SVector::<f64, 2>::new(x[1], -x[0]);
+        assert_eq!(step(Integrator::default(), &x, 0.01, f), rk4(&x, 0.01, f));
     }
 
     #[test]

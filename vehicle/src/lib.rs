@@ -24,6 +24,6 @@ pub mod single_track;
 pub mod two_track;
 pub mod tyre;
 
-pub use params::{G, ModelKind, ParamError, PlantParams};
+pub use params::{G, Integrator, ModelKind, ParamError, PlantParams};
 pub use plant::{Plant, PlantInputs, PlantOutputs, StateError, StepError};
 pub use tyre::TyreParams;

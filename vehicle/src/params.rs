@@ -50,6 +50,46 @@ impl From<ModelKind> for i32 {
     }
 }
 
+/// The fixed-step method of each substep (`integrator`).
+///
+/// Both advance the chassis, wheel, tyre-relaxation and load-transfer states over the same
+/// substep grid (`dt_max`) with the inputs held and the actuators advanced per substep as before;
+/// they differ in the derivative evaluations per substep and the order of the local error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[repr(i32)]
+pub enum Integrator {
+    /// Classical fourth-order Runge–Kutta, 4 evaluations per substep (`integrator = 1`, the
+    /// default; issue 3).
+    #[default]
+    Rk4 = 1,
+    /// Explicit midpoint rule (second order), 2 evaluations per substep (`integrator = 2`):
+    /// half the arithmetic of model 2; its error against RK4 is measured in `docs/plant.md`,
+    /// "Performance".
+    Midpoint = 2,
+}
+
+impl TryFrom<i32> for Integrator {
+    type Error = ParamError;
+    fn try_from(v: i32) -> Result<Self, ParamError> {
+        match v {
+            1 => Ok(Integrator::Rk4),
+            2 => Ok(Integrator::Midpoint),
+            _ => Err(ParamError {
+                name: "integrator",
+                value: f64::from(v),
+                allowed: "1 (classical RK4) or 2 (explicit midpoint, second order)",
+            }),
+        }
+    }
+}
+
+impl From<Integrator> for i32 {
+    /// The `integrator` code: 1 = RK4, 2 = explicit midpoint.
+    fn from(m: Integrator) -> i32 {
+        m as i32
+    }
+}
+
 /// An invalid parameter: which one, the value seen, and what is allowed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
@@ -105,9 +145,11 @@ pub struct PlantParams {
     pub psi0: f64,
     /// `vx0`: initial longitudinal speed \[m/s\] (wheels rolling freely at vx0). Default 20.
     pub vx0: f64,
-    /// `dt_max`: largest RK4 substep \[s\]; also the sample period of the dead-time buffers.
+    /// `dt_max`: largest integration substep \[s\]; also the sample period of the dead-time buffers.
     /// Default 1e-3 (issue 3: ≤ 1 ms); in [1e-5, 0.01].
     pub dt_max: f64,
+    /// `integrator`: the method of each substep. Default [`Integrator::Rk4`].
+    pub integrator: Integrator,
     /// `track_f`: front track width \[m\]. Default 1.675 (CarSim C-Class).
     pub track_f: f64,
     /// `track_r`: rear track width \[m\]. Default 1.675 (CarSim C-Class).
@@ -183,6 +225,7 @@ impl Default for PlantParams {
             psi0: 0.0,
             vx0: 20.0,
             dt_max: 1e-3,
+            integrator: Integrator::Rk4,
             track_f: 1.675,
             track_r: 1.675,
             h_cg: 0.54,

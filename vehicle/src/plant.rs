@@ -1,7 +1,7 @@
 //! The plant: either model, actuators, fixed RK4 substeps, outputs, state save/restore.
 
 use crate::actuators::{DelayLine, Lag};
-use crate::integrator::{rk4, substeps};
+use crate::integrator::{step as integrate, substeps};
 use crate::params::{ModelKind, ParamError, PlantParams};
 use crate::{single_track, two_track};
 
@@ -210,11 +210,11 @@ impl Plant {
             match &mut self.core {
                 Core::Single(x) => {
                     let held = single_road.with_actuators(delta, fx);
-                    *x = rk4(x, hs, |s| single_track::eval(p, s, &held).dx);
+                    *x = integrate(p.integrator, x, hs, |s| single_track::eval(p, s, &held).dx);
                 }
                 Core::Two(x) => {
                     let held = two_road.with_actuators(delta, fx);
-                    *x = rk4(x, hs, |s| two_track::eval(p, s, &held).dx);
+                    *x = integrate(p.integrator, x, hs, |s| two_track::eval(p, s, &held).dx);
                 }
             }
             if let Some(index) = self.core.as_slice().iter().position(|v| !v.is_finite()) {

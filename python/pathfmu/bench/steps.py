@@ -15,6 +15,8 @@ from pathfmu.errors import ToolError
 PLANT = (
     ("4a", "plant_model_2", "plant step, model 2 (two-track, MF 5.2), 10 ms, 1 ms RK4 substeps", 12.0),
     ("4b", "plant_model_1", "plant step, model 1 (single-track), 10 ms, 1 ms RK4 substeps", None),
+    ("4c", "plant_model_2_midpoint",
+     "plant step, model 2, 10 ms, 1 ms explicit midpoint substeps (`integrator` = 2, not the default)", 12.0),
 )
 """(row, variant of step_cost, label, issue target [µs] or None)."""
 CONTROLLERS = tuple(

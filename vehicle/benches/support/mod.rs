@@ -2,7 +2,7 @@
 //! (included there with `#[path]`): one 10 ms step of a plant warmed up into a steady turn, and
 //! this thread's CPU time.
 
-use vehicle::{ModelKind, Plant, PlantInputs, PlantParams};
+use vehicle::{Integrator, ModelKind, Plant, PlantInputs, PlantParams};
 
 /// The timed step's inputs: a small steering angle and drive force on a dry, level road.
 pub fn inputs() -> PlantInputs {
@@ -16,9 +16,16 @@ pub fn inputs() -> PlantInputs {
 
 /// A plant of `model` (default parameters otherwise: 10 ms steps of 1 ms RK4 substeps) warmed up
 /// for 3 s into a steady turn, so the tyres are loaded and slipping.
+#[allow(dead_code)] // control's step_cost example calls only warm_plant_with
 pub fn warm_plant(model: ModelKind) -> Plant {
+    warm_plant_with(model, Integrator::Rk4)
+}
+
+/// [`warm_plant`] with the substep method `integrator`.
+pub fn warm_plant_with(model: ModelKind, integrator: Integrator) -> Plant {
     let p = PlantParams {
         model,
+        integrator,
         ..PlantParams::default()
     };
     let mut plant = Plant::new(&p).expect("default parameters are valid");

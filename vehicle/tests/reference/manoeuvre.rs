@@ -4,6 +4,8 @@
 //! a friction drop to μ = 0.6 with a locking brake and steering; μ = 0.9 with full throttle
 //! and a ramped steer; an uphill grade with a 1 Hz sine steer; a hard stop to standstill on
 //! the grade (low-speed tyre damping, brake and rolling-resistance smooth signs).
+// Included by several tests (`#[path]`); each uses part of it.
+#![allow(dead_code)]
 
 use std::f64::consts::PI;
 use vehicle::{ModelKind, Plant, PlantInputs, PlantOutputs, PlantParams};
@@ -75,12 +77,19 @@ pub fn row(o: &PlantOutputs) -> Vec<f64> {
 
 /// Runs the manoeuvre from 25 m/s with default parameters and `model`; calls `each` with the
 /// step number (1-based) and the outputs after every step.
-pub fn run(model: ModelKind, mut each: impl FnMut(usize, &PlantOutputs)) {
-    let p = PlantParams {
-        model,
-        vx0: 25.0,
-        ..PlantParams::default()
-    };
+pub fn run(model: ModelKind, each: impl FnMut(usize, &PlantOutputs)) {
+    run_with(
+        &PlantParams {
+            model,
+            ..PlantParams::default()
+        },
+        each,
+    );
+}
+
+/// [`run`] with other parameters `base` (its `vx0` is replaced by the manoeuvre's 25 m/s).
+pub fn run_with(base: &PlantParams, mut each: impl FnMut(usize, &PlantOutputs)) {
+    let p = PlantParams { vx0: 25.0, ..*base };
     let mut plant = Plant::new(&p).expect("valid parameters");
     for k in 0..STEPS {
         let t = k as f64 * H;
