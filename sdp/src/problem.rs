@@ -170,7 +170,10 @@ fn check_matrix(
             found: (m.nrows(), m.ncols()),
         });
     }
-    if m.iter().any(|v| !v.is_finite()) {
+    // One pass over the column-major slice (no per-entry index checks): every solve of every
+    // problem checks all its coefficient matrices, twice when they come from the builder.
+    let s = m.as_slice();
+    if s.iter().any(|v| !v.is_finite()) {
         return Err(SdpError::NotFinite {
             what: format!(
                 "block {block}, {}",
@@ -178,11 +181,12 @@ fn check_matrix(
             ),
         });
     }
-    let scale = m.amax().max(1.0);
+    let scale = s.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1.0);
     let mut asym = 0.0f64;
     for j in 0..n {
-        for i in 0..j {
-            asym = asym.max((m[(i, j)] - m[(j, i)]).abs());
+        let col = &s[j * n..j * n + j];
+        for (i, &upper) in col.iter().enumerate() {
+            asym = asym.max((upper - s[j + i * n]).abs());
         }
     }
     if asym > SYMMETRY_TOL * scale {

@@ -21,6 +21,11 @@ pub(crate) struct Term {
     /// Columns of G F G the Schur pass needs when this term is the second of a pair (the
     /// supports of the terms before it and its own; all columns for F₀).
     pub need: Vec<usize>,
+    /// The non-zeros of Y as (J_a, q, Y[a, q]), row by row and q ascending: the order in which
+    /// the dense loop of `add_to_k` meets them, so that skipping Y's zeros (≈ ⅔ of the entries
+    /// of pathfmu's vertex LMIs: A, B, C are sparse) leaves every sum of 𝓕(x) unchanged (adding
+    /// β·0 = ±0 to a partial sum never changes its value).
+    pub nz: Vec<(usize, usize, f64)>,
 }
 
 impl Term {
@@ -33,19 +38,24 @@ impl Term {
             *covered = nz(p, p);
         }
         // Greedy cover of the remaining off-diagonal pattern (largest uncovered degree first,
-        // ties to the smaller index: deterministic).
+        // ties to the smaller index: deterministic). deg[p] = number of uncovered q ≠ p with
+        // F[p, q] ≠ 0, updated when an index joins the cover instead of recounted.
+        let mut deg: Vec<usize> = (0..n)
+            .map(|p| (0..n).filter(|&q| q != p && !in_j[q] && nz(p, q)).count())
+            .collect();
         loop {
-            let degree = |p: usize, in_j: &[bool]| {
-                (0..n).filter(|&q| q != p && !in_j[q] && nz(p, q)).count()
-            };
-            let best = (0..n)
-                .filter(|&p| !in_j[p])
-                .map(|p| (degree(p, &in_j), p))
-                .filter(|(d, _)| *d > 0)
-                .max_by(|a, b| a.0.cmp(&b.0).then(b.1.cmp(&a.1)));
-            match best {
-                Some((_, p)) => in_j[p] = true,
-                None => break,
+            let mut best: Option<usize> = None;
+            for p in (0..n).filter(|&p| !in_j[p] && deg[p] > 0) {
+                if best.is_none_or(|b| deg[p] > deg[b]) {
+                    best = Some(p);
+                }
+            }
+            let Some(p) = best else { break };
+            in_j[p] = true;
+            for q in 0..n {
+                if q != p && nz(q, p) {
+                    deg[q] -= 1;
+                }
             }
         }
         let rows: Vec<usize> = (0..n).filter(|&p| in_j[p]).collect();
@@ -57,7 +67,20 @@ impl Term {
             }
         }
         let need = rows.clone();
-        Self { var, rows, y, need }
+        let nz = rows
+            .iter()
+            .enumerate()
+            .flat_map(|(a, &p)| (0..n).map(move |q| (a, p, q)))
+            .filter(|&(a, _, q)| y[a * n + q] != 0.0)
+            .map(|(a, p, q)| (p, q, y[a * n + q]))
+            .collect();
+        Self {
+            var,
+            rows,
+            y,
+            need,
+            nz,
+        }
     }
 
     /// Rank bound r = |J|.
@@ -84,13 +107,11 @@ impl Term {
 fn add_to_k<const N: usize>(t: &Term, n: usize, beta: f64, u: &mut [f64]) {
     let n = size::<N>(n);
     let u = &mut u[..n * n];
-    for (a, &p) in t.rows.iter().enumerate() {
-        let ya = &t.y[a * n..(a + 1) * n];
-        for q in 0..n {
-            let v = beta * ya[q];
-            u[p + q * n] += v;
-            u[q + p * n] += v;
-        }
+    // F = U Y + Yᵀ Uᵀ: entry Y[a, q] goes to (J_a, q) and (q, J_a); only Y's non-zeros.
+    for &(p, q, y) in &t.nz {
+        let v = beta * y;
+        u[p + q * n] += v;
+        u[q + p * n] += v;
     }
 }
 
