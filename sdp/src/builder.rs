@@ -131,6 +131,14 @@ impl Lmi {
             ));
         }
         let t = self.target(var);
+        if row == 0 && col == 0 && r == t.nrows() {
+            // The whole matrix (`add_term`, `add_constant`, `from_affine`): entry by entry on
+            // the column-major slices, the same sums as the general loop below.
+            for (ti, v) in t.as_mut_slice().iter_mut().zip(m.as_slice()) {
+                *ti += v;
+            }
+            return;
+        }
         for j in 0..c {
             for i in 0..r {
                 let v = m[(i, j)];

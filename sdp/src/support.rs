@@ -52,9 +52,9 @@ impl Term {
             }
             let Some(p) = best else { break };
             in_j[p] = true;
-            for q in 0..n {
+            for (q, dq) in deg.iter_mut().enumerate() {
                 if q != p && nz(q, p) {
-                    deg[q] -= 1;
+                    *dq -= 1;
                 }
             }
         }
