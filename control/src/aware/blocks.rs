@@ -1,7 +1,8 @@
 //! The matrices of the actuator-aware synthesis' LMIs (used by [`super::synthesis`] to build
 //! them and by [`super::certificate`] to rebuild them): state and input scaling, the performance
 //! and disturbance channels, the variable layout (Q, Y_i, the scalar), and the bounded-real
-//! matrix in full (13×13) and Schur-reduced (11×11) form.
+//! matrix in full (13×13) and Schur-reduced (11×11) form (the latter as the reference of the
+//! fixed-size construction in [`super::vertex_lmi`]).
 
 use nalgebra::DMatrix;
 
@@ -95,20 +96,30 @@ impl Layout {
 
     pub(super) fn q_of(&self, x: &[f64]) -> DMatrix<f64> {
         let mut q = DMatrix::zeros(NX, NX);
-        for (k, &(i, j)) in self.q.iter().enumerate() {
-            q[(i, j)] = x[k];
-            q[(j, i)] = x[k];
-        }
+        self.fill_q(x, q.as_mut_slice());
         q
+    }
+
+    /// Writes the entries of Q into the column-major NX × NX `q` (zero elsewhere left as is).
+    pub(super) fn fill_q(&self, x: &[f64], q: &mut [f64]) {
+        for (k, &(i, j)) in self.q.iter().enumerate() {
+            q[i + j * NX] = x[k];
+            q[j + i * NX] = x[k];
+        }
     }
 
     pub(super) fn y_of(&self, x: &[f64], vertex: usize) -> DMatrix<f64> {
         let mut y = DMatrix::zeros(1, NX);
+        self.fill_y(x, vertex, y.as_mut_slice());
+        y
+    }
+
+    /// Writes the entries of Y_vertex into the 1 × NX `y` (zero elsewhere left as is).
+    pub(super) fn fill_y(&self, x: &[f64], vertex: usize, y: &mut [f64]) {
         let o = self.q.len() + vertex * self.y.len();
         for (k, &j) in self.y.iter().enumerate() {
-            y[(0, j)] = x[o + k];
+            y[j] = x[o + k];
         }
-        y
     }
 }
 
@@ -149,6 +160,9 @@ pub(super) fn brl(
 /// `[He(A Q + B Y) + c_e E Eᵀ, (C Q + D Y)ᵀ; C Q + D Y, −c_z I]`.
 /// Step 1 uses (Q̂, Ŷ) = γ²(Q, Y) with c_e = 1, c_z = γ² (multiply the Schur form by γ²); step 2
 /// uses c_e = γ⁻², c_z = 1 at fixed γ. 11×11 instead of the 13×13 of eq. (25).
+/// The synthesis builds it in fixed size ([`super::vertex_lmi`]); this heap version is the
+/// reference its test compares with.
+#[cfg(test)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn brl_reduced(
     vd: &VertexData,

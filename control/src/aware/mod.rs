@@ -11,3 +11,4 @@ pub mod design_model;
 pub mod radius;
 pub mod sampled;
 pub mod synthesis;
+mod vertex_lmi;

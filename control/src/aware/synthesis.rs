@@ -30,8 +30,9 @@ use sdp::{Backend, Lmi, ProblemBuilder, Settings, Status};
 pub use super::blocks::{
     GainStructure, brl_physical, disturbance, max_eig, performance, state_scale,
 };
-use super::blocks::{Layout, VertexData, brl_reduced};
+use super::blocks::{Layout, VertexData};
 use super::design_model::{AwareModel, NX, SpeedTriangle};
+use super::vertex_lmi::{FixedData, vertex_lmi};
 use crate::model::actuator::SteeringActuator;
 
 /// Performance tolerances (Bryson's rule) of the design.
@@ -233,23 +234,18 @@ pub fn synthesize_accepted<T>(
     let lay = Layout::new(opts.structure);
     let nvar = lay.n_vars();
     let is = lay.scalar();
+    // The vertex data in fixed size, once for both steps (`vertex_lmi.rs`).
+    let fixed: Vec<(usize, FixedData)> = verts
+        .iter()
+        .map(|(i, vd)| (*i, FixedData::new(vd, &eet, &c, &d)))
+        .collect();
     let build = |step2: Option<f64>| -> Result<sdp::Problem, AwareError> {
         let mut pb = ProblemBuilder::new();
         let _ = pb.vars(nvar);
         pb.minimise(sdp::Var(is), 1.0);
-        for (i, vd) in &verts {
-            let i = *i;
-            let lmi = Lmi::from_affine(nvar, |x| {
-                let (q, y) = (lay.q_of(x), lay.y_of(x, i));
-                let m = match step2 {
-                    None => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0, x[is]),
-                    Some(g2) => brl_reduced(vd, &eet, &c, &d, &q, &y, 1.0 / g2, 1.0),
-                };
-                let n = m.nrows();
-                // F(x) = −M − εI ⪰ 0 (affine: −εI is part of F₀).
-                -m - DMatrix::identity(n, n) * eps
-            });
-            pb.lmi(lmi);
+        for (i, fd) in &fixed {
+            // F(x) = −brl_reduced − εI ⪰ 0 (affine: −εI is part of F₀).
+            pb.lmi(vertex_lmi(&lay, fd, *i, step2, eps));
         }
         // Q − εI ⪰ 0.
         pb.lmi(Lmi::from_affine(nvar, |x| {
