@@ -7,8 +7,9 @@
 //!   states, MF 5.2 (PAC2002) combined-slip tyres with relaxation, lagged load transfer, drag,
 //!   rolling resistance, grade ([`two_track`], [`tyre`]).
 //!
-//! Both share the actuators ([`actuators`]: dead time, lag, rate and angle limit) and fixed RK4
-//! substeps ([`integrator`]). Equations, parameters and verification: `docs/plant.md`.
+//! Both share the actuators ([`actuators`]: dead time, lag, rate and angle limit) and fixed
+//! substeps ([`integrator`]: RK4 by default, the explicit midpoint rule with `integrator = 2`).
+//! Equations, parameters and verification: `docs/plant.md`.
 #![deny(unsafe_code)]
 
 pub mod actuators;

@@ -307,7 +307,7 @@ impl PlantParams {
             "tau_load",
             self.tau_load,
             self.tau_load >= self.dt_max,
-            "finite and >= dt_max (the lag is integrated by RK4)",
+            "finite and >= dt_max (the lag is integrated with the substeps)",
         )?;
         check(
             "roll_share_f",

@@ -1,4 +1,5 @@
-//! The plant: either model, actuators, fixed RK4 substeps, outputs, state save/restore.
+//! The plant: either model, actuators, fixed substeps (RK4 or explicit midpoint, `integrator`),
+//! outputs, state save/restore.
 
 use crate::actuators::{DelayLine, Lag};
 use crate::integrator::{step as integrate, substeps};
