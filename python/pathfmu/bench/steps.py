@@ -62,6 +62,10 @@ def step_rows(s: Settings) -> list[Row]:
         digits = 1 if median(cpu) >= 10 else 2
         row = Row(key, label, minmed(cpu, "µs thread CPU", digits=digits),
                   comparison=f"wall clock of the same passes: {minmed(wall, 'µs', digits=digits)}")
+        if name == "plant_model_2_midpoint" and "plant_model_2" in samples:
+            # the same passes of RK4 (row 4a), alternating with these: the speed-up of the method
+            rk4 = samples["plant_model_2"][0]
+            row.ratio = f"{median(rk4) / median(cpu):.2f}× faster than 4a (RK4), medians"
         if target is not None:
             row.target = f"≤ {target:g} µs"
             ok = median(cpu) <= target
