@@ -137,6 +137,7 @@ fn apply(p: &mut ControllerParams, kv: &str) {
         "steer_tau" => p.steer_tau = x,
         "steer_delay" => p.steer_delay = x,
         "gamma_factor" => p.gamma_factor = x,
+        "c_unc" => p.c_unc = x,
         "track" => p.track = x,
         "sf_v" => p.sf_v = x,
         "mpc_q_ey" => p.mpc_q_ey = x,
