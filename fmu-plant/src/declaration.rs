@@ -49,7 +49,7 @@ pub const PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
         param!(Real "Y0" => y0, "m", [-1.0e6, 1.0e6], "Initial ground y position"),
         param!(Real "psi0" => psi0, "rad", [-10.0, 10.0], "Initial yaw angle"),
         param!(Real "vx0" => vx0, "m/s", [0.0, 80.0], "Initial longitudinal speed (wheels rolling freely)"),
-        param!(Real "dt_max" => dt_max, "s", [1.0e-5, 0.01], "Largest internal RK4 substep (or midpoint substep, see integrator); each doStep uses ceil(h/dt_max) equal substeps"),
+        param!(Real "dt_max" => dt_max, "s", [1.0e-5, 0.01], "Largest internal substep (explicit midpoint by default, RK4 with integrator = 1); each doStep uses ceil(h/dt_max) equal substeps"),
         param!(Real "track_f" => track_f, "m", [0.5, 3.0], "Front track width (model 2)"),
         param!(Real "track_r" => track_r, "m", [0.5, 3.0], "Rear track width (model 2)"),
         param!(Real "h_cg" => h_cg, "m", [0.0, 2.0], "Height of the centre of gravity (load transfer, model 2)"),
@@ -87,11 +87,11 @@ pub const H_MAX_VR: u32 = PARAMETERS.first_vr() + PARAMETERS.params().len() as u
 pub const END_PARAMETERS: ParamTable<PlantParams> = ParamTable::new(
     H_MAX_VR + 1,
     &[
-        param!(Integer "integrator" => integrator, [1, 2], "Method of each internal substep: 1 = classical RK4 (4 derivative evaluations per substep), 2 = explicit midpoint, second order (2 evaluations: half the cost of model 2; error against RK4 in docs/plant.md, Performance)"),
+        param!(Integer "integrator" => integrator, [1, 2], "Method of each internal substep: 1 = classical RK4 (4 derivative evaluations per substep), 2 = explicit midpoint, second order, the default (2 evaluations: half the cost of model 2; error against RK4 in docs/plant.md, Performance)"),
     ],
 );
 
-/// Default of `h_max` [s]. Each `fmi2DoStep(t, h)` runs `ceil(h / dt_max)` RK4 substeps, so the
+/// Default of `h_max` [s]. Each `fmi2DoStep(t, h)` runs `ceil(h / dt_max)` substeps, so the
 /// work of one call grows with `h`; above `h_max` the step is refused with `fmi2Error` before any
 /// work. 1000 s is above the output interval `fmpy.simulate_fmu` picks by default (the default
 /// experiment's 0.01 s, doubled until at most 1000 intervals fill the run: at most 655.36 s for
@@ -108,7 +108,7 @@ pub fn h_max_variable() -> Variable {
         "h_max",
         H_MAX_DEFAULT,
         "s",
-        "Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) RK4 substeps, so this bounds the work of one call)",
+        "Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) substeps, so this bounds the work of one call)",
     )
     .range(H_MAX_RANGE.0, H_MAX_RANGE.1)
     .tunable();

@@ -298,3 +298,54 @@ fn model_1_reports_the_two_track_parameters_it_ignores() {
     );
     assert!(w[1].contains("`tyre_lky` = 2"), "{}", w[1]);
 }
+
+/// `vehicle::Plant` with `integrator` and otherwise default parameters, stepped as
+/// [`run_logged`] steps the FMU: (X, Y, psi, vx, vy, r) after `steps` steps.
+fn run_direct(integrator: vehicle::Integrator, steps: usize) -> [f64; 6] {
+    let p = PlantParams {
+        integrator,
+        ..PlantParams::default()
+    };
+    let mut plant = vehicle::Plant::new(&p).unwrap();
+    let u = vehicle::PlantInputs {
+        delta_cmd: 0.02,
+        fx_cmd: 0.0,
+        mu: 1.0,
+        grade: 0.0,
+    };
+    for _ in 0..steps {
+        plant.step(&u, 0.01).unwrap();
+    }
+    let o = plant.outputs();
+    [o.x, o.y, o.psi, o.vx, o.vy, o.r]
+}
+
+#[test]
+fn integrator_defaults_to_midpoint_and_1_selects_rk4() {
+    let info = model_info();
+    let v = info.by_name("integrator").unwrap();
+    assert_eq!(
+        v.start,
+        Some(Start::Integer(2)),
+        "explicit midpoint is the declared default"
+    );
+    let names = ["X", "Y", "psi", "vx", "vy", "r"];
+    let outputs = |values: &Values| names.map(|n| output(values, n));
+    let (_, default) = run_logged(&[], 100);
+    let (_, midpoint) = run_logged(&[("integrator", 2.0)], 100);
+    let (_, rk4) = run_logged(&[("integrator", 1.0)], 100);
+    let bits = |a: [f64; 6]| a.map(f64::to_bits);
+    assert_eq!(bits(outputs(&default)), bits(outputs(&midpoint)));
+    assert_eq!(
+        bits(outputs(&default)),
+        bits(run_direct(vehicle::Integrator::Midpoint, 100))
+    );
+    assert_eq!(
+        bits(outputs(&rk4)),
+        bits(run_direct(vehicle::Integrator::Rk4, 100))
+    );
+    // The two methods are different arithmetic (≈ 1e-6 apart after 1 s, not bit for bit).
+    assert_ne!(bits(outputs(&rk4)), bits(outputs(&midpoint)));
+    let dy = (output(&rk4, "Y") - output(&midpoint, "Y")).abs();
+    assert!(dy < 1e-4, "Y differs by {dy} m");
+}

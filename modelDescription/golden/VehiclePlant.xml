@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{5580f80d-20d6-3df3-c069-a01d31c6098d}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehiclePlant" guid="{f0f1bd6c-2de7-8911-66cd-c32986842162}" description="Vehicle plant for path-following studies: single-track (paper eq. 1-4) or two-track with MF 5.2 combined-slip tyres, load transfer, aero, grade and actuators" author="pathfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="pathfmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehiclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -243,7 +243,7 @@
       <Real unit="m/s" min="0" max="80" start="20"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="dt_max" valueReference="47" description="Largest internal RK4 substep (or midpoint substep, see integrator); each doStep uses ceil(h/dt_max) equal substeps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_max" valueReference="47" description="Largest internal substep (explicit midpoint by default, RK4 with integrator = 1); each doStep uses ceil(h/dt_max) equal substeps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.01" start="0.001"/>
     </ScalarVariable>
     <!-- index 49 -->
@@ -347,12 +347,12 @@
       <Real unit="1" min="0.1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="h_max" valueReference="73" description="Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) RK4 substeps, so this bounds the work of one call)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="h_max" valueReference="73" description="Largest communication step per fmi2DoStep; a larger step is refused with fmi2Error before any work (each doStep runs ceil(h/dt_max) substeps, so this bounds the work of one call)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.001" max="100000" start="1000"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="integrator" valueReference="74" description="Method of each internal substep: 1 = classical RK4 (4 derivative evaluations per substep), 2 = explicit midpoint, second order (2 evaluations: half the cost of model 2; error against RK4 in docs/plant.md, Performance)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="integrator" valueReference="74" description="Method of each internal substep: 1 = classical RK4 (4 derivative evaluations per substep), 2 = explicit midpoint, second order, the default (2 evaluations: half the cost of model 2; error against RK4 in docs/plant.md, Performance)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,6 +1,6 @@
 //! Actuators: dead time (ring buffer), first-order lag, rate and angle limits.
 //!
-//! Both actuators are advanced once per RK4 substep, outside the RK4 state: the lag is updated
+//! Both actuators are advanced once per substep, outside the integrated state: the lag is updated
 //! with its exact discretisation for a command held over the substep,
 //! `y⁺ = u + (y − u)·exp(−h/τ)`, then the increment is clipped to the rate limit. The chassis
 //! sees the substep's mean value `(y + y⁺)/2`.

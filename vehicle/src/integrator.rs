@@ -81,10 +81,17 @@ mod tests {
     }
 
     #[test]
-    fn step_dispatches_to_rk4_by_default() {
+    fn step_dispatches_to_midpoint_by_default_and_to_rk4_with_code_1() {
         let x = SVector::<f64, 2>::new(1.0, -0.5);
         let f = |x: &SVector<f64, 2>| SVector::<f64, 2>::new(x[1], -x[0]);
-        assert_eq!(step(Integrator::default(), &x, 0.01, f), rk4(&x, 0.01, f));
+        assert_eq!(Integrator::default(), Integrator::Midpoint);
+        assert_eq!(
+            step(Integrator::default(), &x, 0.01, f),
+            midpoint(&x, 0.01, f)
+        );
+        let rk = Integrator::try_from(1).expect("code 1");
+        assert_eq!(step(rk, &x, 0.01, f), rk4(&x, 0.01, f));
+        assert_ne!(rk4(&x, 0.01, f), midpoint(&x, 0.01, f));
     }
 
     #[test]

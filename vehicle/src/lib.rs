@@ -8,7 +8,8 @@
 //!   rolling resistance, grade ([`two_track`], [`tyre`]).
 //!
 //! Both share the actuators ([`actuators`]: dead time, lag, rate and angle limit) and fixed
-//! substeps ([`integrator`]: RK4 by default, the explicit midpoint rule with `integrator = 2`).
+//! substeps ([`integrator`]: the explicit midpoint rule by default, classical RK4 with
+//! `integrator = 1`).
 //! Equations, parameters and verification: `docs/plant.md`.
 #![deny(unsafe_code)]
 

@@ -58,13 +58,13 @@ impl From<ModelKind> for i32 {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[repr(i32)]
 pub enum Integrator {
-    /// Classical fourth-order Runge–Kutta, 4 evaluations per substep (`integrator = 1`, the
-    /// default; issue 3).
-    #[default]
+    /// Classical fourth-order Runge–Kutta, 4 evaluations per substep (`integrator = 1`; issue 3's
+    /// method, the default until issue 12).
     Rk4 = 1,
-    /// Explicit midpoint rule (second order), 2 evaluations per substep (`integrator = 2`):
-    /// half the arithmetic of model 2; its error against RK4 is measured in `docs/plant.md`,
-    /// "Performance".
+    /// Explicit midpoint rule (second order), 2 evaluations per substep (`integrator = 2`, the
+    /// default): half the arithmetic of model 2, which meets issue 12's 12 µs per 10 ms step;
+    /// its error against RK4 is measured in `docs/plant.md`, "Performance".
+    #[default]
     Midpoint = 2,
 }
 
@@ -148,7 +148,8 @@ pub struct PlantParams {
     /// `dt_max`: largest integration substep \[s\]; also the sample period of the dead-time buffers.
     /// Default 1e-3 (issue 3: ≤ 1 ms); in [1e-5, 0.01].
     pub dt_max: f64,
-    /// `integrator`: the method of each substep. Default [`Integrator::Rk4`].
+    /// `integrator`: the method of each substep. Default [`Integrator::Midpoint`] (2);
+    /// [`Integrator::Rk4`] (1) is issue 3's classical RK4.
     pub integrator: Integrator,
     /// `track_f`: front track width \[m\]. Default 1.675 (CarSim C-Class).
     pub track_f: f64,
@@ -198,7 +199,7 @@ pub struct PlantParams {
     pub fx_tau: f64,
     /// `brake_omega_eps`: wheel speed scale of the smooth brake-torque sign \[rad/s\]; brake
     /// torque = Tb tanh(ω/ε). Default 2.0 (assumed; keeps the locked-wheel equation non-stiff
-    /// for 1 ms RK4 steps, a locked wheel creeps at ω ≲ ε).
+    /// for 1 ms substeps, a locked wheel creeps at ω ≲ ε).
     pub brake_omega_eps: f64,
     /// `v_low`: below this speed \[m/s\] the tyres get extra slip-velocity damping (two-track) and
     /// the single-track slip angles blend to kinematic steering. Default 1.0 (assumed).
@@ -225,7 +226,7 @@ impl Default for PlantParams {
             psi0: 0.0,
             vx0: 20.0,
             dt_max: 1e-3,
-            integrator: Integrator::Rk4,
+            integrator: Integrator::Midpoint,
             track_f: 1.675,
             track_r: 1.675,
             h_cg: 0.54,

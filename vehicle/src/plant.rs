@@ -66,7 +66,8 @@ impl Actuators {
     }
 }
 
-/// The vehicle plant (either model), stepped with fixed RK4 substeps.
+/// The vehicle plant (either model), stepped with fixed substeps (explicit midpoint by
+/// default, RK4 with `integrator` = 1).
 ///
 /// Equality compares parameters and the complete state (not the internal rollback scratch).
 #[derive(Debug, Clone)]
@@ -182,8 +183,8 @@ impl Plant {
         Ok(())
     }
 
-    /// Advances the plant by `h` \[s\] with the inputs `u` held: n = ceil(h/dt_max) equal RK4
-    /// substeps. Allocation-free. On error the plant keeps its state from before the call.
+    /// Advances the plant by `h` \[s\] with the inputs `u` held: n = ceil(h/dt_max) equal
+    /// substeps of the `integrator` method. Allocation-free. On error the plant keeps its state from before the call.
     pub fn step(&mut self, u: &PlantInputs, h: f64) -> Result<(), StepError> {
         Self::check_inputs(u, h)?;
         let n = substeps(h, self.p.dt_max);

@@ -1,7 +1,8 @@
 //! Integration error of the two substep methods (`integrator` 1 = RK4, 2 = explicit midpoint) on
 //! the demanding open-loop manoeuvre of `reference/manoeuvre.rs` (16 s: sine and lane-change
 //! steering, a friction drop with locking brakes, full throttle, grade, a stop to standstill),
-//! model 2, against the same plant integrated by RK4 with 0.1 ms substeps.
+//! each model against the same plant integrated by RK4 with 0.1 ms substeps. The midpoint rule
+//! is the default (issue 12: half the derivative evaluations); this is its accuracy study.
 //!
 //! Every substep grid here (1, 0.5, 0.1 ms) divides the 10 ms communication step and the 50 ms
 //! dead times, and the actuator lags are discretised exactly per substep, so the runs differ in
@@ -14,9 +15,12 @@
 //! - at the default 1 ms its largest errors stay below what any closed-loop figure of the
 //!   project resolves: 1 mm in position, 1e-4 rad in yaw, 1e-3 m/s in speed, 1e-3 rad/s in yaw
 //!   rate (the leaderboard prints e_y to 0.1 mm and settles at 0.05 m);
-//! - RK4 at 1 ms is closer to the fine reference than the midpoint rule in every state (what
-//!   the default keeps for its extra evaluations; by 3–30×, not 2⁴: the manoeuvre's locking
-//!   brake and stop are not smooth enough for RK4's order to show).
+//! - RK4 at 1 ms (`integrator` = 1) is closer to the fine reference than the midpoint rule in
+//!   every state (what its extra evaluations buy; by 3–32× on model 2 and 1.7–3× on model 1,
+//!   not 2⁴: the manoeuvre's locking brake and stop, and model 1's low-speed blend, are not
+//!   smooth enough for RK4's order to show).
+//!
+//! Both models are held to the same order and bounds.
 //!
 //! `cargo test -p vehicle --release --test integration_error -- --nocapture` prints the table of
 //! `docs/plant.md`, "Performance".
@@ -39,9 +43,9 @@ const STATES: [(&str, Accessor); 6] = [
     ("r [rad/s]", |o| o.r),
 ];
 
-fn trajectory(integrator: Integrator, dt_max: f64) -> Vec<[f64; 6]> {
+fn trajectory(model: ModelKind, integrator: Integrator, dt_max: f64) -> Vec<[f64; 6]> {
     let p = PlantParams {
-        model: ModelKind::TwoTrack,
+        model,
         integrator,
         dt_max,
         ..PlantParams::default()
@@ -65,13 +69,16 @@ fn largest_error(run: &[[f64; 6]], reference: &[[f64; 6]]) -> [f64; 6] {
     e
 }
 
-#[test]
-fn midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
-    let reference = trajectory(Integrator::Rk4, 1e-4);
-    let rk4 = largest_error(&trajectory(Integrator::Rk4, 1e-3), &reference);
-    let mid = largest_error(&trajectory(Integrator::Midpoint, 1e-3), &reference);
-    let mid_half = largest_error(&trajectory(Integrator::Midpoint, 5e-4), &reference);
-    println!("largest |difference| to RK4 with 0.1 ms substeps over the 16 s manoeuvre, model 2:");
+/// Largest errors of RK4 at 1 ms, the midpoint rule at 1 ms and at 0.5 ms against RK4 at
+/// 0.1 ms, for `model`; prints them as the table of `docs/plant.md`.
+fn study(model: ModelKind, id: &str) -> ([f64; 6], [f64; 6], [f64; 6]) {
+    let reference = trajectory(model, Integrator::Rk4, 1e-4);
+    let rk4 = largest_error(&trajectory(model, Integrator::Rk4, 1e-3), &reference);
+    let mid = largest_error(&trajectory(model, Integrator::Midpoint, 1e-3), &reference);
+    let mid_half = largest_error(&trajectory(model, Integrator::Midpoint, 5e-4), &reference);
+    println!(
+        "largest |difference| to RK4 with 0.1 ms substeps over the 16 s manoeuvre, model {id}:"
+    );
     println!("| output | RK4, 1 ms | midpoint, 1 ms | midpoint, 0.5 ms | ratio 1 ms / 0.5 ms |");
     println!("|---|---|---|---|---|");
     for i in 0..6 {
@@ -84,11 +91,17 @@ fn midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
             mid[i] / mid_half[i]
         );
     }
+    (rk4, mid, mid_half)
+}
+
+/// The pinned properties (module doc) of one model's study.
+fn check(model: ModelKind, id: &str) {
+    let (rk4, mid, mid_half) = study(model, id);
     for i in 0..6 {
         let ratio = mid[i] / mid_half[i];
         assert!(
             (3.0..=5.0).contains(&ratio),
-            "{}: halving the midpoint substep divides the error by {ratio}",
+            "model {id}, {}: halving the midpoint substep divides the error by {ratio}",
             STATES[i].0
         );
     }
@@ -96,7 +109,7 @@ fn midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
     for i in 0..6 {
         assert!(
             mid[i] <= bounds[i],
-            "{}: midpoint error {} above {}",
+            "model {id}, {}: midpoint error {} above {}",
             STATES[i].0,
             mid[i],
             bounds[i]
@@ -105,10 +118,20 @@ fn midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
     for i in 0..6 {
         assert!(
             rk4[i] < mid[i],
-            "{}: RK4 {} against midpoint {}",
+            "model {id}, {}: RK4 {} against midpoint {}",
             STATES[i].0,
             rk4[i],
             mid[i]
         );
     }
+}
+
+#[test]
+fn midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
+    check(ModelKind::TwoTrack, "2");
+}
+
+#[test]
+fn single_track_midpoint_substeps_are_second_order_and_within_the_studies_resolution() {
+    check(ModelKind::SingleTrack, "1");
 }
