@@ -8,8 +8,8 @@
 //! Prints one line `sample NAME CPU_US WALL_US` per variant and round: the µs per step of this
 //! thread's CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, which excludes waiting for a
 //! core) and of wall time. The variants alternate within a round, their order reversed every other round.
-//! Plant: `PLANT_STEPS` 10 ms steps (1 ms RK4 substeps, default parameters; model 2 also with
-//! midpoint substeps, `integrator` = 2) of a plant in a steady turn (the setup of vehicle's
+//! Plant: `PLANT_STEPS` 10 ms steps (default parameters: 1 ms explicit midpoint substeps; model
+//! 2 also with classical RK4 substeps, `integrator` = 1) of a plant in a steady turn (the setup of vehicle's
 //! `benches/step.rs`). Controllers: one pass along the `dlc` path
 //! of `benches/controller.rs` (999 timed steps after a reset and one untimed first step;
 //! controllers 1 and 2 with fixed test gains, 5 with its default blocked QP).
@@ -80,13 +80,13 @@ fn main() {
         std::process::exit(1);
     }
     let mut subjects: Vec<(String, Subject)> = [
-        ("plant_model_1", ModelKind::SingleTrack, Integrator::Rk4),
-        ("plant_model_2", ModelKind::TwoTrack, Integrator::Rk4),
         (
-            "plant_model_2_midpoint",
-            ModelKind::TwoTrack,
-            Integrator::Midpoint,
+            "plant_model_1",
+            ModelKind::SingleTrack,
+            Integrator::default(),
         ),
+        ("plant_model_2", ModelKind::TwoTrack, Integrator::default()),
+        ("plant_model_2_rk4", ModelKind::TwoTrack, Integrator::Rk4),
     ]
     .into_iter()
     .map(|(name, model, integrator)| {

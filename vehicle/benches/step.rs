@@ -1,5 +1,5 @@
-//! One 10 ms communication step (10 RK4 substeps of 1 ms) of each model, and of model 2 with
-//! explicit midpoint substeps (`integrator` = 2).
+//! One 10 ms communication step (10 substeps of 1 ms, the default explicit midpoint rule) of
+//! each model, and of model 2 with classical RK4 substeps (`integrator` = 1).
 //!
 //! Criterion reports wall-clock time, which on a shared machine includes time the thread
 //! waited for a core. After the criterion run the bench also prints the thread's CPU time per
@@ -15,13 +15,13 @@ mod support;
 use support::{inputs, thread_cpu_ns, warm_plant_with};
 
 const MODELS: [(&str, ModelKind, Integrator); 3] = [
-    ("single_track_10ms", ModelKind::SingleTrack, Integrator::Rk4),
-    ("two_track_10ms", ModelKind::TwoTrack, Integrator::Rk4),
     (
-        "two_track_10ms_mid",
-        ModelKind::TwoTrack,
+        "single_track_10ms",
+        ModelKind::SingleTrack,
         Integrator::Midpoint,
     ),
+    ("two_track_10ms", ModelKind::TwoTrack, Integrator::Midpoint),
+    ("two_track_10ms_rk4", ModelKind::TwoTrack, Integrator::Rk4),
 ];
 
 fn bench_step(c: &mut Criterion) {

@@ -13,12 +13,16 @@ from pathfmu.bench.table import Row, failed_row, median, met, minmed
 from pathfmu.errors import ToolError
 
 PLANT = (
-    ("4a", "plant_model_2", "plant step, model 2 (two-track, MF 5.2), 10 ms, 1 ms RK4 substeps", 12.0),
-    ("4b", "plant_model_1", "plant step, model 1 (single-track), 10 ms, 1 ms RK4 substeps", None),
-    ("4c", "plant_model_2_midpoint",
-     "plant step, model 2, 10 ms, 1 ms explicit midpoint substeps (`integrator` = 2, not the default)", 12.0),
+    ("4a", "plant_model_2",
+     "plant step, model 2 (two-track, MF 5.2), 10 ms, default settings: 1 ms explicit midpoint substeps "
+     "(`integrator` = 2)", 12.0),
+    ("4b", "plant_model_1", "plant step, model 1 (single-track), 10 ms, default settings (1 ms midpoint substeps)",
+     None),
+    ("4c", "plant_model_2_rk4",
+     "plant step, model 2, 10 ms, 1 ms classical RK4 substeps (`integrator` = 1, issue 3's method)", None),
 )
-"""(row, variant of step_cost, label, issue target [µs] or None)."""
+"""(row, variant of step_cost, label, issue target [µs] or None). Issue 12's target is for the
+default settings (row 4a); row 4c is the RK4 that was the default before it."""
 CONTROLLERS = tuple(
     (f"5{'abcde'[k - 1]}", f"controller_{k}",
      f"controller step, controller {k}" + (" (MPC, blocked QP)" if k == 5 else ""),
@@ -62,10 +66,10 @@ def step_rows(s: Settings) -> list[Row]:
         digits = 1 if median(cpu) >= 10 else 2
         row = Row(key, label, minmed(cpu, "µs thread CPU", digits=digits),
                   comparison=f"wall clock of the same passes: {minmed(wall, 'µs', digits=digits)}")
-        if name == "plant_model_2_midpoint" and "plant_model_2" in samples:
-            # the same passes of RK4 (row 4a), alternating with these: the speed-up of the method
-            rk4 = samples["plant_model_2"][0]
-            row.ratio = f"{median(rk4) / median(cpu):.2f}× faster than 4a (RK4), medians"
+        if name == "plant_model_2" and "plant_model_2_rk4" in samples:
+            # the same passes of RK4 (row 4c), alternating with these: the speed-up of the method
+            rk4 = samples["plant_model_2_rk4"][0]
+            row.ratio = f"{median(rk4) / median(cpu):.2f}× faster than 4c (RK4), medians"
         if target is not None:
             row.target = f"≤ {target:g} µs"
             ok = median(cpu) <= target

@@ -14,11 +14,11 @@ pub fn inputs() -> PlantInputs {
     }
 }
 
-/// A plant of `model` (default parameters otherwise: 10 ms steps of 1 ms RK4 substeps) warmed up
-/// for 3 s into a steady turn, so the tyres are loaded and slipping.
+/// A plant of `model` (default parameters otherwise: 10 ms steps of 1 ms explicit midpoint
+/// substeps) warmed up for 3 s into a steady turn, so the tyres are loaded and slipping.
 #[allow(dead_code)] // control's step_cost example calls only warm_plant_with
 pub fn warm_plant(model: ModelKind) -> Plant {
-    warm_plant_with(model, Integrator::Rk4)
+    warm_plant_with(model, Integrator::default())
 }
 
 /// [`warm_plant`] with the substep method `integrator`.
