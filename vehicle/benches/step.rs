@@ -42,7 +42,7 @@ criterion_group!(benches, bench_step);
 fn cpu_time_table() {
     let n = 20_000;
     println!(
-        "\nCPU time per 10 ms step (thread CPU time / {n} steps, 1 ms substeps; _mid: midpoint):"
+        "\nCPU time per 10 ms step (thread CPU time / {n} steps, 1 ms substeps, midpoint (the default); _rk4: RK4):"
     );
     for (name, model, integrator) in MODELS {
         let mut plant = warm_plant_with(model, integrator);
