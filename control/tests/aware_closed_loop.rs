@@ -132,6 +132,14 @@ fn aware_design_is_verified_without_back_off() {
     for k in &s.gains.k {
         assert!(k[1] < 0.0, "{k:?}");
     }
+    // The reported synthesis time (the FMU's `synthesis_time`) spans the solve and the
+    // verification after it.
+    assert!(
+        r.synthesis_time_s > s.solve_time_s && s.solve_time_s > 0.0,
+        "synthesis {} s, solve {} s",
+        r.synthesis_time_s,
+        s.solve_time_s
+    );
 }
 
 #[test]

@@ -198,7 +198,7 @@ fn write_aware_synthesis(v: &mut Values, r: &AwareReport, p: &ControllerParams) 
     let (s, ver) = (&r.solution, &r.verification);
     v.set_real(GammaStar, s.gamma_star);
     v.set_real(Gamma, s.gamma);
-    v.set_real(SynthesisTime, s.solve_time_s);
+    v.set_real(SynthesisTime, r.synthesis_time_s);
     v.set_real(SynthesisIterations, f64::from(s.iterations));
     v.set_real(LmiMaxEig, ver.lmi_max_eig);
     v.set_real(
@@ -385,7 +385,7 @@ fn build(values: &mut Values, ctx: &Context<'_>) -> Result<PathController, Model
                 "actuator-aware synthesis (controller {}): {} iterations, {:.1} ms; gamma* = {:.6}, gamma = {:.6} (back-off {:.4}); max LMI eigenvalue {:.3e}, min eig Q {:.3e}, sampled closed loop max radius {:.6} over {} grid points (worst {}); actuator box {:?}; K = {:?}",
                 p.controller,
                 s.iterations,
-                1e3 * s.solve_time_s,
+                1e3 * r.synthesis_time_s,
                 s.gamma_star,
                 s.gamma,
                 s.gamma / (p.aware_gamma_factor * s.gamma_star),

@@ -25,6 +25,9 @@ pub struct AwareReport {
     pub solution: AwareSolution,
     /// What the verification measured.
     pub verification: AwareVerification,
+    /// Wall time of the whole synthesis: both steps, every back-off rung and the verification
+    /// of each \[s\] (`solution.solve_time_s` stops before the accepted rung's verification).
+    pub synthesis_time_s: f64,
 }
 
 /// The actuator-aware design model of controller `kind`: the uncertainty box of
@@ -80,6 +83,7 @@ pub fn aware_synthesis(
         controller: params.controller,
         error,
     };
+    let start = std::time::Instant::now();
     let (solution, verification) = crate::aware::synthesis::synthesize_accepted(
         &model,
         &told,
@@ -92,6 +96,7 @@ pub fn aware_synthesis(
     Ok(AwareReport {
         solution,
         verification,
+        synthesis_time_s: start.elapsed().as_secs_f64(),
     })
 }
 
