@@ -14,6 +14,8 @@
 //! - [`longitudinal`]: safe speed profile (eq. 51–57), sliding surface (eq. 44), RBF-SMC
 //!   (eq. 40–50), exponential reaching (eq. 58);
 //! - [`model`]: the error model (eq. 11–13) and steady-state cornering (eq. 5–6) the designs share;
+//! - [`eigen`], [`expm`]: eigenvalues with bounded work, the matrix exponential of the exact
+//!   zero-order holds;
 //! - [`lmi`]: the robust LMI synthesis (Sect. 3.2, eq. 14–36, errata 4–14), verified a posteriori;
 //! - [`path`]: the reference path: samples, interpolation, projection (eq. 10), readers.
 #![deny(unsafe_code)]
@@ -22,6 +24,7 @@ pub mod aware;
 pub mod controller;
 pub mod design;
 pub mod eigen;
+pub mod expm;
 pub mod lateral;
 pub mod lmi;
 pub mod longitudinal;

@@ -48,42 +48,11 @@ fn zoh(a: &Matrix5<f64>, b: &Vector5<f64>, t: f64) -> Plant5 {
     let mut big = Matrix6::zeros();
     big.fixed_view_mut::<5, 5>(0, 0).copy_from(&(a * t));
     big.fixed_view_mut::<5, 1>(0, 5).copy_from(&(b * t));
-    let e = expm6(&big);
+    let e = crate::expm::expm(&big);
     (
         e.fixed_view::<5, 5>(0, 0).into_owned(),
         e.fixed_view::<5, 1>(0, 5).into_owned(),
     )
-}
-
-/// Degree of the Taylor polynomial of [`expm6`].
-const TAYLOR_DEGREE: i32 = 12;
-
-/// exp(X) of a 6 × 6 matrix by scaling and squaring (Higham, Functions of Matrices, §10.3):
-/// Y = X / 2^s with ‖Y‖₁ ≤ 1/4, the degree-12 Taylor polynomial of exp(Y) by Horner's rule
-/// (truncation error ≤ (1/4)¹³/13! · e^{1/4} ≈ 3·10⁻¹⁸, far below the rounding error), then s
-/// squarings. The zero-order-hold matrices here have ‖X‖₁ ≈ 0.1–1 (h = 10 ms), so s ≤ 3 or so.
-/// Smaller code than nalgebra's Padé `exp` for this size (the FMU has a size budget) and no
-/// norm estimation. A non-finite X gives a non-finite result (at most 64 halvings).
-fn expm6(x: &Matrix6<f64>) -> Matrix6<f64> {
-    let norm = x
-        .column_iter()
-        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0, f64::max);
-    let mut s = 0;
-    let mut scale = 1.0;
-    while norm * scale > 0.25 && s < 64 {
-        scale *= 0.5;
-        s += 1;
-    }
-    let y = x * scale;
-    let mut e = Matrix6::identity();
-    for k in (1..=TAYLOR_DEGREE).rev() {
-        e = Matrix6::identity() + (y * e) / f64::from(k);
-    }
-    for _ in 0..s {
-        e = e * e;
-    }
-    e
 }
 
 /// The closed-loop transition matrix of the implemented loop at one frozen point.
@@ -231,42 +200,6 @@ mod tests {
         let a = closed_loop(&plant(0.05, 0.1), &[0.0; NK], &told, 0.01);
         let r = spectral_radius(&a);
         assert!((r - 1.0).abs() < 1e-9, "spectral radius {r}");
-    }
-
-    #[test]
-    fn the_exponential_matches_nalgebras() {
-        // The augmented zero-order-hold matrices of the grid's extremes (slow and fast, light and
-        // heavy, fast and slow lag) over h and over a fraction of it.
-        for (v, m, tau) in [
-            (8.0, 1200.0, 0.0667),
-            (30.0, 1700.0, 0.2),
-            (19.0, 1450.0, 0.1),
-        ] {
-            for t in [0.01, 0.005, 0.0003] {
-                let mut x = Matrix6::zeros();
-                x[(0, 1)] = v;
-                x[(0, 2)] = 1.0;
-                x[(1, 3)] = 1.0;
-                x[(2, 2)] = -(208000.0 + 134550.0) / (m * v);
-                x[(2, 3)] = -v - (208000.0 * 1.06 - 134550.0 * 1.85) / (m * v);
-                x[(3, 2)] = (134550.0 * 1.85 - 208000.0 * 1.06) / (1081.0 * v);
-                x[(3, 3)] = -(208000.0 * 1.06 * 1.06 + 134550.0 * 1.85 * 1.85) / (1081.0 * v);
-                x[(2, 4)] = 208000.0 / m;
-                x[(3, 4)] = 208000.0 * 1.06 / 1081.0;
-                x[(4, 4)] = -1.0 / tau;
-                x[(4, 5)] = 1.0 / tau;
-                let x = x * t;
-                let ours = expm6(&x);
-                let theirs = DMatrix::from_column_slice(6, 6, x.as_slice()).exp();
-                let err = (DMatrix::from_column_slice(6, 6, ours.as_slice()) - &theirs).amax();
-                assert!(err < 1e-14 * theirs.amax(), "v {v}, t {t}: {err:e}");
-            }
-        }
-        let mut bad = Matrix6::zeros();
-        bad[(1, 2)] = f64::NAN;
-        assert!(expm6(&bad).iter().any(|v| !v.is_finite()));
-        bad[(1, 2)] = f64::INFINITY;
-        assert!(expm6(&bad).iter().any(|v| !v.is_finite()));
     }
 
     #[test]

@@ -17,8 +17,8 @@
 //! per mass and inertia): what the nominal model misses of the plant (stiffness, mass, tyre
 //! non-linearity), estimated from the prediction error (see [`super`]). Over a step dt with u, ρ
 //! and w held (zero-order hold), x⁺ = Φ x + Γ u + E ρ + G w, where \[Φ Γ E G\] is the top block
-//! row of exp(\[A5 B5 E5 G5; 0 0 0 0\]·dt) ([`expm`]: scaling and squaring with a degree-12
-//! Taylor polynomial, checked against nalgebra's Padé exponential in the tests).
+//! row of exp(\[A5 B5 E5 G5; 0 0 0 0\]·dt) ([`expm`], [`crate::expm`]; checked against
+//! nalgebra's Padé exponential in the tests).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -76,28 +76,7 @@ pub struct AugmentedModel {
     pub tau: f64,
 }
 
-/// exp(M) by scaling and squaring: M/2^s with ‖M/2^s‖₁ ≤ 1/2, a degree-12 Taylor polynomial
-/// (truncation error below 1e-15 relative), then s squarings.
-pub fn expm<const D: usize>(m: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
-    let norm = (0..D)
-        .map(|j| m.column(j).iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0, f64::max);
-    let s = if norm > 0.5 {
-        (norm / 0.5).log2().ceil() as i32
-    } else {
-        0
-    };
-    let a = m * 0.5f64.powi(s);
-    // Horner: I + a(I + a/2(I + a/3(… (I + a/12))))
-    let mut e = SMatrix::<f64, D, D>::identity();
-    for k in (1..=12).rev() {
-        e = SMatrix::<f64, D, D>::identity() + a * e / k as f64;
-    }
-    for _ in 0..s {
-        e = e * e;
-    }
-    e
-}
+pub use crate::expm::expm;
 
 impl AugmentedModel {
     /// The continuous-time (A5, B5, E5) at speed `vx` (> 0).
