@@ -52,13 +52,17 @@ mod tests {
     fn matches_nalgebras_pade_exponential() {
         // Single-track plants with their lag (the sampled loop's zero-order hold) at the
         // extremes of the verification grid: slow and fast, light and heavy, fast and slow lag,
-        // over a sample and over a fraction of one, and one long hold (‖X‖₁ ≫ 1, many squarings).
+        // over a sample and over a fraction of one, and over longer holds.
         for (v, m, tau) in [
             (8.0, 1200.0, 0.0667),
             (30.0, 1700.0, 0.2),
             (19.0, 1450.0, 0.1),
         ] {
             for t in [0.5, 0.05, 0.01, 0.005, 0.0003] {
+                // The sampled loop's holds (≤ 10 ms) to 1e-14; the MPC's prediction step and a
+                // long hold (more squarings, each doubling both methods' rounding) to 1e-12, the
+                // bound of the MPC model's own test.
+                let bound = if t <= 0.01 { 1e-14 } else { 1e-12 };
                 let mut x = Matrix6::zeros();
                 x[(0, 1)] = v;
                 x[(0, 2)] = 1.0;
@@ -75,7 +79,7 @@ mod tests {
                 let ours = expm(&x);
                 let theirs = DMatrix::from_column_slice(6, 6, x.as_slice()).exp();
                 let err = (DMatrix::from_column_slice(6, 6, ours.as_slice()) - &theirs).amax();
-                assert!(err < 1e-13 * theirs.amax(), "v {v}, t {t}: {err:e}");
+                assert!(err < bound * theirs.amax(), "v {v}, t {t}: {err:e}");
             }
         }
     }
