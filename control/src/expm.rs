@@ -5,9 +5,10 @@
 //! Scaling and squaring (Higham, *Functions of Matrices*, §10.3): Y = X / 2^s with ‖Y‖₁ ≤ 1/4,
 //! the degree-12 Taylor polynomial of exp(Y) by Horner's rule, then s squarings. The truncation
 //! error of the polynomial is at most Σ_{k≥13} (1/4)^k / k! ≈ 2.4·10⁻¹⁸, far below the rounding
-//! error. The matrices here have ‖X‖₁ ≈ 0.1–5 (10–50 ms holds), so s ≤ 5 or so. Smaller code than
-//! nalgebra's Padé `exp` (the FMU has a size budget) and no norm estimation. A non-finite X
-//! gives a non-finite result (at most [`MAX_HALVINGS`] halvings, so it also ends).
+//! error; s = ⌈log₂(4‖X‖₁)⌉, a handful for the holds here (‖X‖₁ grows with the hold and falls
+//! with the speed). Smaller code than nalgebra's Padé `exp` (the FMU has a size budget) and no
+//! norm estimation. A non-finite X gives a non-finite result (at most [`MAX_HALVINGS`]
+//! halvings, so it also ends).
 
 use nalgebra::SMatrix;
 
